@@ -1,0 +1,15 @@
+# cfddem_coupling: what cfdDemFoam sees of the particles (couplingModel and its
+# run-time selectable implementations).
+file(GLOB_RECURSE COUPLING_FOAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+file(GLOB_RECURSE COUPLING_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(cfddem_coupling SHARED ${COUPLING_FOAM_SOURCES} ${COUPLING_DEM_SOURCES})
+# every folder holding a header is on the include path (one model per folder)
+file(GLOB_RECURSE _hdrs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.H ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+set(_dirs)
+foreach(_h ${_hdrs})
+    get_filename_component(_d ${_h} DIRECTORY)
+    list(APPEND _dirs ${_d})
+endforeach()
+list(REMOVE_DUPLICATES _dirs)
+target_include_directories(cfddem_coupling PUBLIC ${_dirs})
+openfoam_target(cfddem_coupling SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
