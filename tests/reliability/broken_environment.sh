@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# A deliberately broken environment must fail with a message that names what is missing
+# and how to fix it - not a compiler error wall.  Each case configures the project in a
+# scratch folder and checks the exit status and the message.
+set -u
+repo=${CFDDEM_ROOT:?}; work=${CFDDEM_TEST_WORK:-$(mktemp -d)}
+fails=0; passed=0
+expect() { # name, expected-regex, command...
+    local name=$1 rx=$2; shift 2
+    local out rc
+    out=$("$@" 2>&1); rc=$?
+    out=$(tr -s " \n" "  " <<<"$out")   # CMake wraps long messages
+    if [ $rc -ne 0 ] && grep -qE "$rx" <<<"$out"; then
+        echo "ok   $name (exit $rc)"; passed=$((passed+1))
+    else
+        echo "FAIL $name: exit $rc, expected a non-zero exit and /$rx/; got:"; echo "${out: -600}"
+        fails=$((fails+1))
+    fi
+}
+# 1. OpenFOAM headers missing
+expect "OpenFOAM headers missing" "OpenFOAM v1912 headers not found under OPENFOAM_SRC=$work/nowhere.*run tools/setup.sh" \
+    cmake -S "$repo" -B "$work/b1" -DOPENFOAM_SRC="$work/nowhere"
+# 2. source tree present but without lnInclude folders (interrupted set-up)
+mkdir -p "$work/half/src/OpenFOAM" "$work/half/src/finiteVolume"
+expect "lnInclude folders missing" "headers not found under OPENFOAM_SRC=$work/half.*lnInclude" \
+    cmake -S "$repo" -B "$work/b2" -DOPENFOAM_SRC="$work/half"
+# 3. the driver rejects an unknown command and a missing case
+expect "unknown driver command" "unknown command 'frobnicate'" "$repo/cfddem" frobnicate
+echo "$passed passed, $fails failed"
+[ $fails -eq 0 ]
