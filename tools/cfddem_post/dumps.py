@@ -1,0 +1,65 @@
+"""Reader for LIGGGHTS `dump custom` text files (one or more snapshots per file)."""
+import glob
+import os
+import re
+import numpy as np
+
+
+class Snapshot:
+    def __init__(self, step, box, columns, data):
+        self.step = step
+        self.box = box                    # (3, 2) lower/upper bounds
+        self.columns = columns
+        self.data = data                  # (N, ncol) float array
+
+    def __len__(self):
+        return self.data.shape[0]
+
+    def col(self, name):
+        try:
+            return self.data[:, self.columns.index(name)]
+        except ValueError:
+            raise KeyError("dump has no column '%s' (columns: %s)" % (name, " ".join(self.columns)))
+
+    def xyz(self):
+        return np.column_stack([self.col("x"), self.col("y"), self.col("z")])
+
+    def vel(self):
+        return np.column_stack([self.col("vx"), self.col("vy"), self.col("vz")])
+
+
+def read_dump(path):
+    """All snapshots in one dump file, as a list of Snapshot."""
+    snaps = []
+    with open(path) as f:
+        lines = f.read().split("\n")
+    i = 0
+    while i < len(lines):
+        if not lines[i].startswith("ITEM: TIMESTEP"):
+            i += 1
+            continue
+        try:
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            box = np.array([[float(v) for v in lines[i + 5 + k].split()[:2]] for k in range(3)])
+            header = lines[i + 8]
+            if not header.startswith("ITEM: ATOMS"):
+                raise ValueError("expected 'ITEM: ATOMS', got '%s'" % header)
+            columns = header.split()[2:]
+            rows = lines[i + 9:i + 9 + n]
+            if len(rows) < n or (n and not rows[-1].strip()):
+                break                     # a snapshot still being written: stop here
+            data = np.array([r.split() for r in rows], dtype=float).reshape(n, len(columns))
+        except (IndexError, ValueError) as e:
+            raise ValueError("%s: malformed dump near line %d: %s" % (path, i + 1, e))
+        snaps.append(Snapshot(step, box, columns, data))
+        i += 9 + n
+    return snaps
+
+
+def dump_files(pattern):
+    """Dump files matching a glob, sorted by the step number in their names."""
+    def step_of(p):
+        m = re.findall(r"(\d+)", os.path.basename(p))
+        return int(m[-1]) if m else -1
+    return sorted(glob.glob(pattern), key=step_of)
