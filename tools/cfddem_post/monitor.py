@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Watch a running cfdDem case: turn each new LIGGGHTS dump into a row of
+postProcessing/particles.csv (Lacey index, bed height, kinetic energy, ...), join the
+pressure drop the solver writes, and print progress (simulated time, wall time, ETA,
+mixing index, pressure drop).  Stops when the watched process ends (--pid) and the last
+dump is processed; without --pid it processes what is there and exits.
+
+    monitor.py CASE --t-start 0.5 --t-end 2.5 --block 0.008 0.008 0.008 [--pid PID]
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from cfddem_post.dumps import read_dump, dump_files          # noqa: E402
+from cfddem_post.lacey import lacey_index, LaceyError        # noqa: E402
+from cfddem_post.bed import bed_height, mean_kinetic_energy  # noqa: E402
+
+COLUMNS = ["t", "lacey", "lacey_samples", "particles_per_sample", "bed_height",
+           "mean_ke", "particles", "dp_bed"]
+
+
+def read_pressure_drop(case, rho_gas, gas_column):
+    """(t, dp_bed [Pa]) from the solver's `inletPressure` function object (surfaceFieldValue,
+    areaAverage of the kinematic p on the inlet; the outlet is at p = 0):
+        dp_bed = rho_gas * p_inlet - rho_gas * g * gas_column
+    i.e. the pressure drop less the weight of the gas column (gas_column = domain height
+    minus the solid volume per base area)."""
+    out = []
+    for path in sorted(glob.glob(os.path.join(case, "postProcessing", "inletPressure", "*",
+                                              "surfaceFieldValue.dat"))):
+        with open(path) as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                try:
+                    t, p = (float(v) for v in line.split()[:2])
+                except ValueError:
+                    continue
+                out.append((t, rho_gas * p - rho_gas * 9.81 * gas_column))
+    return out
+
+
+def nearest(series, t):
+    if not series:
+        return float("nan")
+    return min(series, key=lambda p: abs(p[0] - t))[1]
+
+
+def alive(pid):
+    if pid is None:
+        return False
+    try:
+        os.kill(pid, 0)
+        return True
+    except OSError:
+        return False
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("case")
+    ap.add_argument("--dumps", default="DEM/post/dump*.liggghts", help="glob of dump files, relative to CASE")
+    ap.add_argument("--dt", type=float, default=1e-6, help="DEM time step [s]")
+    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step 0 [s]")
+    ap.add_argument("--t-end", type=float, required=True, help="simulated end time [s] (for the ETA)")
+    ap.add_argument("--block", type=float, nargs=3, required=True, help="Lacey sample block size [m]")
+    ap.add_argument("--box", type=float, nargs=6, help="sampled box xmin xmax ymin ymax zmin zmax [m] (default: dump box)")
+    ap.add_argument("--min-particles", type=int, default=40)
+    ap.add_argument("--min-samples", type=int, default=20)
+    ap.add_argument("--density", type=float, default=2500.0)
+    ap.add_argument("--rho-gas", type=float, default=1.205, help="gas density [kg/m3]")
+    ap.add_argument("--gas-column", type=float, default=0.0,
+                    help="height of the gas column whose weight is subtracted from dP [m]")
+    ap.add_argument("--pid", type=int, help="process to follow")
+    ap.add_argument("--poll", type=float, default=2.0)
+    ap.add_argument("--label", default="")
+    a = ap.parse_args(argv)
+
+    out_dir = os.path.join(a.case, "postProcessing")
+    os.makedirs(out_dir, exist_ok=True)
+    out_path = os.path.join(out_dir, "particles.csv")
+    done = set()
+    with open(out_path, "w", newline="") as f:
+        csv.writer(f).writerow(COLUMNS)
+    wall0 = time.time()
+    t_first = None
+    while True:
+        running = alive(a.pid)
+        files = [p for p in dump_files(os.path.join(a.case, a.dumps)) if p not in done]
+        # while the run goes on the newest file may be half written: leave it for later
+        if running and files:
+            files = files[:-1]
+        for path in files:
+            for snap in read_dump(path):
+                t = a.t_start + snap.step * a.dt
+                xyz, r = snap.xyz(), snap.col("radius")
+                box = snap.box if a.box is None else [a.box[0:2], a.box[2:4], a.box[4:6]]
+                try:
+                    M, ns, nps = lacey_index(xyz, snap.col("type") == 1,
+                                             [b[0] for b in box], [b[1] for b in box], a.block,
+                                             a.min_particles, a.min_samples)
+                except LaceyError:
+                    M, ns, nps = float("nan"), 0, float("nan")
+                row = [t, M, ns, nps, bed_height(xyz[:, 2], r),
+                       mean_kinetic_energy(snap.vel(), r, a.density), len(snap),
+                       nearest(read_pressure_drop(a.case, a.rho_gas, a.gas_column), t)]
+                with open(out_path, "a", newline="") as f:
+                    csv.writer(f).writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
+                if t_first is None:
+                    t_first = t
+                wall = time.time() - wall0
+                frac = (t - t_first) / max(1e-30, a.t_end - t_first)
+                eta = wall * (1 - frac) / frac if frac > 0 else float("nan")
+                print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %.3f  dP = %.1f Pa  H = %.1f mm  N = %d"
+                      % (a.label or os.path.basename(os.path.abspath(a.case)), t, wall,
+                         "%6.0f s" % eta if math.isfinite(eta) else "   ?  ", M, row[7],
+                         row[4] * 1e3, len(snap)), flush=True)
+            done.add(path)
+        if not running:
+            break
+        time.sleep(a.poll)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
