@@ -5,6 +5,14 @@ import re
 import numpy as np
 
 
+class TruncatedDump(ValueError):
+    """The file ends inside a snapshot (still being written, or the run was killed)."""
+    def __init__(self, path, complete):
+        ValueError.__init__(self, "%s: the last snapshot is incomplete (%d complete ones read)"
+                            % (path, len(complete)))
+        self.complete = complete
+
+
 class Snapshot:
     def __init__(self, step, box, columns, data):
         self.step = step
@@ -48,9 +56,13 @@ def read_dump(path):
             columns = header.split()[2:]
             rows = lines[i + 9:i + 9 + n]
             if len(rows) < n or (n and not rows[-1].strip()):
-                break                     # a snapshot still being written: stop here
+                raise TruncatedDump(path, snaps)
             data = np.array([r.split() for r in rows], dtype=float).reshape(n, len(columns))
-        except (IndexError, ValueError) as e:
+        except TruncatedDump:
+            raise
+        except IndexError:
+            raise TruncatedDump(path, snaps)
+        except ValueError as e:
             raise ValueError("%s: malformed dump near line %d: %s" % (path, i + 1, e))
         snaps.append(Snapshot(step, box, columns, data))
         i += 9 + n

@@ -16,7 +16,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from cfddem_post.dumps import read_dump, dump_files          # noqa: E402
+from cfddem_post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
 from cfddem_post.lacey import lacey_index, LaceyError        # noqa: E402
 from cfddem_post.bed import bed_height, mean_kinetic_energy  # noqa: E402
 
@@ -89,6 +89,7 @@ def main(argv=None):
         csv.writer(f).writerow(COLUMNS)
     wall0 = time.time()
     t_first = None
+    status = 0
     while True:
         running = alive(a.pid)
         files = [p for p in dump_files(os.path.join(a.case, a.dumps)) if p not in done]
@@ -96,7 +97,14 @@ def main(argv=None):
         if running and files:
             files = files[:-1]
         for path in files:
-            for snap in read_dump(path):
+            try:
+                snaps = read_dump(path)
+            except TruncatedDump as e:
+                if running:
+                    continue                       # being written: read it next time
+                print("monitor: WARNING: %s" % e, file=sys.stderr)
+                snaps, status = e.complete, 3
+            for snap in snaps:
                 t = a.t_start + snap.step * a.dt
                 xyz, r = snap.xyz(), snap.col("radius")
                 box = snap.box if a.box is None else [a.box[0:2], a.box[2:4], a.box[4:6]]
@@ -124,7 +132,7 @@ def main(argv=None):
         if not running:
             break
         time.sleep(a.poll)
-    return 0
+    return status
 
 
 if __name__ == "__main__":

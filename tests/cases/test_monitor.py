@@ -1,0 +1,78 @@
+"""The run monitor on synthetic LIGGGHTS dumps: each dump becomes one CSV row with the
+right time, particle count, Lacey index (segregated -> 0, random -> ~1), bed height and
+kinetic energy (hand values), and a half-written last dump is not read."""
+import csv
+import os
+import subprocess
+import sys
+import numpy as np
+
+root = os.environ.get("CFDDEM_ROOT", "../..")
+work = os.environ.get("CFDDEM_TEST_WORK", ".")
+case = os.path.join(work, "monitor_case")
+post = os.path.join(case, "DEM", "post")
+os.makedirs(post, exist_ok=True)
+for f in os.listdir(post):
+    os.remove(os.path.join(post, f))
+
+rng = np.random.default_rng(7)
+N = 6000
+Lx, Ly, H = 0.064, 0.008, 0.040
+xyz = rng.uniform([0, 0, 0], [Lx, Ly, H], size=(N, 3))
+v = np.zeros((N, 3)); v[:, 2] = 0.2                       # every particle at 0.2 m/s
+r = np.full(N, 0.0005)
+
+
+def write_dump(step, types, path, truncate=False):
+    with open(path, "w") as f:
+        f.write("ITEM: TIMESTEP\n%d\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS ff ff ff\n" % (step, N))
+        f.write("0 %g\n0 %g\n0 0.8\nITEM: ATOMS id type x y z vx vy vz radius\n" % (Lx, Ly))
+        rows = N // 2 if truncate else N
+        for i in range(rows):
+            f.write("%d %d %.9g %.9g %.9g %g %g %g %g\n" % (i + 1, types[i], *xyz[i], *v[i], r[i]))
+
+
+seg = np.where(xyz[:, 2] < 0.024, 1, 2)                  # interface on a block boundary
+mix = np.where(rng.random(N) < 0.5, 1, 2)
+write_dump(0, seg, os.path.join(post, "dump0.liggghts"))
+write_dump(50000, mix, os.path.join(post, "dump50000.liggghts"))
+write_dump(100000, mix, os.path.join(post, "dump100000.liggghts"), truncate=True)
+
+cmd = [sys.executable, os.path.join(root, "tools", "cfddem_post", "monitor.py"), case,
+       "--t-start", "0.5", "--t-end", "0.6", "--block", "0.008", "0.008", "0.008",
+       "--box", "0", str(Lx), "0", str(Ly), "0", "0.04"]
+p = subprocess.run(cmd, capture_output=True, text=True)
+print(p.stdout, p.stderr)
+failures = []
+if p.returncode == 0:
+    failures.append("a half-written dump must be an error when the run has ended")
+# now without the truncated file
+os.remove(os.path.join(post, "dump100000.liggghts"))
+p = subprocess.run(cmd, capture_output=True, text=True)
+print(p.stdout, p.stderr)
+rows = list(csv.DictReader(open(os.path.join(case, "postProcessing", "particles.csv"))))
+
+
+def check(name, ok, detail):
+    print("%-4s %s: %s" % ("ok" if ok else "FAIL", name, detail))
+    if not ok:
+        failures.append(name)
+
+
+m = 6.5449847e-07 * 2500 / 1000 * 1000  # rho * 4/3 pi r^3 = 2500 * 5.2359878e-10 kg
+check("exit status", p.returncode == 0, p.returncode)
+check("one row per complete dump", len(rows) == 2, len(rows))
+if len(rows) == 2:
+    check("time of dump 0", abs(float(rows[0]["t"]) - 0.5) < 1e-12, rows[0]["t"])
+    check("time of dump 50000 (dt 1e-6)", abs(float(rows[1]["t"]) - 0.55) < 1e-12, rows[1]["t"])
+    check("particles", int(rows[0]["particles"]) == N, rows[0]["particles"])
+    check("Lacey segregated = 0", abs(float(rows[0]["lacey"])) < 1e-9, rows[0]["lacey"])
+    check("Lacey random ~ 1", abs(float(rows[1]["lacey"]) - 1) < 0.02, rows[1]["lacey"])
+    ke = 0.5 * 2500 * 4 / 3 * np.pi * 0.0005 ** 3 * 0.2 ** 2
+    check("mean kinetic energy (hand value %.4e J)" % ke,
+          abs(float(rows[0]["mean_ke"]) / ke - 1) < 1e-5, rows[0]["mean_ke"])
+    h = np.percentile(xyz[:, 2], 99) + 0.0005
+    check("bed height (99th percentile + R = %.5f m)" % h,
+          abs(float(rows[0]["bed_height"]) - h) < 1e-6, rows[0]["bed_height"])
+print("%d failed" % len(failures))
+sys.exit(1 if failures else 0)
