@@ -74,5 +74,24 @@ if len(rows) == 2:
     h = np.percentile(xyz[:, 2], 99) + 0.0005
     check("bed height (99th percentile + R = %.5f m)" % h,
           abs(float(rows[0]["bed_height"]) - h) < 1e-6, rows[0]["bed_height"])
+# the report: mixing time rule (hand values), PNGs and summary written
+sys.path.insert(0, os.path.join(root, "tools"))
+from cfddem_post.report import mixing_time  # noqa: E402
+check("mixing time: last crossing above 0.8", mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, 0.7, 0.85, 0.9]) == 3.0,
+      mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, 0.7, 0.85, 0.9]))
+check("mixing time: not reached when the end is below 0.8",
+      mixing_time([0, 1, 2], [0.1, 0.9, 0.7]) is None, "None")
+out = os.path.join(work, "report")
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem_post", "report.py"),
+                    "--run", "dry", case, "--out", out, "--t-start", "0.5", "--snapshots", "0.5", "0.55"],
+                   capture_output=True, text=True)
+print(p.stdout, p.stderr)
+import json  # noqa: E402
+summ = json.load(open(os.path.join(out, "summary.json"))) if p.returncode == 0 else {}
+check("report exit", p.returncode == 0, p.returncode)
+check("report PNGs", all(os.path.getsize(os.path.join(out, f)) > 10000
+                         for f in ("time-series.png", "snapshots-dry.png")), os.listdir(out))
+check("mixing time of the synthetic run (0.05 s after the start)",
+      abs(summ.get("dry", {}).get("mixing_time_s", -1) - 0.05) < 1e-9, summ.get("dry"))
 print("%d failed" % len(failures))
 sys.exit(1 if failures else 0)

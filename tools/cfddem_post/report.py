@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""After a run (or several): PNG plots of the time series with the runs on the same axes,
+front-view snapshots coloured by layer, and the mixing time, into OUT/.
+
+    report.py --run dry cases/fluidized-bed-dry --run wet cases/fluidized-bed-wet \\
+              --out results/ --snapshots 0.5 0.7 1.0 1.5 2.5 --weight-per-area 627
+
+The mixing time is the first time after which the Lacey index M stays above 0.8
+("not reached" otherwise).  A summary is written to OUT/summary.json.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from cfddem_post import plots                         # noqa: E402
+from cfddem_post.dumps import read_dump, dump_files   # noqa: E402
+
+
+def mixing_time(t, M, threshold=0.8):
+    """First time from which M stays above `threshold` to the end (None: not reached)."""
+    t, M = np.asarray(t), np.asarray(M)
+    ok = np.isfinite(M) & (M > threshold)
+    if not len(ok) or not ok[-1]:
+        return None
+    last_bad = np.where(~ok)[0]
+    i = last_bad[-1] + 1 if len(last_bad) else 0
+    return float(t[i])
+
+
+def time_average(t, y, t_from):
+    t, y = np.asarray(t), np.asarray(y)
+    sel = (t >= t_from) & np.isfinite(y)
+    return float(np.mean(y[sel])) if sel.any() else float("nan")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--run", nargs=2, action="append", metavar=("LABEL", "CASE"), required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--dumps", default="DEM/post/dump*.liggghts")
+    ap.add_argument("--dt", type=float, default=1e-6)
+    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step 0 [s]")
+    ap.add_argument("--t-fluidize", type=float, default=None, help="time the gas is switched on [s]")
+    ap.add_argument("--snapshots", type=float, nargs="*", default=[])
+    ap.add_argument("--zmax", type=float, default=None, help="height shown in snapshots [m]")
+    ap.add_argument("--weight-per-area", type=float, default=None, help="W/A [Pa], drawn on the dP plot")
+    a = ap.parse_args(argv)
+    os.makedirs(a.out, exist_ok=True)
+
+    runs, summary = [], {}
+    for label, case in a.run:
+        path = os.path.join(case, "postProcessing", "particles.csv")
+        if not os.path.exists(path):
+            print("report: %s: no %s (run the case, or its monitor, first)" % (label, path), file=sys.stderr)
+            return 2
+        d = plots.read_csv(path)
+        runs.append((label, d))
+        t_fl = a.t_fluidize if a.t_fluidize is not None else float(d["t"][0])
+        tm = mixing_time(d["t"], d["lacey"])
+        summary[label] = {
+            "case": case,
+            "t_end": float(d["t"][-1]),
+            "lacey_final": float(d["lacey"][-1]),
+            "mixing_time_s": tm if tm is None else tm - t_fl,
+            "mixing_time_note": "first time after the gas is switched on from which M > 0.8 to the end"
+                                if tm is not None else "not reached",
+            "dp_bed_mean_Pa": time_average(d["t"], d["dp_bed"], t_fl + 0.1 * (d["t"][-1] - t_fl)),
+            "bed_height_mean_m": time_average(d["t"], d["bed_height"], t_fl + 0.1 * (d["t"][-1] - t_fl)),
+        }
+    hl = {"lacey": [(0.8, "M = 0.8")]}
+    if a.weight_per_area:
+        hl["dp_bed"] = [(a.weight_per_area, "W/A")]
+    plots.time_series(runs, ["lacey", "dp_bed", "bed_height", "mean_ke"],
+                      os.path.join(a.out, "time-series.png"),
+                      ylabels={"lacey": "Lacey index M", "dp_bed": "bed dP [Pa]",
+                               "bed_height": "bed height [m]", "mean_ke": "mean KE [J]"},
+                      hlines=hl)
+    if "bridges" in runs[0][1]:
+        plots.time_series(runs, ["bridges"], os.path.join(a.out, "bridges.png"),
+                          ylabels={"bridges": "live liquid bridges"})
+
+    for label, case in a.run:
+        files = dump_files(os.path.join(case, a.dumps))
+        if not files or not a.snapshots:
+            continue
+        steps = {}
+        for p in files:
+            for s in read_dump(p):
+                steps[a.t_start + s.step * a.dt] = s
+        chosen = []
+        for t in a.snapshots:
+            tt = min(steps, key=lambda x: abs(x - t))
+            chosen.append((steps[tt], "t = %.2f s" % tt))
+        box = chosen[0][0].box
+        plots.snapshot_strip(chosen, box, os.path.join(a.out, "snapshots-%s.png" % label),
+                             zmax=a.zmax, suptitle="%s: lower layer blue, upper layer amber" % label)
+    with open(os.path.join(a.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    for label, s in summary.items():
+        mt = s["mixing_time_s"]
+        print("%-8s mixing time %s, final M = %.3f, <dP> = %.1f Pa, <H> = %.1f mm"
+              % (label, "%.3f s" % mt if mt is not None else "not reached", s["lacey_final"],
+                 s["dp_bed_mean_Pa"], 1e3 * s["bed_height_mean_m"] if math.isfinite(s["bed_height_mean_m"]) else float("nan")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
