@@ -1,0 +1,264 @@
+/* ----------------------------------------------------------------------
+    cohesion mikami: set-up (keywords, properties, neighbour range) and the
+    per-pair bridge of eqs. (14)-(22).  The per-step force is inline in
+    cohesion_model_mikami.h.
+---------------------------------------------------------------------- */
+
+#include "cohesion_model_mikami.h"
+#include "fix_wall_gran.h"
+#include "pair_gran.h"
+#include "error.h"
+#include "update.h"
+
+#include <cstdio>
+#include <algorithm>
+
+using namespace LAMMPS_NS;
+
+namespace
+{
+    // LIGGGHTS' Settings offers on/off, yes/no and double keywords only; a
+    // keyword with named options (seed|original) needs the EnumSetting the
+    // class already has, inserted into its private keyword table.  The
+    // standard explicit-instantiation rule (no access check on the template
+    // arguments) yields a pointer to that member without touching the header.
+    typedef std::map<std::string, Setting*> SettingMap;
+    struct SettingsTable { typedef SettingMap Settings::*type; friend type settingsTable(SettingsTable); };
+    template<typename Tag, typename Tag::type Member>
+    struct Expose { friend typename Tag::type settingsTable(Tag) { return Member; } };
+    template struct Expose<SettingsTable, &Settings::settings>;
+
+    void registerEnum(Settings &settings, const std::string &name, int &variable,
+                      const char *options[], int nOptions, const char *defaultOption)
+    {
+        SettingMap &table = settings.*settingsTable(SettingsTable());
+        EnumSetting<int> *setting = 0;
+        if (table.find(name) == table.end())
+        {
+            setting = new EnumSetting<int>(name);
+            for (int i = 0; i < nOptions; ++i) setting->addOption(options[i], i);
+            setting->setDefault(defaultOption);
+            table[name] = setting;
+        }
+        else setting = dynamic_cast<EnumSetting<int>*>(table[name]);
+        if (setting) setting->registerTarget(variable);
+    }
+
+    const char *CALLER = "cohesion_model mikami";
+
+    // liquidContent peratomtype: liquid volume per particle volume
+    VectorProperty *createLiquidContent(PropertyRegistry &registry, const char *caller, bool sanity_checks)
+    {
+        LAMMPS *lmp = registry.getLAMMPS();
+        const int max_type = registry.max_type();
+        VectorProperty *vec = new VectorProperty(max_type + 1);
+        FixPropertyGlobal *phi = registry.getGlobalProperty("liquidContent", "property/global", "peratomtype", max_type, 0, caller);
+        for (int i = 1; i <= max_type; ++i)
+        {
+            const double v = phi->compute_vector(i - 1);
+            if (sanity_checks && !(v >= 0.0 && v < 1.0))
+            {
+                char msg[256];
+                snprintf(msg, sizeof(msg), "%s: fix property/global liquidContent, atom type %d: value %g, "
+                         "need 0 <= liquidContent < 1 (liquid volume per particle volume)", caller, i, v);
+                lmp->error->all(FLERR, msg);
+            }
+            vec->data[i] = v;
+        }
+        return vec;
+    }
+}
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *cmb) :
+    CohesionModelBase(lmp, hsetup, cmb),
+    is_wall_(cmb->is_wall()),
+    history_offset_(0),
+    scaling_(Mikami::SEED),
+    hysteresis_(true),
+    surfaceTension_(0.0),
+    contactAngle_(0),
+    liquidContent_(0),
+    bridges_(0)
+{
+    // all symmetric in i and j: newtonflag "0"
+    history_offset_ = hsetup->add_history_value("mikami_bridge", "0");
+    hsetup->add_history_value("mikami_Fb", "0");
+    hsetup->add_history_value("mikami_Fc", "0");
+    hsetup->add_history_value("mikami_k", "0");
+    hsetup->add_history_value("mikami_hc", "0");
+}
+
+void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
+{
+    static const char *scalings[] = { "seed", "original" };   // order of Mikami::VolumeScaling
+    registerEnum(settings, "mikami_volume_scaling", scaling_, scalings, 2, "seed");
+    settings.registerOnOff("mikami_hysteresis", hysteresis_, true);
+}
+
+void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &registry)
+{
+    registry.registerProperty("surfaceTension", &MODEL_PARAMS::createSurfaceTension);
+    registry.registerProperty("contactAngle", &MODEL_PARAMS::createContactAngle);
+    registry.registerProperty("liquidContent", &createLiquidContent);
+    registry.connect("surfaceTension", surfaceTension_, CALLER);
+    registry.connect("contactAngle", contactAngle_, CALLER);
+    registry.connect("liquidContent", liquidContent_, CALLER);
+
+    if (!(surfaceTension_ >= 0.0))
+    {
+        char msg[200];
+        snprintf(msg, sizeof(msg), "%s: fix property/global surfaceTension is %g, need >= 0 [N/m]", CALLER, surfaceTension_);
+        error->all(FLERR, msg);
+    }
+    if (force->cg_active())
+        error->cg(FLERR, CALLER);
+
+    const int ntypes = registry.max_type();
+    double thetaMax = 0.0;
+    for (int t = 1; t <= ntypes; ++t) thetaMax = std::max(thetaMax, contactAngle_[t]);
+    if (thetaMax > 0.0 && comm->me == 0)
+    {
+        char msg[400];
+        snprintf(msg, sizeof(msg), "%s: contactAngle > 0 (up to %g deg). As printed, the theta^2 term of eq. (17) "
+                 "makes the bridge force grow with contact angle for V^ < 0.06; the paper uses theta = 0 "
+                 "(see liggghts-plugins/README.md)", CALLER, thetaMax*180.0/M_PI);
+        error->warning(FLERR, msg);
+    }
+
+    // neighbour range: surfacesClose() must see every pair up to its rupture distance
+    const double factor = contactDistanceFactor(registry);
+    neighbor->register_contact_dist_factor(factor);
+
+    // primitive walls only see particles within the neighbour skin of their surface
+    if (is_wall_)
+    {
+        bool primitive = false;
+        for (int i = 0; i < modify->nfix; ++i)
+            if (strcmp(modify->fix[i]->style, "wall/gran") == 0)
+            {
+                FixWallGran *w = static_cast<FixWallGran*>(modify->fix[i]);
+                if (!w->is_mesh_wall() && w->contact_match("cohesion", "mikami")) primitive = true;
+            }
+        const double hcWall = (factor - 1.0)*registry.max_radius();
+        if (primitive && neighbor->skin < hcWall)
+        {
+            char msg[300];
+            snprintf(msg, sizeof(msg), "%s: a primitive fix wall/gran finds particles only within the neighbor "
+                     "skin (%g) of its surface, less than the largest rupture distance (%g): "
+                     "use neighbor %g bin or larger", CALLER, neighbor->skin, hcWall, hcWall);
+            error->all(FLERR, msg);
+        }
+    }
+
+    // live-bridge counts: fix property/atom liquidBridges, [1] pp, [2] pw
+    bridges_ = liquidBridges();
+    if (is_wall_)
+    {
+        // the pair style resets the counts each step; without it wall counts would pile up
+        PairGran *pg = static_cast<PairGran*>(force->pair_match("gran", 0));
+        if (!pg || !pg->contact_match("cohesion", "mikami"))
+        {
+            bridges_ = 0;
+            if (comm->me == 0)
+                error->warning(FLERR, "cohesion_model mikami: walls count live bridges (f_liquidBridges[2]) "
+                               "only together with pair_style gran ... cohesion mikami");
+        }
+    }
+}
+
+// fix property/atom liquidBridges: made when the pair style or wall is defined,
+// so that computes and dumps in the script can refer to it
+FixPropertyAtom *CohesionModel<COHESION_MIKAMI>::liquidBridges()
+{
+    FixPropertyAtom *fix = static_cast<FixPropertyAtom*>(
+        modify->find_fix_property("liquidBridges", "property/atom", "vector", 2, 0, CALLER, false));
+    if (!fix)
+    {
+        const char *arg[] = { "liquidBridges", "all", "property/atom", "liquidBridges", "vector",
+                              "no", "no", "no", "0.", "0." };
+        fix = modify->add_fix_property_atom(10, const_cast<char**>(arg), CALLER);
+    }
+    return fix;
+}
+
+void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, ContactModelBase *)
+{
+    liquidBridges();
+}
+
+void CohesionModel<COHESION_MIKAMI>::beginPass(SurfacesIntersectData &sidata, ForceData &, ForceData &)
+{
+    if (!bridges_ || !sidata.computeflag) return;
+    double **n = bridges_->array_atom;
+    const int nlocal = atom->nlocal;
+    for (int i = 0; i < nlocal; ++i) n[i][0] = n[i][1] = 0.0;
+}
+
+Mikami::DimensionalBridge CohesionModel<COHESION_MIKAMI>::pairBridge(int itype, double Ri, int jtype, double Rj) const
+{
+    Mikami::DimensionalBridge d = { 0.0, 0.0, 0.0, -1.0 };
+    const double V = Mikami::pairVolume(liquidContent_[itype], Ri, liquidContent_[jtype], Rj);
+    if (!(V > 0.0)) return d;
+    const double R = Mikami::effectiveRadius(Ri, Rj);
+    const double Vhat = Mikami::scaledVolume(V, R, Mikami::VolumeScaling(scaling_));
+    const double theta = 0.5*(contactAngle_[itype] + contactAngle_[jtype]);
+    return Mikami::dimensional(Mikami::bridge(Mikami::particleParticle, Vhat, theta), R, surfaceTension_);
+}
+
+Mikami::DimensionalBridge CohesionModel<COHESION_MIKAMI>::wallBridge(int itype, double Ri, int wtype) const
+{
+    Mikami::DimensionalBridge d = { 0.0, 0.0, 0.0, -1.0 };
+    const double V = Mikami::wallVolume(liquidContent_[itype], Ri);
+    if (!(V > 0.0)) return d;
+    const double Vhat = Mikami::scaledVolume(V, Ri, Mikami::VolumeScaling(scaling_));
+    const double theta = 0.5*(contactAngle_[itype] + contactAngle_[wtype]);
+    return Mikami::dimensional(Mikami::bridge(Mikami::particleWall, Vhat, theta), Ri, surfaceTension_);
+}
+
+void CohesionModel<COHESION_MIKAMI>::setUpBridge(const SurfacesCloseData &d, double *bridge) const
+{
+    const Mikami::DimensionalBridge b = d.is_wall
+        ? wallBridge(d.itype, d.radi, d.jtype)
+        : pairBridge(d.itype, d.radi, d.jtype, d.radj);
+    if (b.hc > 0.0 && !(std::isfinite(b.Fb) && std::isfinite(b.Fc) && std::isfinite(b.k)))
+    {
+        char msg[300];
+        snprintf(msg, sizeof(msg), "%s: bridge force not finite for atom types %d-%d (radii %g, %g)",
+                 CALLER, d.itype, d.jtype, d.radi, d.is_wall ? 0.0 : d.radj);
+        error->one(FLERR, msg);
+    }
+    bridge[FB] = b.Fb;
+    bridge[FC] = b.Fc;
+    bridge[K]  = b.k;
+    bridge[HC] = b.hc > 0.0 ? b.hc : -1.0;
+}
+
+// 1 + the largest h_c/(R_i + R_j) (pairs) and h_c/R_i (walls) over all types
+// and radius ratios in [r_min/r_max, r_max/r_min]; both are scale-free.
+double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &registry) const
+{
+    const int ntypes = registry.max_type();
+    const double rmin = registry.min_radius(), rmax = registry.max_radius();
+    const double spread = (rmin > 0.0 && rmax > rmin) ? rmax/rmin : 1.0;
+    const int nratio = spread > 1.0 ? 33 : 1;
+    double reach = 0.0;
+    for (int it = 1; it <= ntypes; ++it)
+        for (int jt = 1; jt <= ntypes; ++jt)
+        {
+            const Mikami::DimensionalBridge w = wallBridge(it, 1.0, jt);
+            reach = std::max(reach, w.hc);
+            for (int k = 0; k < nratio; ++k)
+            {
+                const double rho = nratio > 1 ? std::pow(spread, 2.0*k/(nratio - 1) - 1.0) : 1.0;
+                const Mikami::DimensionalBridge p = pairBridge(it, 1.0, jt, rho);
+                reach = std::max(reach, p.hc/(1.0 + rho));
+            }
+        }
+    return 1.0 + 1.05*reach;       // 5 % margin
+}
+
+} // namespace ContactModels
+} // namespace LIGGGHTS

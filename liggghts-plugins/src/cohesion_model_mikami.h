@@ -1,0 +1,161 @@
+/* ----------------------------------------------------------------------
+    cohesion mikami: the capillary liquid bridge of the seed paper,
+    eqs. (14)-(22) (Mikami et al. 1998), for particle-particle contacts and
+    for walls (primitive and mesh), as a LIGGGHTS 3.8 cohesion model.
+
+    Properties (fix property/global):
+        surfaceTension  scalar       gamma [N/m]
+        contactAngle    peratomtype  theta [degrees]; a pair uses the mean
+        liquidContent   peratomtype  phi = liquid volume / particle volume
+    Bridge volume: (phi_i V_i + phi_j V_j)/2 particle-particle, phi_i V_i
+    particle-wall.  Effective radius: 2 R_i R_j/(R_i + R_j) (R_i at a wall).
+
+    Keywords (pair_style gran ... / fix wall/gran ...):
+        mikami_volume_scaling seed|original   V^ = V/(pi R^3) | V/R^3
+        mikami_hysteresis     on|off          bridge forms at contact and
+                                              lives until h > h_c | force
+                                              whenever h < h_c
+    The count of live bridges is kept per atom in fix property/atom
+    liquidBridges (f_liquidBridges[1] particle-particle, [2] particle-wall).
+---------------------------------------------------------------------- */
+
+#ifdef COHESION_MODEL
+COHESION_MODEL(COHESION_MIKAMI,mikami,23)
+#else
+
+#ifndef COHESION_MODEL_MIKAMI_H_
+#define COHESION_MODEL_MIKAMI_H_
+
+#include "contact_models.h"
+#include "cohesion_model_base.h"
+#include "global_properties.h"
+#include "fix_property_atom.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "comm.h"
+#include "atom.h"
+#include "force.h"
+#include "mikami_bridge.h"
+
+#include <string>
+#include <sstream>
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+// Free cohesion-model id (used ids: 1, 2, 7, 8 in LIGGGHTS 3.8; forks use 3,
+// 4, 6, 9, 11, 15).  Registered by register_mikami.cpp.
+static const int COHESION_MIKAMI = 23;
+
+template<>
+class CohesionModel<COHESION_MIKAMI> : public CohesionModelBase
+{
+public:
+    CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb);
+
+    void registerSettings(Settings &settings);
+    void postSettings(IContactHistorySetup *, ContactModelBase *);
+    void connectToProperties(PropertyRegistry &registry);
+
+    void beginPass(SurfacesIntersectData &, ForceData &, ForceData &);
+    void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+    void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+    // touching or overlapping surfaces: the h = 0 force, the bridge forms
+    inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
+    {
+        double *const bridge = &sidata.contact_history[history_offset_];
+        if (bridge[HC] == 0.0) setUpBridge(sidata, bridge);
+        if (bridge[HC] < 0.0) return;                       // no liquid on this pair
+
+        const bool update = sidata.computeflag && sidata.shearupdate;
+        if (update) bridge[STATE] = 1.0;
+        if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
+        count(sidata);
+
+        applyForce(sidata, bridge[FB] + bridge[FC], sidata.en, i_forces, j_forces);
+    }
+
+    // separated surfaces within the neighbour range: the bridge lives or breaks
+    inline void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
+    {
+        double *const bridge = &scdata.contact_history[history_offset_];
+        if (hysteresis_ && bridge[STATE] == 0.0)            // never touched, or ruptured
+        {
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        if (bridge[HC] == 0.0) setUpBridge(scdata, bridge);
+        if (bridge[HC] < 0.0) return;
+
+        const bool update = scdata.computeflag && scdata.shearupdate;
+        const double r = std::sqrt(scdata.rsq);
+        const double h = r - scdata.radsum;                 // surface-to-surface gap
+        if (h >= bridge[HC])                                // rupture
+        {
+            if (update) bridge[STATE] = 0.0;
+            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
+            return;
+        }
+        if (update) bridge[STATE] = 1.0;
+        if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
+        count(scdata);
+
+        const double rinv = 1.0/r;
+        const double en[3] = { scdata.delta[0]*rinv, scdata.delta[1]*rinv, scdata.delta[2]*rinv };
+        applyForce(scdata, bridge[FB]*std::exp(bridge[K]*h) + bridge[FC], en, i_forces, j_forces); // (14)
+        scdata.has_force_update = true;
+    }
+
+private:
+    // history layout: bridge state and the pair's dimensional bridge (cached
+    // at the first close approach; hc < 0 marks a pair without liquid)
+    enum { STATE = 0, FB, FC, K, HC, NHISTORY };
+
+    void setUpBridge(const SurfacesCloseData &d, double *bridge) const;
+    Mikami::DimensionalBridge pairBridge(int itype, double Ri, int jtype, double Rj) const;
+    Mikami::DimensionalBridge wallBridge(int itype, double Ri, int wtype) const;
+    double contactDistanceFactor(PropertyRegistry &registry) const;
+    FixPropertyAtom *liquidBridges();
+
+    // attractive force of magnitude F on i (along -en) and its reaction on j
+    inline void applyForce(const SurfacesCloseData &d, double F, const double *en,
+                           ForceData &i_forces, ForceData &j_forces) const
+    {
+        const double fx = -F*en[0], fy = -F*en[1], fz = -F*en[2];
+        i_forces.delta_F[0] += fx;
+        i_forces.delta_F[1] += fy;
+        i_forces.delta_F[2] += fz;
+        if (!d.is_wall)
+        {
+            j_forces.delta_F[0] -= fx;
+            j_forces.delta_F[1] -= fy;
+            j_forces.delta_F[2] -= fz;
+        }
+    }
+
+    // live-bridge count per atom (newton off: each rank counts its own atoms)
+    inline void count(const SurfacesCloseData &d) const
+    {
+        if (!bridges_ || !(d.computeflag)) return;
+        double **n = bridges_->array_atom;
+        if (d.is_wall) { n[d.i][1] += 1.0; return; }
+        n[d.i][0] += 1.0;
+        if (d.j < atom->nlocal) n[d.j][0] += 1.0;
+    }
+
+    bool is_wall_;
+    int history_offset_;
+    int scaling_;                 // Mikami::VolumeScaling
+    bool hysteresis_;
+    double surfaceTension_;
+    double *contactAngle_;        // [rad], per type
+    double *liquidContent_;       // per type
+    FixPropertyAtom *bridges_;    // liquidBridges
+};
+
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+#endif // COHESION_MODEL_MIKAMI_H_
+#endif

@@ -1,0 +1,64 @@
+/* ----------------------------------------------------------------------
+    The granular pair and wall styles that carry cohesion mikami.  LIGGGHTS
+    compiles one class per combination of contact models; Debian's binary
+    knows none with mikami, so each supported combination is compiled here
+    and added to LIGGGHTS' style factories (see register_mikami.cpp).
+---------------------------------------------------------------------- */
+
+#ifndef CFDDEM_MIKAMI_STYLES_H
+#define CFDDEM_MIKAMI_STYLES_H
+
+// fix_insert_stream_predefined.h (pulled in by pair_gran_base.h) needs this first
+#include "fix_insert_stream.h"
+#include "contact_models.h"
+#include "pair_gran_base.h"
+#include "fix_wall_gran_base.h"
+#include "cohesion_model_mikami.h"
+
+namespace CfdDem
+{
+using namespace LIGGGHTS;
+using namespace LIGGGHTS::ContactModels;
+
+template<typename T>
+PairStyles::IGranularPairStyle *createPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
+{ return new T(lmp, parent, hash); }
+
+template<typename T>
+Walls::IGranularWall *createWall(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran *parent, int64_t hash)
+{ return new T(lmp, parent, hash); }
+
+// one normal/tangential/rolling combination with cohesion mikami, pair and wall
+template<int NORMAL, int TANGENTIAL, int ROLLING>
+void registerCombination()
+{
+    typedef GranStyle<NORMAL, TANGENTIAL, COHESION_MIKAMI, ROLLING, SURFACE_DEFAULT> Style;
+    typedef ContactModel<Style> Model;
+    PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE, &createPair<PairStyles::Granular<Model> >);
+    Walls::Factory::instance().addStyle("gran", Style::HASHCODE, &createWall<Walls::Granular<Model> >);
+}
+
+// all tangential and rolling models supported with one normal model
+template<int NORMAL>
+void registerNormalModel()
+{
+    registerCombination<NORMAL, TANGENTIAL_HISTORY,    ROLLING_OFF>();
+    registerCombination<NORMAL, TANGENTIAL_HISTORY,    ROLLING_CDT>();
+    registerCombination<NORMAL, TANGENTIAL_HISTORY,    ROLLING_EPSD2>();
+    registerCombination<NORMAL, TANGENTIAL_NO_HISTORY, ROLLING_OFF>();
+    registerCombination<NORMAL, TANGENTIAL_NO_HISTORY, ROLLING_CDT>();
+    registerCombination<NORMAL, TANGENTIAL_NO_HISTORY, ROLLING_EPSD2>();
+}
+
+// compiled in their own translation units (styles_hooke*.cpp)
+void registerHooke();
+void registerHookeStiffness();
+
+// what the error message of an unsupported combination lists
+static const char *const SUPPORTED =
+    "model hooke|hooke/stiffness, tangential history|no_history, "
+    "rolling_friction off|cdt|epsd2, surface default";
+
+} // namespace CfdDem
+
+#endif
