@@ -1,0 +1,169 @@
+#include "prescribedBedSurface.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+namespace cfdDem
+{
+    defineTypeNameAndDebug(prescribedBedSurface, 0);
+    addToRunTimeSelectionTable(couplingModel, prescribedBedSurface, dictionary);
+}
+}
+
+namespace
+{
+    Foam::scalar positiveEntry(const Foam::dictionary& d, const char* key, bool allowZero)
+    {
+        const Foam::scalar v = d.get<Foam::scalar>(key);
+        if (!(v > 0 || (allowZero && v == 0)))
+        {
+            FatalIOErrorInFunction(d)
+                << key << " = " << v << " must be "
+                << (allowZero ? "non-negative" : "positive")
+                << Foam::exit(Foam::FatalIOError);
+        }
+        return v;
+    }
+}
+
+Foam::cfdDem::prescribedBedSurface::prescribedBedSurface
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+:
+    couplingModel(dict, mesh),
+    props_(dict.subDict("prescribedBedSurfaceProps")),
+    epsBed_(props_.get<scalar>("epsBed")),
+    z0_(props_.get<scalar>("z0")),
+    amplitude_(positiveEntry(props_, "amplitude", true)),
+    frequency_(positiveEntry(props_, "frequency", true)),
+    width_(positiveEntry(props_, "width", false)),
+    axis_(props_.getOrDefault<vector>("axis", vector(0, 0, 1))),
+    KslModel_(props_.get<word>("KslModel")),
+    KslBed_(0),
+    d_(0),
+    modelA_(dict.getOrDefault<word>("modelType", "B") == "A"),
+    rho_(0),
+    mu_(0)
+{
+    if (!(epsBed_ > 0 && epsBed_ < 1))
+    {
+        FatalIOErrorInFunction(props_)
+            << "epsBed = " << epsBed_ << " must lie in (0, 1)" << exit(FatalIOError);
+    }
+    if (mag(axis_) < SMALL)
+    {
+        FatalIOErrorInFunction(props_) << "axis must be non-zero" << exit(FatalIOError);
+    }
+    axis_ /= mag(axis_);
+
+    if (KslModel_ == "constant")
+    {
+        KslBed_ = positiveEntry(props_, "KslBed", true);
+    }
+    else if (KslModel_ == "DiFelice")
+    {
+        d_ = positiveEntry(props_, "particleDiameter", false);
+        const dictionary& transport =
+            mesh.lookupObject<IOdictionary>("transportProperties");
+        rho_ = transport.get<dimensionedScalar>("rho").value();
+        mu_ = rho_*transport.get<dimensionedScalar>("nu").value();
+    }
+    else
+    {
+        FatalIOErrorInFunction(props_)
+            << "KslModel " << KslModel_ << " unknown; valid: constant, DiFelice"
+            << exit(FatalIOError);
+    }
+
+    Info<< "prescribedBedSurface: epsBed " << epsBed_ << ", z_s = " << z0_
+        << " + " << amplitude_ << " sin(2 pi " << frequency_ << " t), width "
+        << width_ << ", Ksl " << KslModel_
+        << (modelA_ ? " (model A: eps x Di Felice total force)" : "") << nl << endl;
+}
+
+
+Foam::scalar Foam::cfdDem::prescribedBedSurface::surfaceHeight(const scalar t) const
+{
+    return z0_ + amplitude_*Foam::sin(constant::mathematical::twoPi*frequency_*t);
+}
+
+
+Foam::scalar Foam::cfdDem::prescribedBedSurface::bedVoidfraction
+(
+    const scalar z,
+    const scalar t
+) const
+{
+    const scalar x = z - surfaceHeight(t);
+    scalar s = 1;
+    if (x < -0.5*width_)
+    {
+        s = 0;
+    }
+    else if (x <= 0.5*width_)
+    {
+        s = 0.5*(1 + Foam::sin(constant::mathematical::pi*x/width_));
+    }
+    return epsBed_ + (1 - epsBed_)*s;
+}
+
+
+Foam::scalar Foam::cfdDem::prescribedBedSurface::KslDiFelice
+(
+    const scalar eps,
+    const scalar magUr,
+    const scalar d,
+    const scalar rho,
+    const scalar mu
+)
+{
+    // Re_p = rho d eps |u - v| / mu                                     (13)
+    const scalar Rep = max(rho*d*eps*magUr/mu, 1e-12);
+    // cd0 |u - v| = (0.63 sqrt|u - v| + 4.8 sqrt(mu/(rho d eps)))^2: finite at rest (12)
+    const scalar cd0Ur = sqr(0.63*Foam::sqrt(magUr) + 4.8*Foam::sqrt(mu/(rho*d*eps)));
+    // chi                                                               (11)
+    const scalar chi = 3.7 - 0.65*Foam::exp(-0.5*sqr(1.5 - Foam::log10(Rep)));
+    // n f0 eps^-(chi+1) / |u - v|, n = (1 - eps)/(pi d^3/6)            (9), (10)
+    return 0.75*cd0Ur*rho*(1 - eps)*Foam::pow(eps, 1 - chi)/d;
+}
+
+
+void Foam::cfdDem::prescribedBedSurface::evolve
+(
+    const volVectorField& U,
+    const volScalarField&,
+    volScalarField& voidfraction,
+    volScalarField& Ksl,
+    volVectorField& Us
+)
+{
+    const scalar t = mesh_.time().value();
+    const volVectorField& C = mesh_.C();
+
+    scalarField& eps = voidfraction.primitiveFieldRef();
+    scalarField& K = Ksl.primitiveFieldRef();
+    Us.primitiveFieldRef() = Zero;
+
+    forAll(eps, celli)
+    {
+        eps[celli] = bedVoidfraction(C[celli] & axis_, t);
+
+        if (KslModel_ == "constant")
+        {
+            K[celli] = KslBed_*(1 - eps[celli])/(1 - epsBed_);
+        }
+        else
+        {
+            K[celli] =
+                KslDiFelice(eps[celli], mag(U[celli]), d_, rho_, mu_)
+               *(modelA_ ? eps[celli] : 1.0);
+        }
+    }
+
+    voidfraction.correctBoundaryConditions();
+    Ksl.correctBoundaryConditions();
+    Us.correctBoundaryConditions();
+}

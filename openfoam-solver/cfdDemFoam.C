@@ -1,0 +1,98 @@
+/*---------------------------------------------------------------------------*\
+Application
+    cfdDemFoam
+
+Description
+    Gas phase of the CFD-DEM model: volume-averaged continuity (7) and
+    porosity-weighted momentum (8) of an incompressible isothermal gas, with
+    the particle-to-gas source F = Ksl (U - Us) taken semi-implicitly
+    (Ksl U in the matrix).  PIMPLE/PISO pressure-velocity coupling.
+
+    The particles are seen only through Foam::cfdDem::couplingModel, selected
+    by `couplingModel` in constant/couplingProperties; `modelType A|B` there
+    selects the form of eq. (8) (see README.md):
+        B (default)  -grad p        ; the particles get eq. (9) as total force
+        A            -eps grad p    ; drag eps*eq.(9), plus -V_p grad p on them
+
+    Fields: U (interstitial velocity), p (kinematic pressure p/rho),
+    phi (gas volume flux eps_f U_f.S), voidfraction, Ksl [kg/m3/s], Us.
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "couplingModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Volume-averaged incompressible gas solver of a CFD-DEM model"
+        " (eqs. 7-8, Di Felice momentum exchange through a couplingModel)"
+    );
+
+    #include "postProcess.H"
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    bool firstStep = true;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "gasCourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // Particles over this step: eps, Ksl, Us from the last gas solution
+        coupling->evolve(U, p, voidfraction, Ksl, Us);
+        #include "checkCouplingFields.H"
+
+        if (firstStep)
+        {
+            // 0/voidfraction need not match the particles at the start:
+            // the first step takes d(eps)/dt = 0 instead of a jump
+            voidfraction.oldTime() == voidfraction;
+            firstStep = false;
+        }
+
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        if (runTime.writeTime())
+        {
+            pPa = rho*p;
+        }
+        runTime.write();
+        if (runTime.writeTime())
+        {
+            coupling->write();
+        }
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+// ************************************************************************* //

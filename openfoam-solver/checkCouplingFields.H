@@ -1,0 +1,35 @@
+// What the coupling model returned must be physical: 0 < eps <= 1, Ksl >= 0,
+// everything finite.  A NaN stops the run here instead of travelling on.
+{
+    label nBad = 0;
+    label firstBad = -1;
+    forAll(voidfraction, celli)
+    {
+        const scalar eps = voidfraction[celli];
+        const scalar K = Ksl[celli];
+        const vector& V = Us[celli];
+        if
+        (
+            !(eps > 0 && eps <= 1 + 1e-9) || !(K >= 0 && K < GREAT)
+         || !std::isfinite(V.x()) || !std::isfinite(V.y()) || !std::isfinite(V.z())
+        )
+        {
+            if (firstBad < 0) firstBad = celli;
+            ++nBad;
+        }
+    }
+    if (returnReduce(nBad, sumOp<label>()))
+    {
+        if (firstBad >= 0)
+        {
+            Pout<< "cell " << firstBad << ": voidfraction "
+                << voidfraction[firstBad] << ", Ksl " << Ksl[firstBad]
+                << ", Us " << Us[firstBad] << endl;
+        }
+        FatalErrorInFunction
+            << "couplingModel " << coupling->type() << " returned "
+            << returnReduce(nBad, sumOp<label>()) << " cells with voidfraction"
+            << " outside (0, 1], negative Ksl or non-finite values at time "
+            << runTime.timeName() << exit(FatalError);
+    }
+}

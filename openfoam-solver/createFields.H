@@ -1,0 +1,115 @@
+// Gas properties: constant/transportProperties (rho [kg/m3], nu [m2/s])
+Info<< "Reading transportProperties\n" << endl;
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+const dimensionedScalar rho("rho", dimDensity, transportProperties);
+const dimensionedScalar nu("nu", dimViscosity, transportProperties);
+if (!(rho.value() > 0) || !(nu.value() > 0))
+{
+    FatalIOErrorInFunction(transportProperties)
+        << "rho = " << rho.value() << " and nu = " << nu.value()
+        << " must both be positive" << exit(FatalIOError);
+}
+
+#include "readGravitationalAcceleration.H"
+
+// Coupling: constant/couplingProperties (couplingModel, modelType)
+Info<< "Reading couplingProperties\n" << endl;
+IOdictionary couplingProperties
+(
+    IOobject
+    (
+        "couplingProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+const word modelType(couplingProperties.getOrDefault<word>("modelType", "B"));
+if (modelType != "A" && modelType != "B")
+{
+    FatalIOErrorInFunction(couplingProperties)
+        << "modelType " << modelType << " unknown; valid: A (-eps grad p in"
+        << " eq. 8) or B (-grad p, default)" << exit(FatalIOError);
+}
+const bool modelA = (modelType == "A");
+Info<< "modelType " << modelType << (modelA ? ": -eps grad p" : ": -grad p")
+    << " in the momentum equation (8)" << nl << endl;
+
+Info<< "Reading field p (kinematic, p/rho)\n" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field U (interstitial gas velocity)\n" << endl;
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading fields voidfraction, Ksl, Us\n" << endl;
+volScalarField voidfraction
+(
+    IOobject("voidfraction", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+voidfraction.oldTime();     // keep eps at the previous step for d(eps)/dt, eq. (7)
+
+volScalarField Ksl
+(
+    IOobject("Ksl", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+if (Ksl.dimensions() != dimDensity/dimTime)
+{
+    FatalErrorInFunction
+        << "Ksl in " << Ksl.objectPath() << " has dimensions " << Ksl.dimensions()
+        << "; expected [1 -3 -1 0 0 0 0] (kg/m3/s)" << exit(FatalError);
+}
+
+volVectorField Us
+(
+    IOobject("Us", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Pressure in Pa, written with the other fields
+volScalarField pPa
+(
+    IOobject("pPa", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    rho*p
+);
+
+// Gas volume flux through the faces, eps_f U_f.S [m3/s]: div(phi) is the
+// div(eps u) of eq. (7)
+Info<< "Reading/calculating face flux field phi\n" << endl;
+surfaceScalarField phi
+(
+    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::interpolate(voidfraction)*fvc::flux(U)
+);
+phi.oldTime();
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+Info<< "Creating couplingModel\n" << endl;
+autoPtr<cfdDem::couplingModel> coupling
+(
+    cfdDem::couplingModel::New(couplingProperties, mesh)
+);

@@ -1,0 +1,5 @@
+# Gas solver tests (ctest -L solver): analytic references, conservation, serial = parallel.
+set(_py /usr/bin/python3)
+set(_d ${CMAKE_CURRENT_SOURCE_DIR})
+cfddem_add_test(solver_poiseuille      LABEL solver TIMEOUT 120 COMMAND ${_py} ${_d}/test_poiseuille.py)
+cfddem_add_test(solver_porous_bed      LABEL solver TIMEOUT 180 COMMAND ${_py} ${_d}/test_porous_bed.py)
