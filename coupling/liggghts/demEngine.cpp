@@ -1,0 +1,230 @@
+// LIGGGHTS side of the coupling: only LIGGGHTS, MPI and std headers here.
+#include "demEngine.h"
+
+#include "lammps.h"
+#include "input.h"
+#include "atom.h"
+#include "modify.h"
+#include "fix.h"
+#include "update.h"
+#include "error.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <cstring>
+
+#ifdef CFDDEM_HAVE_MIKAMI
+extern "C" int cfddem_mikami_plugin_version();
+#endif
+
+namespace cfdDemLiggghts
+{
+
+int demEngine::mikamiPluginVersion()
+{
+#ifdef CFDDEM_HAVE_MIKAMI
+    return cfddem_mikami_plugin_version();   // keeps the plugin library linked
+#else
+    return 0;
+#endif
+}
+
+int demEngine::readCoupleEvery(const std::string& script)
+{
+    std::ifstream in(script);
+    std::string line;
+    while (std::getline(in, line))
+    {
+        const std::string code = line.substr(0, line.find('#'));
+        std::istringstream words(code);
+        std::vector<std::string> w;
+        for (std::string s; words >> s;) w.push_back(s);
+        if (w.size() >= 6 && w[0] == "fix" && w[3] == "couple/cfd" && w[4] == "couple_every")
+        {
+            return std::atoi(w[5].c_str());
+        }
+    }
+    return -1;
+}
+
+demEngine::demEngine(const std::string& script, const std::string& logFile, bool screen)
+{
+    {
+        std::ifstream probe(script);
+        if (!probe.good())
+        {
+            throw std::runtime_error("cannot open DEM script " + script);
+        }
+    }
+    coupleEvery_ = readCoupleEvery(script);
+
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised)
+    {
+        // serial OpenFOAM never calls MPI_Init: LIGGGHTS needs it
+        MPI_Init(nullptr, nullptr);
+        ownsMpi_ = true;
+    }
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+
+    std::vector<std::string> args{"liggghts", "-log", logFile, "-echo", "log"};
+    if (!screen)
+    {
+        args.push_back("-screen");
+        args.push_back("none");
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    lmp_ = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), comm_);
+
+    mikamiPluginVersion();
+    lmp_->input->file(script.c_str());
+
+    if (lmp_->atom->map_style != 1)
+    {
+        lmp_->error->all(FLERR, "cfdDem coupling: the DEM script needs 'atom_modify map array'");
+    }
+    dragforce_ = lmp_->modify->find_fix_property("dragforce", "property/atom", "vector", 0, 0, "cfdDem", false);
+    Ksl_ = lmp_->modify->find_fix_property("Ksl", "property/atom", "scalar", 0, 0, "cfdDem", false);
+    uf_ = lmp_->modify->find_fix_property("uf", "property/atom", "vector", 0, 0, "cfdDem", false);
+    if (!dragforce_)
+    {
+        lmp_->error->all(FLERR, "cfdDem coupling: the DEM script needs 'fix cfd all couple/cfd couple_every N mpi' "
+                                "and 'fix cfd2 all couple/cfd/force' (or couple/cfd/force/implicit)");
+    }
+    if (!Ksl_ != !uf_) lmp_->error->all(FLERR, "cfdDem coupling: per-atom Ksl without uf");
+}
+
+demEngine::~demEngine()
+{
+    delete lmp_;
+    MPI_Comm_free(&comm_);
+    if (ownsMpi_)
+    {
+        int finalised = 0;
+        MPI_Finalized(&finalised);
+        if (!finalised) MPI_Finalize();
+    }
+}
+
+double demEngine::timeStep() const
+{
+    return lmp_->update->dt;
+}
+
+long demEngine::step() const
+{
+    return long(lmp_->update->ntimestep);
+}
+
+void demEngine::run(int nSteps)
+{
+    std::string cmd = "run " + std::to_string(nSteps);
+    if (!firstRun_) cmd += " pre no post no";     // nothing changed but per-atom data
+    firstRun_ = false;
+    lmp_->input->one(cmd.c_str());
+}
+
+void demEngine::densityRange(double& lo, double& hi) const
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    double mm[2] = {1e300, 1e300};              // min density, -max density
+    for (int i = 0; i < atom.nlocal; ++i)
+    {
+        const double r = atom.radius[i];
+        if (r <= 0 || !atom.rmass) continue;
+        const double rho = atom.rmass[i]/(4.0/3.0*3.14159265358979323846*r*r*r);
+        mm[0] = std::min(mm[0], rho);
+        mm[1] = std::min(mm[1], -rho);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, mm, 2, MPI_DOUBLE, MPI_MIN, comm_);
+    lo = mm[0];
+    hi = -mm[1];
+}
+
+void demEngine::sumAll(double* a, int n) const
+{
+    MPI_Allreduce(MPI_IN_PLACE, a, n, MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+int demEngine::gather(std::vector<double>& x, std::vector<double>& v, std::vector<double>& r)
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    const int nlocal = atom.nlocal;
+    int maxTag = 0;
+    for (int i = 0; i < nlocal; ++i) maxTag = std::max(maxTag, atom.tag[i]);
+    MPI_Allreduce(&maxTag, &nMax_, 1, MPI_INT, MPI_MAX, comm_);
+    const int n = nMax_;
+
+    // one reduction: x[3n] v[3n] r[n]
+    buf_.assign(7*std::size_t(n), 0.0);
+    double* bx = buf_.data();
+    double* bv = bx + 3*std::size_t(n);
+    double* br = bv + 3*std::size_t(n);
+    for (int i = 0; i < nlocal; ++i)
+    {
+        const int k = atom.tag[i] - 1;
+        for (int d = 0; d < 3; ++d)
+        {
+            bx[3*k + d] = atom.x[i][d];
+            bv[3*k + d] = atom.v[i][d];
+        }
+        br[k] = atom.radius[i];
+    }
+    if (n > 0) sumAll(buf_.data(), 7*n);
+    x.assign(bx, bx + 3*std::size_t(n));
+    v.assign(bv, bv + 3*std::size_t(n));
+    r.assign(br, br + std::size_t(n));
+    return n;
+}
+
+void demEngine::setForces
+(
+    const std::vector<double>& beta,
+    const std::vector<double>& uf,
+    const std::vector<double>& fExplicit
+)
+{
+    const int n = nMax_;
+    buf_.resize(7*std::size_t(n));
+    std::copy(beta.begin(), beta.begin() + n, buf_.begin());
+    std::copy(uf.begin(), uf.begin() + 3*n, buf_.begin() + n);
+    std::copy(fExplicit.begin(), fExplicit.begin() + 3*n, buf_.begin() + 4*n);
+    if (n > 0) sumAll(buf_.data(), 7*n);
+    const double* B = buf_.data();
+    const double* U = B + n;
+    const double* F = B + 4*n;
+
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    double** drag = dragforce_->array_atom;
+    double* Ksl = Ksl_ ? Ksl_->vector_atom : nullptr;
+    double** ufAtom = uf_ ? uf_->array_atom : nullptr;
+    for (int i = 0; i < atom.nlocal; ++i)
+    {
+        const int k = atom.tag[i] - 1;
+        if (k >= n) continue;
+        if (Ksl)
+        {
+            // couple/cfd/force/implicit applies Ksl (uf - v) every DEM step
+            Ksl[i] = B[k];
+            for (int d = 0; d < 3; ++d)
+            {
+                ufAtom[i][d] = U[3*k + d];
+                drag[i][d] = F[3*k + d];
+            }
+        }
+        else
+        {
+            // couple/cfd/force holds the force over the coupling interval
+            for (int d = 0; d < 3; ++d)
+            {
+                drag[i][d] = B[k]*(U[3*k + d] - atom.v[i][d]) + F[3*k + d];
+            }
+        }
+    }
+}
+
+} // namespace cfdDemLiggghts

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+    cfdDem: demEngine
+
+    LIGGGHTS running in-process on a duplicate of MPI_COMM_WORLD.  This is the
+    only place that sees LIGGGHTS: the OpenFOAM side talks to it through plain
+    arrays indexed by particle id - 1 (LIGGGHTS' "tag"), the same on every rank.
+
+    The DEM script carries LIGGGHTS' own coupling fixes, as CFDEMcoupling's do:
+        fix cfd  all couple/cfd couple_every N mpi
+        fix cfd2 all couple/cfd/force             (force held between couplings)
+     or fix cfd2 all couple/cfd/force/implicit    (Ksl (uf - v) every DEM step)
+    Their per-atom properties (dragforce; Ksl, uf) are written here for the
+    local atoms after each coupling.
+\*---------------------------------------------------------------------------*/
+#ifndef cfdDem_demEngine_h
+#define cfdDem_demEngine_h
+
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS { class LAMMPS; class Fix; }
+
+namespace cfdDemLiggghts
+{
+
+class demEngine
+{
+    LAMMPS_NS::LAMMPS* lmp_ = nullptr;
+    MPI_Comm comm_;
+    bool ownsMpi_ = false;
+    bool firstRun_ = true;
+
+    LAMMPS_NS::Fix* dragforce_ = nullptr;   // vector per atom [N]
+    LAMMPS_NS::Fix* Ksl_ = nullptr;         // scalar per atom [kg/s], implicit only
+    LAMMPS_NS::Fix* uf_ = nullptr;          // vector per atom [m/s], implicit only
+
+    int nMax_ = 0;                          // largest particle id
+    std::vector<double> buf_;               // reduction buffer
+
+public:
+
+    //- Start LIGGGHTS and run the script (up to its first coupled run)
+    demEngine(const std::string& script, const std::string& logFile, bool screen);
+    ~demEngine();
+    demEngine(const demEngine&) = delete;
+    demEngine& operator=(const demEngine&) = delete;
+
+    //- Mikami plugin version linked in (0 when built without it)
+    static int mikamiPluginVersion();
+
+    double timeStep() const;
+    long step() const;
+    bool implicitForce() const { return Ksl_ != nullptr; }
+    //- The `couple_every` of the script's fix couple/cfd (-1 when absent)
+    int coupleEvery() const { return coupleEvery_; }
+
+    //- Smallest and largest particle density [kg/m3] over all particles
+    void densityRange(double& lo, double& hi) const;
+
+    //- Advance nSteps DEM steps
+    void run(int nSteps);
+
+    //- Every particle to every rank (as CFDEMcoupling's twoWayMPI):
+    //  x, v [3 n], r [n], n = largest id; r = 0 marks an unused id.
+    int gather(std::vector<double>& x, std::vector<double>& v, std::vector<double>& r);
+
+    //- Per-particle coupling data, arrays [n] / [3 n] as from gather(), the
+    //  rank holding a particle's cell sets its entries, the others leave 0:
+    //  beta [kg/s] with drag beta (uf - v), and an explicit extra force [N]
+    void setForces
+    (
+        const std::vector<double>& beta,
+        const std::vector<double>& uf,
+        const std::vector<double>& fExplicit
+    );
+
+    //- Sum over ranks in place
+    void sumAll(double* a, int n) const;
+
+private:
+    int coupleEvery_ = -1;
+    static int readCoupleEvery(const std::string& script);
+};
+
+} // namespace cfdDemLiggghts
+
+#endif

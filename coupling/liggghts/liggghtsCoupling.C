@@ -1,0 +1,420 @@
+#include "liggghtsCoupling.H"
+#include "demEngine.h"
+#include "addToRunTimeSelectionTable.H"
+#include "interpolationCellPoint.H"
+#include "fvcGrad.H"
+#include <stdexcept>
+
+namespace Foam
+{
+namespace cfdDem
+{
+    defineTypeNameAndDebug(liggghtsCoupling, 0);
+    addToRunTimeSelectionTable(couplingModel, liggghtsCoupling, dictionary);
+}
+}
+
+namespace
+{
+    using steadyClock = std::chrono::steady_clock;
+    Foam::scalar seconds(steadyClock::time_point a, steadyClock::time_point b)
+    {
+        return std::chrono::duration<double>(b - a).count();
+    }
+}
+
+// * * * * * * * * * * * * * * * * Settings  * * * * * * * * * * * * * * * //
+
+void Foam::cfdDem::liggghtsCoupling::readSettings()
+{
+    const dictionary& d = dict_;
+
+    // every entry this model reads, with its default (see coupling/README.md)
+    static const wordList known
+    {
+        "couplingModel", "demScript", "couplingInterval", "voidage", "drag",
+        "modelType", "alphaMin", "interpolation", "gasFeedback", "demLog",
+        "demScreen"
+    };
+    for (const entry& e : d)
+    {
+        if (!known.found(e.keyword()))
+        {
+            WarningInFunction
+                << "Entry '" << e.keyword() << "' in " << d.name()
+                << " is not read by couplingModel liggghts (known: "
+                << known << ")" << nl << endl;
+        }
+    }
+
+    demScript_ = d.get<fileName>("demScript");
+    couplingInterval_ = d.getCheck<label>("couplingInterval", [](label n){ return n >= 1; });
+
+    const word mt(d.getOrDefault<word>("modelType", "B"));
+    if (mt == "A") modelType_ = form::A;
+    else if (mt == "B") modelType_ = form::B;
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'modelType' must be A or B, not '" << mt << "'" << exit(FatalIOError);
+    }
+
+    alphaMin_ = d.getCheckOrDefault<scalar>("alphaMin", 0.3, [](scalar a){ return a > 0 && a < 1; });
+
+    const word interp(d.getOrDefault<word>("interpolation", "cell"));
+    if (interp == "cell") interpolation_ = interpolationType::cell;
+    else if (interp == "cellPoint") interpolation_ = interpolationType::cellPoint;
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'interpolation' must be cell or cellPoint, not '" << interp << "'"
+            << exit(FatalIOError);
+    }
+    gasFeedback_ = d.getOrDefault<Switch>("gasFeedback", true);
+
+    // the gas, as the solver reads it
+    IOdictionary transport
+    (
+        IOobject("transportProperties", mesh_.time().constant(), mesh_,
+                 IOobject::MUST_READ, IOobject::NO_WRITE, false)
+    );
+    rhoF_ = dimensionedScalar("rho", dimDensity, transport).value();
+    nuF_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    if (!(rhoF_ > 0) || !(nuF_ > 0))
+    {
+        FatalIOErrorInFunction(transport)
+            << "rho and nu must be positive (rho " << rhoF_ << ", nu " << nuF_ << ")"
+            << exit(FatalIOError);
+    }
+}
+
+// * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const fvMesh& mesh)
+:
+    couplingModel(dict, mesh),
+    locate_(mesh)
+{
+    readSettings();
+    voidage_ = voidageModel::New(dict, mesh);
+    drag_ = dragModel::New(dict, rhoF_, rhoF_*nuF_);
+
+    const fileName script
+    (
+        demScript_.isAbsolute() ? demScript_ : mesh.time().globalPath()/demScript_
+    );
+    Info<< "cfdDem: LIGGGHTS in-process on " << Pstream::nProcs()
+        << " rank(s), script " << script << nl
+        << "    voidage " << voidage_->type() << ", drag " << dict.getOrDefault<word>("drag", "DiFelice")
+        << ", modelType " << (modelType_ == form::A ? "A" : "B")
+        << ", alphaMin " << alphaMin_
+        << ", interpolation " << (interpolation_ == interpolationType::cell ? "cell" : "cellPoint")
+        << ", gasFeedback " << (gasFeedback_ ? "true" : "false (one-way)") << nl;
+
+    const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
+    Info<< "    LIGGGHTS output and errors: " << demLog << nl;
+    try
+    {
+        dem_.reset
+        (
+            new ::cfdDemLiggghts::demEngine
+            (
+                script,
+                demLog,
+                dict.getOrDefault<Switch>("demScreen", false)
+            )
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'demScript': " << e.what() << exit(FatalIOError);
+    }
+    Info<< "    Mikami plugin version " << ::cfdDemLiggghts::demEngine::mikamiPluginVersion()
+        << ", DEM force fix " << (dem_->implicitForce() ? "couple/cfd/force/implicit" : "couple/cfd/force")
+        << nl;
+
+    // CFD step = DEM dt x couplingInterval
+    const scalar dtDem = dem_->timeStep();
+    const scalar dtCfd = mesh.time().deltaTValue();
+    if (mag(dtDem*couplingInterval_ - dtCfd) > 1e-9*dtCfd)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'couplingInterval' " << couplingInterval_ << ": DEM time step "
+            << dtDem << " s x " << couplingInterval_ << " = " << dtDem*couplingInterval_
+            << " s differs from the CFD deltaT " << dtCfd << " s (system/controlDict)"
+            << exit(FatalIOError);
+    }
+    if (dem_->coupleEvery() < 0)
+    {
+        WarningInFunction
+            << "no 'fix ... couple/cfd couple_every N mpi' line found in " << script << endl;
+    }
+    else if (dem_->coupleEvery() != couplingInterval_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'couplingInterval' " << couplingInterval_
+            << " differs from couple_every " << dem_->coupleEvery()
+            << " of fix couple/cfd in " << script << exit(FatalIOError);
+    }
+    if (mesh.time().controlDict().getOrDefault<Switch>("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(mesh.time().controlDict())
+            << "adjustTimeStep must be off: the CFD step is DEM dt x couplingInterval"
+            << exit(FatalIOError);
+    }
+}
+
+Foam::cfdDem::liggghtsCoupling::~liggghtsCoupling()
+{
+    if (started_)
+    {
+        const scalar total = seconds(wallStart_, steadyClock::now());
+        Info<< "cfdDem timing [s]: total " << total
+            << " dem " << time_.dem << " exchange " << time_.exchange
+            << " locate " << time_.locate << " voidage " << time_.voidage
+            << " force " << time_.force << " cfd " << time_.cfd
+            << " couplings " << nCouplings_ << " particles " << P_.n
+            << " demSteps " << nCouplings_*couplingInterval_ << nl;
+    }
+    dem_.reset();
+}
+
+// * * * * * * * * * * * * * * * * Exchange  * * * * * * * * * * * * * * * //
+
+void Foam::cfdDem::liggghtsCoupling::locateParticles()
+{
+    const label n = P_.n;
+    seed_.resize(n, -1);
+    P_.cell.resize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        P_.cell[i] = P_.r[i] > 0 ? locate_.find(P_.position(i), seed_[i]) : -1;
+        seed_[i] = P_.cell[i];
+    }
+
+    // one owner per particle: the lowest rank that holds its centre
+    labelList owner(n, labelMax);
+    forAll(owner, i)
+    {
+        if (P_.cell[i] >= 0) owner[i] = Pstream::myProcNo();
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(owner, minEqOp<label>());
+        Pstream::listCombineScatter(owner);
+        forAll(owner, i)
+        {
+            if (P_.cell[i] >= 0 && owner[i] != Pstream::myProcNo()) P_.cell[i] = -1;
+        }
+    }
+
+    labelList lost;
+    forAll(owner, i)
+    {
+        if (owner[i] == labelMax && P_.r[i] > 0) lost.append(i + 1);
+    }
+    if (lost.size() != nLost_)
+    {
+        WarningInFunction
+            << lost.size() << " particle(s) outside the CFD mesh at t = "
+            << mesh_.time().timeName() << " (they get no fluid force and no volume); ids "
+            << SubList<label>(lost, min(lost.size(), label(10))) << endl;
+    }
+    nLost_ = lost.size();
+}
+
+void Foam::cfdDem::liggghtsCoupling::exchange
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& voidfraction,
+    volScalarField& Ksl,
+    volVectorField& Us
+)
+{
+    auto t0 = steadyClock::now();
+    P_.n = dem_->gather(P_.x, P_.v, P_.r);
+    const label n = P_.n;
+    auto t1 = steadyClock::now();
+    time_.exchange += seconds(t0, t1);
+
+    // locate
+    locateParticles();
+    auto t2 = steadyClock::now();
+    time_.locate += seconds(t1, t2);
+
+    // voidage, eqs. (7)-(8)
+    const scalarField& V = mesh_.V();
+    voidage_->solidVolume(P_, locate_, Vs_);
+    const scalarField eps(max(1 - Vs_/V, alphaMin_));
+    auto t3 = steadyClock::now();
+    time_.voidage += seconds(t2, t3);
+
+    // gas velocity at the particles and the Di Felice force, eqs. (9)-(13)
+    autoPtr<interpolationCellPoint<vector>> UI;
+    if (interpolation_ == interpolationType::cellPoint)
+    {
+        UI.reset(new interpolationCellPoint<vector>(U));
+    }
+    tmp<volVectorField> tgradp;
+    if (modelType_ == form::A) tgradp = fvc::grad(p);
+
+    beta_.assign(n, 0.0);
+    uf_.assign(3*std::size_t(n), 0.0);
+    fExpl_.assign(3*std::size_t(n), 0.0);
+    scalarField sumBeta(mesh_.nCells(), 0.0);
+    vectorField sumBetaSlip(mesh_.nCells(), Zero);   // sum beta_i (u_i - v_i)
+    vector fSum(Zero);
+    scalar fMag = 0;
+    const vectorField& Uc = U.primitiveField();
+
+    for (label i = 0; i < n; ++i)
+    {
+        const label c = P_.cell[i];
+        if (c < 0) continue;
+        const vector ui = UI.valid() ? UI->interpolate(P_.position(i), c) : Uc[c];
+        const vector Ur = ui - P_.velocity(i);
+        scalar b = drag_->beta(eps[c], mag(Ur), P_.radius(i));      // model B, eq. (9)
+        if (modelType_ == form::A) b *= eps[c];                      // drag alone: f0 eps^-chi
+        if (!std::isfinite(b) || !std::isfinite(ui.x() + ui.y() + ui.z()))
+        {
+            FatalErrorInFunction
+                << "non-finite drag for particle " << i + 1 << " at " << P_.position(i)
+                << " in cell " << c << ": eps " << eps[c] << " gas velocity " << ui
+                << " particle velocity " << P_.velocity(i) << exit(FatalError);
+        }
+        beta_[i] = b;
+        for (direction d = 0; d < 3; ++d) uf_[3*i + d] = ui[d];
+        if (modelType_ == form::A)
+        {
+            // pressure-gradient force -V_p grad(P), P = rho p
+            const vector fp = -P_.volume(i)*rhoF_*tgradp()[c];
+            for (direction d = 0; d < 3; ++d) fExpl_[3*i + d] = fp[d];
+        }
+        sumBeta[c] += b;
+        sumBetaSlip[c] += b*Ur;
+        fSum += b*Ur;
+        fMag += b*mag(Ur);
+    }
+
+    // gas side: Ksl [kg/m3/s], Us with Ksl (U - Us) V = sum beta_i (u_i - v_i) per cell
+    scalarField& K = Ksl.primitiveFieldRef();
+    vectorField& Usc = Us.primitiveFieldRef();
+    forAll(K, c)
+    {
+        if (gasFeedback_ && sumBeta[c] > 0)
+        {
+            K[c] = sumBeta[c]/V[c];
+            Usc[c] = Uc[c] - sumBetaSlip[c]/sumBeta[c];  // = sum beta v / sum beta for cell-valued u
+        }
+        else
+        {
+            K[c] = 0;
+            Usc[c] = Zero;
+        }
+    }
+    voidfraction.primitiveFieldRef() = gasFeedback_ ? eps : scalarField(eps.size(), 1.0);
+    voidfraction.correctBoundaryConditions();
+    Ksl.correctBoundaryConditions();
+    Us.correctBoundaryConditions();
+
+    // Newton's third law, every interval
+    particleForce_ = returnReduce(fSum, sumOp<vector>());
+    gasSource_ = gSum(K*(Uc - Usc)*V);
+    const scalar scale = returnReduce(fMag, sumOp<scalar>());
+    thirdLawError_ = gasFeedback_ && scale > 0 ? mag(particleForce_ - gasSource_)/scale : 0;
+    auto t4 = steadyClock::now();
+    time_.force += seconds(t3, t4);
+
+    dem_->setForces(beta_, uf_, fExpl_);
+    time_.exchange += seconds(t4, steadyClock::now());
+}
+
+// * * * * * * * * * * * * * * * * * Step  * * * * * * * * * * * * * * * * //
+
+void Foam::cfdDem::liggghtsCoupling::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& voidfraction,
+    volScalarField& Ksl,
+    volVectorField& Us
+)
+{
+    auto now = steadyClock::now();
+    const scalar dtCfd = mesh_.time().deltaTValue();
+    if (!started_)
+    {
+        started_ = true;
+        wallStart_ = now;
+        startTime_ = mesh_.time().value() - dtCfd;
+        exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
+        startupChecks(U);
+    }
+    else
+    {
+        time_.cfd += seconds(lastExit_, now);
+    }
+    if (mag(dem_->timeStep()*couplingInterval_ - dtCfd) > 1e-9*dtCfd)
+    {
+        FatalErrorInFunction
+            << "CFD deltaT changed to " << dtCfd << " s; it must stay DEM dt x couplingInterval = "
+            << dem_->timeStep()*couplingInterval_ << " s" << exit(FatalError);
+    }
+
+    auto t0 = steadyClock::now();
+    dem_->run(couplingInterval_);
+    time_.dem += seconds(t0, steadyClock::now());
+
+    exchange(U, p, voidfraction, Ksl, Us);
+    ++nCouplings_;
+    lastExit_ = steadyClock::now();
+}
+
+// * * * * * * * * * * * * * * * * Reports * * * * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cfdDem::liggghtsCoupling::solidVolumeOnMesh() const
+{
+    return gSum(Vs_);
+}
+
+Foam::scalar Foam::cfdDem::liggghtsCoupling::particleVolume() const
+{
+    scalar v = 0;
+    for (label i = 0; i < P_.n; ++i)
+    {
+        if (P_.cell[i] >= 0) v += P_.volume(i);
+    }
+    return returnReduce(v, sumOp<scalar>());
+}
+
+Foam::scalar Foam::cfdDem::liggghtsCoupling::pressureDrop(const volScalarField& p) const
+{
+    const label in = mesh_.boundaryMesh().findPatchID("inlet");
+    const label out = mesh_.boundaryMesh().findPatchID("outlet");
+    if (in < 0 || out < 0) return 0;
+    auto mean = [&](label patchi)
+    {
+        const scalarField& A = mesh_.magSf().boundaryField()[patchi];
+        return gSum(A*p.boundaryField()[patchi])/max(gSum(A), VSMALL);
+    };
+    return rhoF_*(mean(in) - mean(out));
+}
+
+void Foam::cfdDem::liggghtsCoupling::write() const
+{
+    if (!started_) return;
+    const Time& t = mesh_.time();
+    const scalar wall = seconds(wallStart_, steadyClock::now());
+    const scalar done = t.value() - startTime_;
+    const scalar eta = done > 0 ? wall*(t.endTime().value() - t.value())/done : 0;
+    Info<< "cfdDem: t = " << t.timeName() << " s, wall " << wall << " s, ETA " << eta
+        << " s, DEM step " << dem_->step() << ", particles " << P_.n - nLost_
+        << " (" << nLost_ << " outside the mesh)";
+    if (mesh_.foundObject<volScalarField>("p"))
+    {
+        Info<< ", dP(inlet-outlet) " << pressureDrop(mesh_.lookupObject<volScalarField>("p")) << " Pa";
+    }
+    Info<< ", third-law error " << thirdLawError_ << nl;
+}

@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+    cfdDem: liggghtsCoupling  (couplingModel liggghts;)
+
+    LIGGGHTS inside the solver's MPI job.  Each CFD step (= couplingInterval
+    DEM steps) evolve() does, data flowing one way:
+
+        DEM run -> gather particles -> locate -> voidage eps -> gas velocity at
+        the particles -> Di Felice force (eqs. 9-13, model A or B) -> forces to
+        LIGGGHTS' couple/cfd/force(/implicit) -> Ksl, Us for the gas
+
+    Ksl and Us are built from the per-particle coefficients beta_i = |f_i|/|u_i - v_i|:
+        Ksl = sum beta_i / V_cell,  Us = sum beta_i v_i / sum beta_i,
+    so the source Ksl (U - Us) V_cell over the mesh is minus the drag summed
+    over the particles (Newton's third law) to round-off.
+\*---------------------------------------------------------------------------*/
+#ifndef cfdDem_liggghtsCoupling_H
+#define cfdDem_liggghtsCoupling_H
+
+#include "couplingModel.H"
+#include "particleCloud.H"
+#include "particleLocator.H"
+#include "voidageModel.H"
+#include "dragModel.H"
+#include <memory>
+#include <chrono>
+
+namespace cfdDemLiggghts { class demEngine; }
+
+namespace Foam
+{
+namespace cfdDem
+{
+
+class liggghtsCoupling : public couplingModel
+{
+public:
+    enum class form { A, B };
+    enum class interpolationType { cell, cellPoint };
+
+    //- Accumulated wall time per phase [s]
+    struct timing
+    {
+        scalar dem = 0, exchange = 0, locate = 0, voidage = 0, force = 0, cfd = 0;
+    };
+
+private:
+    // settings from couplingProperties
+    fileName demScript_;
+    label couplingInterval_;
+    form modelType_;
+    scalar alphaMin_;
+    interpolationType interpolation_;
+    bool gasFeedback_;
+    scalar rhoF_, nuF_;
+
+    std::unique_ptr<::cfdDemLiggghts::demEngine> dem_;
+    particleLocator locate_;
+    autoPtr<voidageModel> voidage_;
+    autoPtr<dragModel> drag_;
+
+    particleCloud P_;
+    labelList seed_;                       // last cell of each particle
+    std::vector<double> beta_, uf_, fExpl_;
+    scalarField Vs_;                       // solid volume per cell [m3]
+
+    bool started_ = false;
+    label nCouplings_ = 0;
+    label nLost_ = 0;
+    scalar thirdLawError_ = 0;             // |sum f_i + int F dV| / sum|f_i|
+    vector particleForce_ = Zero;          // sum of drag over the particles [N]
+    vector gasSource_ = Zero;              // int Ksl (U - Us) dV [N]
+    timing time_;
+    std::chrono::steady_clock::time_point wallStart_, lastExit_;
+    scalar startTime_ = 0;
+
+    void readSettings();
+    void startupChecks(const volVectorField& U) const;
+    void exchange
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& voidfraction,
+        volScalarField& Ksl,
+        volVectorField& Us
+    );
+    void locateParticles();
+    scalar pressureDrop(const volScalarField& p) const;
+
+public:
+    TypeName("liggghts");
+
+    liggghtsCoupling(const dictionary& dict, const fvMesh& mesh);
+    ~liggghtsCoupling();
+
+    void evolve
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& voidfraction,
+        volScalarField& Ksl,
+        volVectorField& Us
+    ) override;
+
+    void write() const override;
+    bool moving() const override { return true; }
+
+    // read-outs for tests and reports
+    label nParticlesLost() const { return nLost_; }
+    scalar thirdLawError() const { return thirdLawError_; }
+    const vector& particleForce() const { return particleForce_; }
+    const vector& gasSource() const { return gasSource_; }
+    scalar solidVolumeOnMesh() const;       // sum of Vs over the mesh [m3]
+    scalar particleVolume() const;          // of the particles inside [m3]
+    const timing& times() const { return time_; }
+};
+
+} // namespace cfdDem
+} // namespace Foam
+
+#endif

@@ -1,0 +1,86 @@
+// Start-up checks in the spirit of CFDEMcoupling's: each prints its numbers.
+#include "liggghtsCoupling.H"
+#include "demEngine.h"
+
+void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) const
+{
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar muF = rhoF_*nuF_;
+
+    scalar rMin = GREAT, rMax = 0, vMax = 0;
+    for (label i = 0; i < P_.n; ++i)
+    {
+        if (P_.r[i] <= 0) continue;
+        rMin = min(rMin, P_.r[i]);
+        rMax = max(rMax, P_.r[i]);
+        vMax = max(vMax, mag(P_.velocity(i)));
+    }
+    if (rMax <= 0)
+    {
+        Info<< "cfdDem check: no particles yet, particle checks skipped" << nl;
+        return;
+    }
+    double rhoLo = 0, rhoHi = 0;
+    dem_->densityRange(rhoLo, rhoHi);
+
+    const scalar dxMin = Foam::cbrt(gMin(mesh_.V()));
+    const scalar VcMin = gMin(mesh_.V());
+    const scalar VpMax = 4.0/3.0*constant::mathematical::pi*pow3(rMax);
+
+    // 1. coupling time against the (Stokes) particle relaxation time
+    const scalar tau = rhoLo*sqr(2*rMin)/(18*muF);
+    const scalar ratio = dt/tau;
+    Info<< "cfdDem check: coupling time " << dt << " s / particle relaxation time "
+        << tau << " s = " << ratio << " (limit 0.005)" << nl;
+    if (ratio > 1 && !dem_->implicitForce())
+    {
+        FatalErrorInFunction
+            << "coupling time " << dt << " s exceeds the particle relaxation time " << tau
+            << " s with the explicit couple/cfd/force: reduce couplingInterval or use "
+            << "couple/cfd/force/implicit" << exit(FatalError);
+    }
+    else if (ratio > 0.005)
+    {
+        WarningInFunction << "coupling time / relaxation time " << ratio << " > 0.005" << endl;
+    }
+
+    // 2. fluid CFL (cell size cbrt(V))
+    scalar Umax = gMax(mag(U.primitiveField())());
+    forAll(U.boundaryField(), patchi)
+    {
+        if (U.boundaryField()[patchi].size())
+        {
+            Umax = max(Umax, max(mag(U.boundaryField()[patchi])));
+        }
+    }
+    reduce(Umax, maxOp<scalar>());
+    const scalar CoF = Umax*dt/dxMin;
+    Info<< "cfdDem check: fluid CFL " << Umax << " m/s x " << dt << " s / " << dxMin
+        << " m = " << CoF << " (limit 1)" << nl;
+    if (CoF > 1) WarningInFunction << "fluid CFL " << CoF << " > 1" << endl;
+
+    // 3. particle CFL
+    const scalar CoP = vMax*dt/dxMin;
+    Info<< "cfdDem check: particle CFL " << vMax << " m/s x " << dt << " s / " << dxMin
+        << " m = " << CoP << " (limit 1)" << nl;
+    if (CoP > 1) WarningInFunction << "particle CFL " << CoP << " > 1" << endl;
+
+    // 4. cell volume against particle volume
+    const scalar VR = VcMin/VpMax;
+    Info<< "cfdDem check: smallest cell volume " << VcMin << " m3 / largest particle volume "
+        << VpMax << " m3 = " << VR << " (limit 3 for voidage centre)" << nl;
+    if (voidage_->centreOnly())
+    {
+        if (VR < 1)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'voidage' centre: cells (" << VcMin << " m3) smaller than a particle ("
+                << VpMax << " m3); use voidage divided or coarser cells" << exit(FatalIOError);
+        }
+        if (VR < 3) WarningInFunction << "cell/particle volume " << VR << " < 3: consider voidage divided" << endl;
+    }
+    else if (VR < 1)
+    {
+        WarningInFunction << "cell/particle volume " << VR << " < 1: sub-points are coarse" << endl;
+    }
+}

@@ -1,0 +1,70 @@
+#include "dividedVoidage.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace cfdDem
+{
+    defineTypeNameAndDebug(dividedVoidage, 0);
+    addToRunTimeSelectionTable(voidageModel, dividedVoidage, dictionary);
+}
+}
+
+Foam::cfdDem::dividedVoidage::dividedVoidage(const dictionary& dict, const fvMesh& mesh)
+:
+    voidageModel(dict, mesh),
+    offsets_(),
+    weight_(1.0/29.0)
+{
+    List<vector> dirs;
+    for (direction d = 0; d < 3; ++d)
+    {
+        vector e(Zero);
+        e[d] = 1;
+        dirs.append(e);
+        dirs.append(-e);
+    }
+    for (const scalar a : {-1.0, 1.0})
+        for (const scalar b : {-1.0, 1.0})
+            for (const scalar c : {-1.0, 1.0})
+                dirs.append(vector(a, b, c)/Foam::sqrt(3.0));
+
+    // volume fractions inside radius r: (r/R)^3
+    const scalar core = 1.0/29.0, inner = 15.0/29.0;
+    const scalar r1 = Foam::cbrt(0.5*(core + inner));     // halves shell 1
+    const scalar r2 = Foam::cbrt(0.5*(inner + 1.0));      // halves shell 2
+
+    offsets_.append(Zero);
+    for (const vector& e : dirs) offsets_.append(r1*e);
+    for (const vector& e : dirs) offsets_.append(r2*e);
+}
+
+void Foam::cfdDem::dividedVoidage::distribute
+(
+    const particleCloud& P,
+    const particleLocator& locate,
+    scalarField& Vs,
+    scalarField& found
+) const
+{
+    for (label i = 0; i < P.n; ++i)
+    {
+        const scalar R = P.radius(i);
+        if (R <= 0) continue;
+        const point c = P.position(i);
+        if (P.cell[i] < 0 && !locate.mayHold(c, R)) continue;
+
+        const scalar dV = weight_*P.volume(i);
+        scalar placed = 0;
+        for (const vector& o : offsets_)
+        {
+            const label celli = locate.find(c + R*o, P.cell[i]);
+            if (celli >= 0)
+            {
+                Vs[celli] += dV;
+                placed += weight_;
+            }
+        }
+        found[i] = placed;
+    }
+}

@@ -1,0 +1,15 @@
+# Coupling-layer tests (ctest -L coupling).  couplingDriver runs the coupling
+# library without the gas solver (fixed U, p); the case tests need cfdDemFoam.
+add_executable(couplingDriver ${CMAKE_CURRENT_SOURCE_DIR}/driver/couplingDriver.C)
+target_link_libraries(couplingDriver PRIVATE cfddem_coupling)
+openfoam_target(couplingDriver SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
+set_target_properties(couplingDriver PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
+
+set(_py /usr/bin/python3)
+set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
+
+# solid volume on the mesh = particles' volume (1e-12), centre and divided, walls, lost particle
+cfddem_add_test(coupling_voidage_conservation LABEL coupling TIMEOUT 120
+    COMMAND ${_py} ${_dir}/test_voidage.py 1)
+cfddem_add_test(coupling_voidage_conservation_np2 LABEL coupling TIMEOUT 120 PROCESSORS 2
+    COMMAND ${_py} ${_dir}/test_voidage.py 2)

@@ -1,0 +1,52 @@
+"""Voidage: the solid volume on the mesh equals the particles' volume (1e-12),
+for `centre` and `divided`, with particles cut by walls and cell faces, one
+particle outside the mesh (reported, not counted), serial and on 2 ranks with
+the DEM split along z and the CFD along x."""
+import math
+import os
+import re
+import sys
+sys.path.insert(0, os.path.dirname(__file__))
+import casekit as ck
+
+nprocs = int(sys.argv[1]) if len(sys.argv) > 1 else 1
+chk = ck.Checks()
+lo, hi, n = (0, 0, 0), (0.02, 0.02, 0.02), (5, 5, 5)
+R = 0.0015
+dt, N = 1e-5, 5
+
+for voidage in ("centre", "divided"):
+    case = ck.work_dir(f"voidage-{voidage}-np{nprocs}")
+    ck.box_case(case, lo, hi, n, deltaT=dt * N, endTime=2 * dt * N,
+                coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage=voidage,
+                              alphaMin=0.01))
+    # lattice of 3 mm spheres, centres 0.5 mm from the walls (cut by them), one outside
+    dem = ck.dem_header((-0.01, -0.01, -0.01), (0.03, 0.03, 0.03), dt, N, gravity=False,
+                        pre="processors 1 1 *\n" if nprocs > 1 else "")
+    dem += f"""lattice sc 0.0045 origin 0.111 0.111 0.111
+region pts block 0.0004 0.0196 0.0004 0.0196 0.0004 0.0196 units box
+create_atoms 1 region pts units box
+create_atoms 1 single 0.025 0.01 0.01 units box
+set group all diameter {2 * R} density 2500
+"""
+    ck.write(f"{case}/in.liggghts", dem)
+    ck.foam(f"{case}/system/decomposeParDict", "dictionary",
+            "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+    ck.run(["blockMesh"], case, "log.blockMesh")
+    cmd = [ck.build_bin("couplingDriver")]
+    if nprocs > 1:
+        ck.run(["decomposePar", "-force"], case, "log.decomposePar")
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
+    _, log = ck.run(cmd, case, "log.driver")
+    created = sum(int(m) for m in re.findall(r"Created (\d+) atoms", open(f"{case}/log.liggghts").read()))
+    inside = created - 1
+    Vref = inside * 4.0 / 3.0 * math.pi * R ** 3
+    rows = ck.read_table(f"{case}/coupling.dat")
+    last = rows[-1]
+    print(f"[{voidage}, np {nprocs}] {created} particles created, {inside} inside the mesh")
+    chk.rel(f"{voidage} np{nprocs}: solid volume on the mesh sum((1-eps)V) [m3]", last[1], Vref, 1e-12)
+    chk.below(f"{voidage} np{nprocs}: cells clipped (min eps must exceed alphaMin 0.01)", 0.01 - last[5], 0)
+    chk.true(f"{voidage} np{nprocs}: particle outside the mesh reported", int(last[10]) == 1,
+             f"(lost = {int(last[10])}, expected 1)")
+    chk.true(f"{voidage} np{nprocs}: warning printed", "outside the CFD mesh" in log)
+chk.done()
