@@ -111,7 +111,8 @@ def run(lines, name, np=1, preload=False, expect_error=False):
     with open(script, "w") as f:
         f.write("\n".join(lines) + "\n")
     exe = ["/usr/bin/liggghts"] if preload else [LAUNCHER]
-    cmd = exe + ["-in", script, "-log", log, "-screen", "none"]
+    # -screen to a file, not none: LIGGGHTS' STL reader prints to the screen unchecked
+    cmd = exe + ["-in", script, "-log", log, "-screen", os.path.join(WORK, "screen.%s" % name)]
     env = dict(os.environ)
     if preload:
         env["LD_PRELOAD"] = PLUGIN
