@@ -13,3 +13,10 @@ cfddem_add_test(coupling_voidage_conservation LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_voidage.py 1)
 cfddem_add_test(coupling_voidage_conservation_np2 LABEL coupling TIMEOUT 120 PROCESSORS 2
     COMMAND ${_py} ${_dir}/test_voidage.py 2)
+
+# Newton's third law every interval, model A/B, cell/cellPoint, centre/divided, explicit/implicit
+cfddem_add_test(coupling_third_law LABEL coupling TIMEOUT 120
+    COMMAND ${_py} ${_dir}/test_third_law.py)
+# single sphere: hovering at the terminal velocity, settling against the ODE (cases/single-sphere)
+cfddem_add_test(coupling_single_sphere LABEL coupling TIMEOUT 300
+    COMMAND ${_dir}/run_case.sh single-sphere --short)

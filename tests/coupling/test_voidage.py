@@ -6,7 +6,7 @@ import math
 import os
 import re
 import sys
-sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "coupling", "tools"))
 import casekit as ck
 
 nprocs = int(sys.argv[1]) if len(sys.argv) > 1 else 1

@@ -32,7 +32,7 @@ def foam(path, cls, body):
 
 
 def box_case(case, lo, hi, n, U_in=(0, 0, 0), U0=None, deltaT=1e-4, endTime=1e-3,
-             writeInterval=None, coupling=None, walls_patch=True):
+             writeInterval=None, coupling=None, application="cfdDemFoam"):
     """A blockMesh box with patches inlet (z low), outlet (z high), walls."""
     (x0, y0, z0), (x1, y1, z1) = lo, hi
     U0 = U_in if U0 is None else U0
@@ -50,7 +50,7 @@ boundary
 """)
     wi = writeInterval if writeInterval else endTime
     foam(f"{case}/system/controlDict", "dictionary", f"""
-application couplingDriver;
+application {application};
 startFrom startTime; startTime 0; stopAt endTime; endTime {endTime};
 deltaT {deltaT}; writeControl runTime; writeInterval {wi};
 writeFormat ascii; writePrecision 12; timeFormat general; timePrecision 10;
@@ -93,7 +93,16 @@ boundaryField
     walls  { type fixedFluxPressure; value uniform 0; }
 }
 """)
-    for name, dims, val in (("voidfraction", "[0 0 0 0 0 0 0]", "1"),
+    foam(f"{case}/0/voidfraction", "volScalarField", """
+dimensions [0 0 0 0 0 0 0];
+internalField uniform 1;
+boundaryField
+{
+    inlet  { type fixedValue; value uniform 1; }   // U at the inlet is then superficial
+    ".*"   { type zeroGradient; }
+}
+""")
+    for name, dims, val in (
                             ("Ksl", "[1 -3 -1 0 0 0 0]", "0"),
                             ("Us", "[0 1 -1 0 0 0 0]", "(0 0 0)")):
         cls = "volVectorField" if name == "Us" else "volScalarField"
@@ -113,6 +122,7 @@ boundaryField {{ ".*" {{ type zeroGradient; }} }}
 def coupling_properties(case, **entries):
     body = "couplingModel liggghts;\n"
     for k, v in entries.items():
+        v = f'"{v}"' if isinstance(v, str) and "/" in v else v
         body += f"{k} {v};\n"
     foam(f"{case}/constant/couplingProperties", "dictionary", body)
 
@@ -208,3 +218,39 @@ class Checks:
             print(f"{self.failed} check(s) FAILED")
             sys.exit(1)
         print("all checks passed")
+
+
+# --- independent reference formulas (the seed paper's eqs. 9-13, Ergun) -------------
+
+def difelice_force(eps, ur, R, rho=RHO_F, mu=MU_F):
+    """|f| of eqs. (9)-(13) for slip |u - v| = ur > 0 (model B: total fluid force)."""
+    Re = 2 * rho * R * eps * ur / mu
+    chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(Re)) ** 2 / 2)
+    cd0 = (0.63 + 4.8 / math.sqrt(Re)) ** 2
+    f0 = 0.5 * cd0 * rho * math.pi * R ** 2 * eps ** 2 * ur * ur
+    return f0 * eps ** (-(chi + 1))
+
+
+def bisect(fun, a, b, tol=1e-13):
+    fa = fun(a)
+    for _ in range(200):
+        m = 0.5 * (a + b)
+        fm = fun(m)
+        if (fm > 0) == (fa > 0):
+            a, fa = m, fm
+        else:
+            b = m
+        if b - a < tol * max(1.0, abs(m)):
+            break
+    return 0.5 * (a + b)
+
+
+def ergun_dpdl(U, eps, d, rho=RHO_F, mu=MU_F):
+    return 150 * mu * U * (1 - eps) ** 2 / (eps ** 3 * d ** 2) + 1.75 * rho * U ** 2 * (1 - eps) / (eps ** 3 * d)
+
+
+def difelice_bed_dpdl(U, eps, d, rho=RHO_F, mu=MU_F):
+    """Fixed bed, model B: dP/L = n f(eps, U/eps) with n = (1-eps)/V_p (superficial U)."""
+    R = d / 2
+    Vp = 4 / 3 * math.pi * R ** 3
+    return (1 - eps) / Vp * difelice_force(eps, U / eps, R, rho, mu)

@@ -1,0 +1,13 @@
+#!/bin/bash
+# Run a validation case's Allrun on a copy in the test's scratch folder.
+#   run_case.sh <case name under cases/> [Allrun arguments]
+set -e
+name=$1; shift
+rm -rf "$CFDDEM_TEST_WORK/$name"
+mkdir -p "$CFDDEM_TEST_WORK/cases"
+rm -rf "$CFDDEM_TEST_WORK/cases/$name"
+cp -r "$CFDDEM_ROOT/cases/$name" "$CFDDEM_TEST_WORK/cases/$name"
+# the case scripts find etc/ and coupling/tools two levels up
+ln -sfn "$CFDDEM_ROOT/etc" "$CFDDEM_TEST_WORK/etc"
+ln -sfn "$CFDDEM_ROOT/coupling" "$CFDDEM_TEST_WORK/coupling"
+exec "$CFDDEM_TEST_WORK/cases/$name/Allrun" "$@"
