@@ -12,6 +12,8 @@
 
 #include <cstdio>
 #include <algorithm>
+#include <vector>
+#include <stdint.h>
 
 using namespace LAMMPS_NS;
 
@@ -81,7 +83,8 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     surfaceTension_(0.0),
     contactAngle_(0),
     liquidContent_(0),
-    bridges_(0)
+    bridges_(0),
+    key_(1.0)
 {
     // all symmetric in i and j: newtonflag "0"
     history_offset_ = hsetup->add_history_value("mikami_bridge", "0");
@@ -89,6 +92,7 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     hsetup->add_history_value("mikami_Fc", "0");
     hsetup->add_history_value("mikami_k", "0");
     hsetup->add_history_value("mikami_hc", "0");
+    hsetup->add_history_value("mikami_key", "0");
 }
 
 void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
@@ -126,6 +130,17 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
                  "makes the bridge force grow with contact angle for V^ < 0.06; the paper uses theta = 0 "
                  "(see liggghts-plugins/README.md)", CALLER, thetaMax*180.0/M_PI);
         error->warning(FLERR, msg);
+    }
+
+    // key of this parameter set (FNV-1a over the values), exact in a double, never 0
+    {
+        std::vector<double> p(1, double(scaling_));
+        p.push_back(surfaceTension_);
+        for (int t = 1; t <= ntypes; ++t) { p.push_back(contactAngle_[t]); p.push_back(liquidContent_[t]); }
+        uint64_t h = 1469598103934665603ULL;
+        const unsigned char *b = reinterpret_cast<const unsigned char*>(&p[0]);
+        for (size_t k = 0; k < p.size()*sizeof(double); ++k) { h ^= b[k]; h *= 1099511628211ULL; }
+        key_ = double((h >> 12) | 1ULL);
     }
 
     // neighbour range: surfacesClose() must see every pair up to its rupture distance
@@ -234,6 +249,7 @@ void CohesionModel<COHESION_MIKAMI>::setUpBridge(const SurfacesCloseData &d, dou
     bridge[FC] = b.Fc;
     bridge[K]  = b.k;
     bridge[HC] = b.hc > 0.0 ? b.hc : -1.0;
+    bridge[KEY] = key_;
 }
 
 // 1 + the largest h_c/(R_i + R_j) (pairs) and h_c/R_i (walls) over all types

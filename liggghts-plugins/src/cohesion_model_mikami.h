@@ -65,7 +65,7 @@ public:
     inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
     {
         double *const bridge = &sidata.contact_history[history_offset_];
-        if (bridge[HC] == 0.0) setUpBridge(sidata, bridge);
+        if (bridge[KEY] != key_) setUpBridge(sidata, bridge);
         if (bridge[HC] < 0.0) return;                       // no liquid on this pair
 
         const bool update = sidata.computeflag && sidata.shearupdate;
@@ -85,7 +85,7 @@ public:
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        if (bridge[HC] == 0.0) setUpBridge(scdata, bridge);
+        if (bridge[KEY] != key_) setUpBridge(scdata, bridge);
         if (bridge[HC] < 0.0) return;
 
         const bool update = scdata.computeflag && scdata.shearupdate;
@@ -108,9 +108,11 @@ public:
     }
 
 private:
-    // history layout: bridge state and the pair's dimensional bridge (cached
-    // at the first close approach; hc < 0 marks a pair without liquid)
-    enum { STATE = 0, FB, FC, K, HC, NHISTORY };
+    // history layout: bridge state and the pair's dimensional bridge, cached
+    // at the first approach (hc < 0 marks a pair without liquid) and tagged
+    // with a key of the model parameters, so that a restart with other
+    // properties or keywords recomputes it
+    enum { STATE = 0, FB, FC, K, HC, KEY, NHISTORY };
 
     void setUpBridge(const SurfacesCloseData &d, double *bridge) const;
     Mikami::DimensionalBridge pairBridge(int itype, double Ri, int jtype, double Rj) const;
@@ -152,6 +154,7 @@ private:
     double *contactAngle_;        // [rad], per type
     double *liquidContent_;       // per type
     FixPropertyAtom *bridges_;    // liquidBridges
+    double key_;                  // parameter key of the cached bridges (never 0)
 };
 
 } // namespace ContactModels
