@@ -73,8 +73,9 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     std::vector<std::string> args{"liggghts", "-log", logFile, "-echo", "log"};
     if (!screen)
     {
+        // not "none": some LIGGGHTS styles print to the screen unchecked
         args.push_back("-screen");
-        args.push_back("none");
+        args.push_back("/dev/null");
     }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

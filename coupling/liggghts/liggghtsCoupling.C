@@ -3,6 +3,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "interpolationCellPoint.H"
 #include "fvcGrad.H"
+#include "fvcReconstruct.H"
 #include <stdexcept>
 
 namespace Foam
@@ -34,7 +35,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     {
         "couplingModel", "demScript", "couplingInterval", "voidage", "drag",
         "modelType", "alphaMin", "interpolation", "gasFeedback", "demLog",
-        "demScreen"
+        "demScreen", "gasVelocity"
     };
     for (const entry& e : d)
     {
@@ -71,6 +72,16 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
             << exit(FatalIOError);
     }
     gasFeedback_ = d.getOrDefault<Switch>("gasFeedback", true);
+
+    const word gv(d.getOrDefault<word>("gasVelocity", "phi"));
+    if (gv == "phi") fluxVelocity_ = true;
+    else if (gv == "U") fluxVelocity_ = false;
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'gasVelocity' must be phi (reconstruct(phi)/eps) or U (the cell-centre U), not '"
+            << gv << "'" << exit(FatalIOError);
+    }
 
     // the gas, as the solver reads it
     IOdictionary transport
@@ -109,6 +120,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
         << ", modelType " << (modelType_ == form::A ? "A" : "B")
         << ", alphaMin " << alphaMin_
         << ", interpolation " << (interpolation_ == interpolationType::cell ? "cell" : "cellPoint")
+        << ", gasVelocity " << (fluxVelocity_ ? "phi" : "U")
         << ", gasFeedback " << (gasFeedback_ ? "true" : "false (one-way)") << nl;
 
     const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
@@ -244,6 +256,19 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     auto t2 = steadyClock::now();
     time_.locate += seconds(t1, t2);
 
+    // gas velocity seen by the particles: the cell-centre U, or the interstitial
+    // velocity of the gas volume flux, reconstruct(phi)/eps (continuity-consistent)
+    tmp<volVectorField> tUgas;
+    if (fluxVelocity_ && mesh_.foundObject<surfaceScalarField>("phi"))
+    {
+        tUgas = fvc::reconstruct(mesh_.lookupObject<surfaceScalarField>("phi"))/voidfraction;
+    }
+    else
+    {
+        tUgas = tmp<volVectorField>(U);
+    }
+    const volVectorField& Ugas = tUgas();
+
     // voidage, eqs. (7)-(8)
     const scalarField& V = mesh_.V();
     voidage_->solidVolume(P_, locate_, Vs_);
@@ -255,7 +280,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     autoPtr<interpolationCellPoint<vector>> UI;
     if (interpolation_ == interpolationType::cellPoint)
     {
-        UI.reset(new interpolationCellPoint<vector>(U));
+        UI.reset(new interpolationCellPoint<vector>(Ugas));
     }
     tmp<volVectorField> tgradp;
     if (modelType_ == form::A) tgradp = fvc::grad(p);
@@ -273,7 +298,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     {
         const label c = P_.cell[i];
         if (c < 0) continue;
-        const vector ui = UI.valid() ? UI->interpolate(P_.position(i), c) : Uc[c];
+        const vector ui = UI.valid() ? UI->interpolate(P_.position(i), c) : Ugas[c];
         const vector Ur = ui - P_.velocity(i);
         scalar b = drag_->beta(eps[c], mag(Ur), P_.radius(i));      // model B, eq. (9)
         if (modelType_ == form::A) b *= eps[c];                      // drag alone: f0 eps^-chi
@@ -306,7 +331,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
         if (gasFeedback_ && sumBeta[c] > 0)
         {
             K[c] = sumBeta[c]/V[c];
-            Usc[c] = Uc[c] - sumBetaSlip[c]/sumBeta[c];  // = sum beta v / sum beta for cell-valued u
+            Usc[c] = Uc[c] - sumBetaSlip[c]/sumBeta[c];  // = sum beta v / sum beta when u_i = U
         }
         else
         {

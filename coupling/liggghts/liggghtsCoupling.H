@@ -9,7 +9,8 @@
         LIGGGHTS' couple/cfd/force(/implicit) -> Ksl, Us for the gas
 
     Ksl and Us are built from the per-particle coefficients beta_i = |f_i|/|u_i - v_i|:
-        Ksl = sum beta_i / V_cell,  Us = sum beta_i v_i / sum beta_i,
+        Ksl = sum beta_i / V_cell,  Us = U - sum beta_i (u_i - v_i) / sum beta_i
+    (= sum beta_i v_i / sum beta_i when u_i is the cell's U),
     so the source Ksl (U - Us) V_cell over the mesh is minus the drag summed
     over the particles (Newton's third law) to round-off.
 \*---------------------------------------------------------------------------*/
@@ -50,6 +51,7 @@ private:
     form modelType_;
     scalar alphaMin_;
     interpolationType interpolation_;
+    bool fluxVelocity_;                    // gas velocity from reconstruct(phi)/eps
     bool gasFeedback_;
     scalar rhoF_, nuF_;
 

@@ -254,3 +254,164 @@ def difelice_bed_dpdl(U, eps, d, rho=RHO_F, mu=MU_F):
     R = d / 2
     Vp = 4 / 3 * math.pi * R ** 3
     return (1 - eps) / Vp * difelice_force(eps, U / eps, R, rho, mu)
+
+
+# --- a small bed of the paper's particles (packed-bed and fluidization-curve cases) ---
+
+def bed_case(case, N=2000, Lx=0.016, Ly=0.008, H=0.1, cell=0.004, dt=5e-6, interval=40,
+             settle=0.25, frozen=False, levels=((0.3, 0.1),), modelType="B", nprocs=1,
+             dem_split="2 1 1", cfd_split="(1 1 2)", seed=15485863, avg_from=0.5, lateral=None):
+    """Insert N spheres (d 1 mm, 2500 kg/m3) in an Lx x Ly base, let them settle
+    (DEM only, in the script), then couple; the inlet superficial velocity steps
+    through levels = ((U [m/s], duration [s]), ...).  frozen: the DEM stops
+    integrating after settling (a fixed bed)."""
+    n = (round(Lx / cell), round(Ly / cell), round(H / cell))
+    if lateral:                         # cells across the base (1, 1: a 1-D bed)
+        n = (lateral[0], lateral[1], n[2])
+    T = sum(d for _, d in levels)
+    box_case(case, (0, 0, 0), (Lx, Ly, H), n, U_in=(0, 0, levels[0][0]), U0=(0, 0, 0),
+             deltaT=dt * interval, endTime=T, writeInterval=T,
+             coupling=dict(demScript="DEM/in.liggghts", couplingInterval=interval,
+                           voidage="centre", modelType=modelType))
+    # stepped inlet velocity
+    table, t = [], 0.0
+    for U, d in levels:
+        table.append(f"({t + (1e-9 if t > 0 else 0)!r} (0 0 {U}))")
+        t += d
+        table.append(f"({t!r} (0 0 {U}))")
+    txt = open(f"{case}/0/U").read().replace(
+        f"inlet  {{ type fixedValue; value uniform (0 0 {levels[0][0]}); }}",
+        "inlet  { type uniformFixedValue; uniformValue table (%s); value uniform (0 0 %s); }"
+        % (" ".join(table), levels[0][0]))
+    open(f"{case}/0/U", "w").write(txt)
+    cd = open(f"{case}/system/controlDict").read()
+    cd += """
+functions
+{
+    pInlet  { type surfaceFieldValue; libs ("libfieldFunctionObjects.so"); regionType patch;
+              name inlet; operation areaAverage; fields (p); writeFields false; log false; }
+    pOutlet { type surfaceFieldValue; libs ("libfieldFunctionObjects.so"); regionType patch;
+              name outlet; operation areaAverage; fields (p); writeFields false; log false; }
+}
+"""
+    open(f"{case}/system/controlDict", "w").write(cd)
+    foam(f"{case}/system/decomposeParDict", "dictionary",
+         f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n {cfd_split}; }}\n")
+    pre = f"processors {dem_split}\n" if nprocs > 1 else ""
+    walls = "".join(
+        f"fix w{i} all wall/gran model hooke/stiffness tangential history primitive type 1 {p}\n"
+        for i, p in enumerate((f"xplane 0.0", f"xplane {Lx}", "yplane 0.0", f"yplane {Ly}",
+                               "zplane 0.0", f"zplane {H}")))
+    dem = dem_header((0, 0, 0), (Lx, Ly, H), dt, interval, pre=pre, extra=walls)
+    zfill = 0.0005 + N * 5.235988e-10 / 0.15 / (Lx * Ly)
+    nsettle = round(settle / dt)
+    dem += f"""fix pts all particletemplate/sphere 49979687 atom_type 1 density constant {RHO_P} radius constant 0.0005
+fix pdd all particledistribution/discrete 67867967 1 pts 1.0
+region fill block 0.0005 {Lx - 0.0005} 0.0005 {Ly - 0.0005} 0.0005 {zfill} units box
+fix ins all insert/pack seed {seed} distributiontemplate pdd vel constant 0. 0. -0.3 &
+    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
+compute zp all property/atom z
+compute zmean all reduce ave c_zp
+compute zmax all reduce max c_zp
+thermo_style custom step atoms ke c_zmean c_zmax
+thermo 10000
+thermo_modify lost ignore norm no
+run 1
+unfix ins
+run {nsettle}
+velocity all set 0. 0. 0.
+write_dump all custom DEM/settled.dump id x y z radius
+{"unfix integr" if frozen else ""}
+variable st equal step
+variable zm equal c_zmean
+variable ke equal ke
+fix pr all print {interval} "${{st}} ${{zm}} ${{ke}}" file DEM/bed.dat screen no title "# step zmean ke"
+"""
+    write(f"{case}/DEM/in.liggghts", dem)
+    write(f"{case}/reference.txt", f"N {N}\nLx {Lx}\nLy {Ly}\nH {H}\ncell {cell}\nn {n[0]} {n[1]} {n[2]}\ndt {dt}\n"
+          f"interval {interval}\nsettleSteps {nsettle + 1}\nlevels {' '.join(f'{u}:{d}' for u, d in levels)}\n"
+          f"avgFrom {avg_from}\nmodelType {modelType}\n")
+
+
+def bed_levels(case):
+    """Time-averaged dP (bed only: inlet - outlet - gas column) and mean z per level.
+    Each level is averaged over its last (1 - avgFrom) part."""
+    ref = {}
+    for l in open(f"{case}/reference.txt"):
+        k, *v = l.split()
+        ref[k] = v
+    levels = [tuple(float(a) for a in s.split(":")) for s in ref["levels"]]
+    H = float(ref["H"][0])
+    avg_from = float(ref["avgFrom"][0])
+    pin = {round(r[0], 9): r[1] for r in read_table(f"{case}/postProcessing/pInlet/0/surfaceFieldValue.dat")}
+    pout = {round(r[0], 9): r[1] for r in read_table(f"{case}/postProcessing/pOutlet/0/surfaceFieldValue.dat")}
+    dt = float(ref["dt"][0])
+    s0 = int(ref["settleSteps"][0])
+    bed = [((r[0] - s0) * dt, r[1]) for r in read_table(f"{case}/DEM/bed.dat")]
+    out, t0 = [], 0.0
+    for U, d in levels:
+        a, b = t0 + avg_from * d, t0 + d
+        dps = [RHO_F * (pin[t] - pout[t]) - RHO_F * G * H for t in pin if a < t <= b + 1e-12 and t in pout]
+        zs = [z for t, z in bed if a < t <= b + 1e-12]
+        out.append((U, sum(dps) / len(dps), sum(zs) / len(zs) if zs else float("nan")))
+        t0 += d
+    return out
+
+
+def read_dump(path):
+    """LIGGGHTS dump custom (id x y z radius) -> list of (x, y, z, r)."""
+    lines = open(path).read().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[i].split()[2:]
+    ix, iy, iz, ir = (cols.index(c) for c in ("x", "y", "z", "radius"))
+    out = []
+    for l in lines[i + 1:]:
+        w = l.split()
+        if len(w) == len(cols):
+            out.append((float(w[ix]), float(w[iy]), float(w[iz]), float(w[ir])))
+    return out
+
+
+def bed_cells(case):
+    """Per-cell eps from the settled particles (centre binning, done here
+    independently of the coupling code) and the list of each particle's cell eps."""
+    ref = {}
+    for l in open(f"{case}/reference.txt"):
+        k, *v = l.split()
+        ref[k] = v
+    Lx, Ly, H = (float(ref[k][0]) for k in ("Lx", "Ly", "H"))
+    n = tuple(int(v) for v in ref["n"])
+    hx, hy, h = Lx / n[0], Ly / n[1], H / n[2]
+    P = read_dump(f"{case}/DEM/settled.dump")
+    solid = {}
+    cell_of = []
+    for x, y, z, r in P:
+        c = (min(int(x / hx), n[0] - 1), min(int(y / hy), n[1] - 1), min(int(z / h), n[2] - 1))
+        solid[c] = solid.get(c, 0.0) + 4 / 3 * math.pi * r ** 3
+        cell_of.append(c)
+    eps = {c: 1 - v / (hx * hy * h) for c, v in solid.items()}
+    return P, [eps[c] for c in cell_of], eps, n, h, Lx * Ly
+
+
+def difelice_bed_dp(case, U):
+    """Fixed bed: dP = sum_i f(eps_i, U/eps_i) / A with eps_i the eps of particle i's cell
+    and U/eps_i its interstitial gas velocity (1-D flow)."""
+    P, eps_i, _, _, _, A = bed_cells(case)
+    return sum(difelice_force(e, U / e, r) for (_, _, _, r), e in zip(P, eps_i)) / A
+
+
+def ergun_bed_dp(case, U, d=0.001):
+    """Ergun summed over horizontal layers of cells at each layer's eps."""
+    P, _, eps, n, h, A = bed_cells(case)
+    dp = 0.0
+    for k in range(n[2]):
+        layer = [eps.get((i, j, k), 1.0) for i in range(n[0]) for j in range(n[1])]
+        e = sum(layer) / len(layer)
+        if e < 1:
+            dp += ergun_dpdl(U, e, d) * h
+    return dp
+
+
+def bed_weight_per_area(case):
+    P, _, _, _, _, A = bed_cells(case)
+    return sum(4 / 3 * math.pi * r ** 3 * (RHO_P - RHO_F) * G for *_, r in P) / A
