@@ -10,4 +10,4 @@ import casekit as ck
 
 short = "--short" in sys.argv
 levels = ((0.1, 0.01), (0.3, 0.01)) if short else ((0.1, 0.02), (0.2, 0.02), (0.3, 0.02))
-ck.bed_case(os.path.join(here, "bed"), frozen=True, levels=levels, avg_from=0.5, lateral=(1, 1), cell=0.002)
+ck.bed_case(os.path.join(here, "bed"), frozen=True, levels=levels, avg_from=0.5, lateral=(1, 1), cell=0.001)

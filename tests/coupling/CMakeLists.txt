@@ -20,3 +20,6 @@ cfddem_add_test(coupling_third_law LABEL coupling TIMEOUT 120
 # single sphere: hovering at the terminal velocity, settling against the ODE (cases/single-sphere)
 cfddem_add_test(coupling_single_sphere LABEL coupling TIMEOUT 300
     COMMAND ${_dir}/run_case.sh single-sphere --short)
+# fixed packed bed: dP against the Di Felice sum at the measured eps (2 %) and Ergun (15 %)
+cfddem_add_test(coupling_packed_bed LABEL coupling TIMEOUT 300
+    COMMAND ${_dir}/run_case.sh packed-bed --short)

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Coupling benchmark (not a test): the paper's dry bed, 25,000 spheres, 16 x 2 x 200
+cells (cases/templates/bed-64x8x800), a fixed number of DEM steps coupled
+(cfdDemFoam + couplingModel liggghts, couplingInterval 100) against LIGGGHTS alone
+on the same particles (the same restart) in the same invocation.
+Writes tests/benchmarks/results/coupling.json and coupling.png.
+usage: coupling_bench.py [steps]   (default 5000 DEM steps; env CFDDEM_BUILD)"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(root, "coupling", "tools"))
+import casekit as ck
+
+build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
+steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
+interval, dt, N = 100, 1e-6, 25000
+work = os.path.join(build, "bench-coupling")
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+env = dict(os.environ, PATH=f"{build}/bin:" + os.environ["PATH"])
+lmp = os.path.join(build, "bin", "liggghts-mikami")
+if not os.path.exists(lmp):
+    lmp = "liggghts"
+
+# --- the particles: inserted as in cases/common/DEM/in.settle, 2000 steps, a restart
+common = """units si
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+processors {procs}
+region domain block 0 0.064 0 0.008 0 0.8 units box
+"""
+materials = open(os.path.join(root, "cases/common/DEM/materials.liggghts")).read()
+contact = open(os.path.join(root, "cases/common/DEM/contact.liggghts")).read().replace("${Lx}", "0.064").replace("${Ly}", "0.008")
+prep = common.format(procs="* 1 *") + f"""create_box 2 domain
+neighbor 0.0002 bin
+neigh_modify delay 0
+{materials}
+{contact}
+timestep {dt}
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix integr all nve/sphere
+region fill block 0.0005 0.0635 0.0005 0.0075 0.0005 0.35 units box
+fix pts all particletemplate/sphere 49979687 atom_type 1 density constant 2500 radius constant 0.0005
+fix pdd all particledistribution/discrete 67867967 1 pts 1.0
+fix ins all insert/pack seed 15485863 distributiontemplate pdd vel constant 0. 0. -0.3 &
+    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
+run 1
+unfix ins
+run 2000
+write_restart bed.restart
+"""
+ck.write(f"{work}/in.prep", prep)
+ck.run([lmp, "-in", "in.prep"], work, "log.prep", env=env)
+
+
+def dem_script(procs, coupled):
+    s = common.format(procs=procs).replace("region domain block 0 0.064 0 0.008 0 0.8 units box\n", "")
+    s += f"""read_restart bed.restart
+neighbor 0.0002 bin
+neigh_modify delay 0
+{materials}
+{contact}
+timestep {dt}
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix integr all nve/sphere
+thermo 1000
+"""
+    if coupled:
+        s += f"fix cfd all couple/cfd couple_every {interval} mpi\nfix cfd2 all couple/cfd/force\n"
+    else:
+        s += f"run {steps}\n"
+    return s
+
+
+results = {}
+for np_ in (1, 2):
+    procs = "* 1 *" if np_ == 1 else "1 1 2"
+    mpi = [] if np_ == 1 else ["mpirun", "-np", "2", "--oversubscribe"]
+    # LIGGGHTS alone
+    ck.write(f"{work}/in.alone", dem_script(procs, False))
+    _, out = ck.run(mpi + [lmp, "-in", "in.alone"], work, f"log.alone.np{np_}", env=env)
+    t_alone = float(re.findall(r"Loop time of ([0-9.eE+-]+)", out)[-1])
+    # coupled
+    case = f"{work}/coupled-np{np_}"
+    shutil.copytree(os.path.join(root, "cases/templates/bed-64x8x800"), case)
+    ck.coupling_properties(case, demScript="../in.coupled", couplingInterval=interval,
+                           voidage="centre", modelType="B")
+    cd = open(f"{case}/system/controlDict").read()
+    cd = re.sub(r"endTime\s+[^;]+;", f"endTime {steps * dt};", cd)
+    cd = re.sub(r"writeInterval\s+[^;]+;", f"writeInterval {steps * dt};", cd)
+    open(f"{case}/system/controlDict", "w").write(cd)
+    ck.write(f"{work}/in.coupled", dem_script(procs, True).replace("read_restart bed.restart", "read_restart ../bed.restart"))
+    ck.run(["blockMesh"], case, "log.blockMesh", env=env)
+    cmd = ["cfdDemFoam"]
+    if np_ > 1:
+        ck.run(["decomposePar", "-force"], case, "log.decomposePar", env=env)
+        cmd = mpi + cmd + ["-parallel"]
+    _, out = ck.run(cmd, case, "log.cfdDemFoam", env=env)
+    m = re.search(r"cfdDem timing \[s\]: total (\S+) dem (\S+) exchange (\S+) locate (\S+) voidage (\S+) "
+                  r"force (\S+) cfd (\S+) couplings (\d+) particles (\d+) demSteps (\d+)", out)
+    tot, dem, exch, loc, void, force, cfd = (float(m.group(i)) for i in range(1, 8))
+    nsteps, npart = int(m.group(10)), int(m.group(9))
+    r = {
+        "particles": npart, "dem_steps": nsteps, "coupling_interval": interval,
+        "dem_alone_seconds": t_alone, "coupled_seconds": tot,
+        "dem_alone_particle_steps_per_s": npart * steps / t_alone,
+        "coupled_particle_steps_per_s": npart * nsteps / tot,
+        "split_seconds": {"dem": dem, "exchange": exch, "locate": loc, "voidage": void,
+                          "force": force, "cfd": cfd},
+    }
+    r["coupled_over_dem"] = r["coupled_particle_steps_per_s"] / r["dem_alone_particle_steps_per_s"]
+    results[f"np{np_}"] = r
+    print(f"np {np_}: LIGGGHTS alone {r['dem_alone_particle_steps_per_s']:.3g} p-steps/s, coupled "
+          f"{r['coupled_particle_steps_per_s']:.3g} p-steps/s, ratio {r['coupled_over_dem']:.3f}; split {r['split_seconds']}")
+
+summary = {
+    "benchmark": "coupling: paper's dry bed, 25000 spheres, 16x2x200 cells, couplingInterval 100",
+    "coupled_over_dem": results["np1"]["coupled_over_dem"],
+    "coupled_over_dem_np2": results["np2"]["coupled_over_dem"],
+    "target": 0.70,
+    "date": time.strftime("%Y-%m-%d %H:%M"),
+    "runs": results,
+}
+out = os.path.join(root, "tests/benchmarks/results/coupling.json")
+json.dump(summary, open(out, "w"), indent=2)
+print("wrote", out)
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.5))
+    labels = ["np1", "np2"]
+    ax[0].bar([0, 1], [results[k]["dem_alone_particle_steps_per_s"] for k in labels], 0.35, label="LIGGGHTS alone")
+    ax[0].bar([0.35, 1.35], [results[k]["coupled_particle_steps_per_s"] for k in labels], 0.35, label="coupled")
+    ax[0].set_xticks([0.17, 1.17]); ax[0].set_xticklabels(labels); ax[0].set_ylabel("particle-steps / s"); ax[0].legend()
+    bottom = [0, 0]
+    for part in ("dem", "exchange", "locate", "voidage", "force", "cfd"):
+        v = [results[k]["split_seconds"][part] for k in labels]
+        ax[1].bar([0, 1], v, bottom=bottom, label=part)
+        bottom = [a + b for a, b in zip(bottom, v)]
+    ax[1].set_xticks([0, 1]); ax[1].set_xticklabels(labels); ax[1].set_ylabel("coupled run, s"); ax[1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out.replace(".json", ".png"), dpi=100)
+except Exception as e:
+    print("no plot:", e)
