@@ -81,18 +81,14 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     scaling_(Mikami::SEED),
     hysteresis_(true),
     surfaceTension_(0.0),
+    piGamma_(0.0),
     contactAngle_(0),
     liquidContent_(0),
-    bridges_(0),
-    key_(1.0)
+    ntypes1_(0),
+    bridges_(0)
 {
-    // all symmetric in i and j: newtonflag "0"
+    // the bridge state, symmetric in i and j: newtonflag "0"
     history_offset_ = hsetup->add_history_value("mikami_bridge", "0");
-    hsetup->add_history_value("mikami_Fb", "0");
-    hsetup->add_history_value("mikami_Fc", "0");
-    hsetup->add_history_value("mikami_k", "0");
-    hsetup->add_history_value("mikami_hc", "0");
-    hsetup->add_history_value("mikami_key", "0");
 }
 
 void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
@@ -132,16 +128,24 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
         error->warning(FLERR, msg);
     }
 
-    // key of this parameter set (FNV-1a over the values), exact in a double, never 0
-    {
-        std::vector<double> p(1, double(scaling_));
-        p.push_back(surfaceTension_);
-        for (int t = 1; t <= ntypes; ++t) { p.push_back(contactAngle_[t]); p.push_back(liquidContent_[t]); }
-        uint64_t h = 1469598103934665603ULL;
-        const unsigned char *b = reinterpret_cast<const unsigned char*>(&p[0]);
-        for (size_t k = 0; k < p.size()*sizeof(double); ++k) { h ^= b[k]; h *= 1099511628211ULL; }
-        key_ = double((h >> 12) | 1ULL);
-    }
+    // bridges of equal spheres and of walls per type pair: V^ depends on the types only
+    piGamma_ = M_PI*surfaceTension_;
+    ntypes1_ = ntypes + 1;
+    pairTable_.assign(ntypes1_*ntypes1_, Bridge());
+    wallTable_.assign(ntypes1_*ntypes1_, Bridge());
+    for (int it = 1; it <= ntypes; ++it)
+        for (int jt = 1; jt <= ntypes; ++jt)
+        {
+            pairTable_[it*ntypes1_ + jt] = pairBridge(it, 1.0, jt, 1.0);
+            wallTable_[it*ntypes1_ + jt] = wallBridge(it, jt);
+            const Bridge &p = pairTable_[it*ntypes1_ + jt], &w = wallTable_[it*ntypes1_ + jt];
+            if (!(std::isfinite(p.A*p.expB*p.C*p.hc) && std::isfinite(w.A*w.expB*w.C*w.hc)))
+            {
+                char msg[200];
+                snprintf(msg, sizeof(msg), "%s: bridge coefficients not finite for atom types %d-%d", CALLER, it, jt);
+                error->all(FLERR, msg);
+            }
+        }
 
     // neighbour range: surfacesClose() must see every pair up to its rupture distance
     const double factor = contactDistanceFactor(registry);
@@ -212,44 +216,38 @@ void CohesionModel<COHESION_MIKAMI>::beginPass(SurfacesIntersectData &sidata, Fo
     for (int i = 0; i < nlocal; ++i) n[i][0] = n[i][1] = 0.0;
 }
 
-Mikami::DimensionalBridge CohesionModel<COHESION_MIKAMI>::pairBridge(int itype, double Ri, int jtype, double Rj) const
+CohesionModel<COHESION_MIKAMI>::Bridge
+CohesionModel<COHESION_MIKAMI>::pairBridge(int itype, double Ri, int jtype, double Rj) const
 {
-    Mikami::DimensionalBridge d = { 0.0, 0.0, 0.0, -1.0 };
+    Bridge b;
+    b.A = b.B = b.C = b.hc = b.expB = 0.0;
+    b.wet = false;
     const double V = Mikami::pairVolume(liquidContent_[itype], Ri, liquidContent_[jtype], Rj);
-    if (!(V > 0.0)) return d;
+    if (!(V > 0.0)) return b;
     const double R = Mikami::effectiveRadius(Ri, Rj);
     const double Vhat = Mikami::scaledVolume(V, R, Mikami::VolumeScaling(scaling_));
     const double theta = 0.5*(contactAngle_[itype] + contactAngle_[jtype]);
-    return Mikami::dimensional(Mikami::bridge(Mikami::particleParticle, Vhat, theta), R, surfaceTension_);
+    static_cast<Mikami::Bridge&>(b) = Mikami::bridge(Mikami::particleParticle, Vhat, theta);
+    b.expB = std::exp(b.B);
+    b.wet = true;
+    return b;
 }
 
-Mikami::DimensionalBridge CohesionModel<COHESION_MIKAMI>::wallBridge(int itype, double Ri, int wtype) const
+// particle-wall bridge: R = R_i, V^ = phi_i V_i/(pi R_i^3) (or /R_i^3) does not depend on R_i
+CohesionModel<COHESION_MIKAMI>::Bridge
+CohesionModel<COHESION_MIKAMI>::wallBridge(int itype, int wtype) const
 {
-    Mikami::DimensionalBridge d = { 0.0, 0.0, 0.0, -1.0 };
-    const double V = Mikami::wallVolume(liquidContent_[itype], Ri);
-    if (!(V > 0.0)) return d;
-    const double Vhat = Mikami::scaledVolume(V, Ri, Mikami::VolumeScaling(scaling_));
+    Bridge b;
+    b.A = b.B = b.C = b.hc = b.expB = 0.0;
+    b.wet = false;
+    const double V = Mikami::wallVolume(liquidContent_[itype], 1.0);
+    if (!(V > 0.0)) return b;
+    const double Vhat = Mikami::scaledVolume(V, 1.0, Mikami::VolumeScaling(scaling_));
     const double theta = 0.5*(contactAngle_[itype] + contactAngle_[wtype]);
-    return Mikami::dimensional(Mikami::bridge(Mikami::particleWall, Vhat, theta), Ri, surfaceTension_);
-}
-
-void CohesionModel<COHESION_MIKAMI>::setUpBridge(const SurfacesCloseData &d, double *bridge) const
-{
-    const Mikami::DimensionalBridge b = d.is_wall
-        ? wallBridge(d.itype, d.radi, d.jtype)
-        : pairBridge(d.itype, d.radi, d.jtype, d.radj);
-    if (b.hc > 0.0 && !(std::isfinite(b.Fb) && std::isfinite(b.Fc) && std::isfinite(b.k)))
-    {
-        char msg[300];
-        snprintf(msg, sizeof(msg), "%s: bridge force not finite for atom types %d-%d (radii %g, %g)",
-                 CALLER, d.itype, d.jtype, d.radi, d.is_wall ? 0.0 : d.radj);
-        error->one(FLERR, msg);
-    }
-    bridge[FB] = b.Fb;
-    bridge[FC] = b.Fc;
-    bridge[K]  = b.k;
-    bridge[HC] = b.hc > 0.0 ? b.hc : -1.0;
-    bridge[KEY] = key_;
+    static_cast<Mikami::Bridge&>(b) = Mikami::bridge(Mikami::particleWall, Vhat, theta);
+    b.expB = std::exp(b.B);
+    b.wet = true;
+    return b;
 }
 
 // 1 + the largest h_c/(R_i + R_j) (pairs) and h_c/R_i (walls) over all types
@@ -264,13 +262,13 @@ double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &r
     for (int it = 1; it <= ntypes; ++it)
         for (int jt = 1; jt <= ntypes; ++jt)
         {
-            const Mikami::DimensionalBridge w = wallBridge(it, 1.0, jt);
-            reach = std::max(reach, w.hc);
+            const Bridge w = wallBridge(it, jt);
+            if (w.wet) reach = std::max(reach, w.hc);
             for (int k = 0; k < nratio; ++k)
             {
                 const double rho = nratio > 1 ? std::pow(spread, 2.0*k/(nratio - 1) - 1.0) : 1.0;
-                const Mikami::DimensionalBridge p = pairBridge(it, 1.0, jt, rho);
-                reach = std::max(reach, p.hc/(1.0 + rho));
+                const Bridge p = pairBridge(it, 1.0, jt, rho);
+                if (p.wet) reach = std::max(reach, p.hc*Mikami::effectiveRadius(1.0, rho)/(1.0 + rho));
             }
         }
     return 1.0 + 1.05*reach;       // 5 % margin

@@ -38,6 +38,7 @@ COHESION_MODEL(COHESION_MIKAMI,mikami,23)
 #include "mikami_bridge.h"
 
 #include <string>
+#include <vector>
 #include <sstream>
 
 namespace LIGGGHTS {
@@ -64,59 +65,73 @@ public:
     // touching or overlapping surfaces: the h = 0 force, the bridge forms
     inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
     {
-        double *const bridge = &sidata.contact_history[history_offset_];
-        if (bridge[KEY] != key_) setUpBridge(sidata, bridge);
-        if (bridge[HC] < 0.0) return;                       // no liquid on this pair
+        double R;
+        const Bridge *b = bridgeOf(sidata, R);
+        if (!b) return;                                     // no liquid on this pair
 
-        const bool update = sidata.computeflag && sidata.shearupdate;
-        if (update) bridge[STATE] = 1.0;
+        if (sidata.computeflag && sidata.shearupdate) sidata.contact_history[history_offset_] = 1.0;
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
         count(sidata);
 
-        applyForce(sidata, bridge[FB] + bridge[FC], sidata.en, i_forces, j_forces);
+        applyForce(sidata, piGamma_*R*(b->expB + b->C), sidata.en, i_forces, j_forces);   // (14), h = 0
     }
 
     // separated surfaces within the neighbour range: the bridge lives or breaks
     inline void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
-        double *const bridge = &scdata.contact_history[history_offset_];
-        if (hysteresis_ && bridge[STATE] == 0.0)            // never touched, or ruptured
+        double &state = scdata.contact_history[history_offset_];
+        if (hysteresis_ && state == 0.0)                    // never touched, or ruptured
         {
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        if (bridge[KEY] != key_) setUpBridge(scdata, bridge);
-        if (bridge[HC] < 0.0) return;
+        double R;
+        const Bridge *b = bridgeOf(scdata, R);
+        if (!b) return;
 
         const bool update = scdata.computeflag && scdata.shearupdate;
         const double r = std::sqrt(scdata.rsq);
-        const double h = r - scdata.radsum;                 // surface-to-surface gap
-        if (h >= bridge[HC])                                // rupture
+        const double h = (r - scdata.radsum)/R;             // h^: surface-to-surface gap / R
+        if (h >= b->hc)                                     // rupture
         {
-            if (update) bridge[STATE] = 0.0;
+            if (update) state = 0.0;
             if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
             return;
         }
-        if (update) bridge[STATE] = 1.0;
+        if (update) state = 1.0;
         if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_COHESION_MODEL;
         count(scdata);
 
         const double rinv = 1.0/r;
         const double en[3] = { scdata.delta[0]*rinv, scdata.delta[1]*rinv, scdata.delta[2]*rinv };
-        applyForce(scdata, bridge[FB]*std::exp(bridge[K]*h) + bridge[FC], en, i_forces, j_forces); // (14)
+        applyForce(scdata, piGamma_*R*(b->expB*std::exp(b->A*h) + b->C), en, i_forces, j_forces); // (14)
         scdata.has_force_update = true;
     }
 
 private:
-    // history layout: bridge state and the pair's dimensional bridge, cached
-    // at the first approach (hc < 0 marks a pair without liquid) and tagged
-    // with a key of the model parameters, so that a restart with other
-    // properties or keywords recomputes it
-    enum { STATE = 0, FB, FC, K, HC, KEY, NHISTORY };
+    // dimensionless bridge of a type pair with exp(B) kept
+    struct Bridge : Mikami::Bridge { double expB; bool wet; };
 
-    void setUpBridge(const SurfacesCloseData &d, double *bridge) const;
-    Mikami::DimensionalBridge pairBridge(int itype, double Ri, int jtype, double Rj) const;
-    Mikami::DimensionalBridge wallBridge(int itype, double Ri, int wtype) const;
+    // the bridge of this contact and its radius R (pp: 2RiRj/(Ri+Rj), pw: Ri).
+    // Equal radii (and walls) use the per-type table: V^ then depends on the
+    // types only.  Unequal radii are evaluated per contact (slower).
+    inline const Bridge *bridgeOf(const SurfacesCloseData &d, double &R)
+    {
+        const Bridge *b;
+        if (d.is_wall) { R = d.radi; b = &wallTable_[d.itype*ntypes1_ + d.jtype]; }
+        else if (d.radi == d.radj) { R = d.radi; b = &pairTable_[d.itype*ntypes1_ + d.jtype]; }
+        else
+        {
+            R = Mikami::effectiveRadius(d.radi, d.radj);
+            unequal_ = pairBridge(d.itype, d.radi, d.jtype, d.radj);
+            b = &unequal_;
+        }
+        if (!b->wet) return 0;
+        return b;
+    }
+
+    Bridge pairBridge(int itype, double Ri, int jtype, double Rj) const;
+    Bridge wallBridge(int itype, int wtype) const;
     double contactDistanceFactor(PropertyRegistry &registry) const;
     FixPropertyAtom *liquidBridges();
 
@@ -147,14 +162,17 @@ private:
     }
 
     bool is_wall_;
-    int history_offset_;
+    int history_offset_;          // "mikami_bridge": 1 while the bridge lives
     int scaling_;                 // Mikami::VolumeScaling
     bool hysteresis_;
     double surfaceTension_;
+    double piGamma_;              // pi gamma
     double *contactAngle_;        // [rad], per type
     double *liquidContent_;       // per type
+    int ntypes1_;                 // number of atom types + 1
+    std::vector<Bridge> pairTable_, wallTable_;   // [itype*ntypes1_ + jtype]
+    Bridge unequal_;
     FixPropertyAtom *bridges_;    // liquidBridges
-    double key_;                  // parameter key of the cached bridges (never 0)
 };
 
 } // namespace ContactModels
