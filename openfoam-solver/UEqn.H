@@ -6,7 +6,19 @@
 // The pressure gradient and gravity are applied on the faces (pEqn.H), so that
 // a bed at rest keeps a hydrostatic/drag balance across a step in eps.
 
+// eps on the faces.  On boundaries the cell's eps: the momentum balance of a
+// boundary face is the cell's (a bed sitting on the distributor feels its drag
+// pressure gradient down to the inlet face); voidfraction's own boundary value
+// only sets the gas flux there, phi = eps_b U_b.Sf (constrainPressure, pEqn.H).
 surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
+forAll(voidfractionf.boundaryField(), patchi)
+{
+    if (!voidfractionf.boundaryField()[patchi].coupled())
+    {
+        voidfractionf.boundaryFieldRef()[patchi] =
+            voidfraction.boundaryField()[patchi].patchInternalField();
+    }
+}
 
 // weight of grad p in eq. (8): 1 (model B) or eps (model A)
 surfaceScalarField gradpWeight("gradpWeight", voidfractionf);

@@ -103,6 +103,11 @@ surfaceScalarField phi
 );
 phi.oldTime();
 
+// PIMPLE { faceVelocity yes; } (default): the corrected U is reconstructed
+// from the face velocities phi/eps_f; no: from the cell's momentum balance
+const bool faceVelocity(pimple.dict().getOrDefault<bool>("faceVelocity", true));
+Info<< "faceVelocity " << faceVelocity << nl << endl;
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);

@@ -4,7 +4,10 @@
 //   div(eps_f rAU_f [eps_f] grad p) = d(eps)/dt + div(eps_f phiHbyA)
 // ([eps_f] only for modelType A).
 
-volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+// HbyA keeps the cell values on fixed-velocity boundaries (no constrainHbyA):
+// there the boundary face gets the cell's drag/pressure balance, so the first
+// cell of a bed on the distributor is not left with half its pressure gradient
+volVectorField HbyA("HbyA", rAU*UEqn.H());
 
 // superficial (gas volume) flux without the pressure gradient
 surfaceScalarField phiHbyA
@@ -38,9 +41,20 @@ while (pimple.correctNonOrthogonal())
 
         p.relax();
 
-        // U consistent with the new face pressure gradient
-        U = HbyA
-          + rAU*fvc::reconstruct((phig - pEqn.flux()/voidfractionf)/rAUf);
+        if (faceVelocity)
+        {
+            // U from the face velocities phi/eps_f, the ones continuity (7)
+            // holds for: no spike where Ksl and eps change from cell to cell
+            // (a bed surface); see README
+            U = fvc::reconstruct(phi/voidfractionf);
+        }
+        else
+        {
+            // U from the cell's momentum balance with the face pressure
+            // gradient (OpenFOAM's usual form)
+            U = HbyA
+              + rAU*fvc::reconstruct((phig - pEqn.flux()/voidfractionf)/rAUf);
+        }
         U.correctBoundaryConditions();
     }
 }

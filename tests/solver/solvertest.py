@@ -28,7 +28,8 @@ def run(cmd, case, log):
     """Run cmd in case, output to case/log.<log>; stop the test on failure."""
     path = os.path.join(case, 'log.' + log)
     with open(path, 'w') as f:
-        rc = subprocess.call(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT)
+        rc = subprocess.call(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT,
+                             env=dict(os.environ, PWD=case))
     if rc != 0:
         tail = open(path).read()[-3000:]
         sys.exit('FAIL: %s exited with %d in %s\n%s' % (' '.join(cmd), rc, case, tail))
