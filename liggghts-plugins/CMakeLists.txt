@@ -14,7 +14,9 @@ target_link_libraries(liggghts_mikami PUBLIC LIGGGHTS::liggghts)
 # (NormalModel<HOOKE>, Settings, ...) that would override the library's own.
 set_target_properties(liggghts_mikami PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(liggghts_mikami PRIVATE -Wno-unused-parameter)
+# -O3: the contact-model chain (surface, normal, cohesion, tangential) is
+# inlined into the pair loop, as in the library's own build of its styles
+target_compile_options(liggghts_mikami PRIVATE -Wno-unused-parameter $<$<CONFIG:Release>:-O3>)
 target_link_options(liggghts_mikami PRIVATE -Wl,-z,defs)
 
 add_executable(liggghts-mikami ${CMAKE_CURRENT_SOURCE_DIR}/launcher/main.cpp)

@@ -85,7 +85,9 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     contactAngle_(0),
     liquidContent_(0),
     ntypes1_(0),
-    bridges_(0)
+    bridges_(0),
+    count_(0),
+    nlocal_(0)
 {
     // the bridge state, symmetric in i and j: newtonflag "0"
     history_offset_ = hsetup->add_history_value("mikami_bridge", "0");
@@ -148,7 +150,7 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
         }
 
     // neighbour range: surfacesClose() must see every pair up to its rupture distance
-    const double factor = contactDistanceFactor(registry);
+    const double factor = contactDistanceFactor(registry, is_wall_);
     neighbor->register_contact_dist_factor(factor);
 
     // primitive walls only see particles within the neighbour skin of their surface
@@ -208,12 +210,15 @@ void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, Contac
     liquidBridges();
 }
 
+// the pair style's pass over all contacts: reset the live-bridge counts (the
+// walls, computed after the pair style in a time step, add theirs)
 void CohesionModel<COHESION_MIKAMI>::beginPass(SurfacesIntersectData &sidata, ForceData &, ForceData &)
 {
+    count_ = 0;
     if (!bridges_ || !sidata.computeflag) return;
-    double **n = bridges_->array_atom;
-    const int nlocal = atom->nlocal;
-    for (int i = 0; i < nlocal; ++i) n[i][0] = n[i][1] = 0.0;
+    count_ = bridges_->array_atom;
+    nlocal_ = atom->nlocal;
+    for (int i = 0; i < nlocal_; ++i) count_[i][0] = count_[i][1] = 0.0;
 }
 
 CohesionModel<COHESION_MIKAMI>::Bridge
@@ -250,9 +255,11 @@ CohesionModel<COHESION_MIKAMI>::wallBridge(int itype, int wtype) const
     return b;
 }
 
-// 1 + the largest h_c/(R_i + R_j) (pairs) and h_c/R_i (walls) over all types
-// and radius ratios in [r_min/r_max, r_max/r_min]; both are scale-free.
-double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &registry) const
+// Pairs: 1 + the largest h_c/(R_i + R_j) over all types and radius ratios in
+// [r_min/r_max, r_max/r_min]; walls: 1 + the largest h_c/R_i.  Both are
+// scale-free.  LIGGGHTS keeps one factor for pairs and walls (the largest
+// registered), so wet walls widen the pair neighbour range too.
+double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &registry, bool walls) const
 {
     const int ntypes = registry.max_type();
     const double rmin = registry.min_radius(), rmax = registry.max_radius();
@@ -263,8 +270,8 @@ double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &r
         for (int jt = 1; jt <= ntypes; ++jt)
         {
             const Bridge w = wallBridge(it, jt);
-            if (w.wet) reach = std::max(reach, w.hc);
-            for (int k = 0; k < nratio; ++k)
+            if (walls && w.wet) reach = std::max(reach, w.hc);
+            for (int k = 0; !walls && k < nratio; ++k)
             {
                 const double rho = nratio > 1 ? std::pow(spread, 2.0*k/(nratio - 1) - 1.0) : 1.0;
                 const Bridge p = pairBridge(it, 1.0, jt, rho);

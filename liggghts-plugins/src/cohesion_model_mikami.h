@@ -63,7 +63,7 @@ public:
     void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
     // touching or overlapping surfaces: the h = 0 force, the bridge forms
-    inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
+    __attribute__((always_inline)) inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
     {
         double R;
         const Bridge *b = bridgeOf(sidata, R);
@@ -77,7 +77,7 @@ public:
     }
 
     // separated surfaces within the neighbour range: the bridge lives or breaks
-    inline void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
+    __attribute__((always_inline)) inline void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
         double &state = scdata.contact_history[history_offset_];
         if (hysteresis_ && state == 0.0)                    // never touched, or ruptured
@@ -132,7 +132,7 @@ private:
 
     Bridge pairBridge(int itype, double Ri, int jtype, double Rj) const;
     Bridge wallBridge(int itype, int wtype) const;
-    double contactDistanceFactor(PropertyRegistry &registry) const;
+    double contactDistanceFactor(PropertyRegistry &registry, bool walls) const;
     FixPropertyAtom *liquidBridges();
 
     // attractive force of magnitude F on i (along -en) and its reaction on j
@@ -154,11 +154,14 @@ private:
     // live-bridge count per atom (newton off: each rank counts its own atoms)
     inline void count(const SurfacesCloseData &d) const
     {
-        if (!bridges_ || !(d.computeflag)) return;
-        double **n = bridges_->array_atom;
-        if (d.is_wall) { n[d.i][1] += 1.0; return; }
-        n[d.i][0] += 1.0;
-        if (d.j < atom->nlocal) n[d.j][0] += 1.0;
+        if (d.is_wall)
+        {
+            if (bridges_ && d.computeflag) bridges_->array_atom[d.i][1] += 1.0;
+            return;
+        }
+        if (!count_ || !d.computeflag) return;
+        count_[d.i][0] += 1.0;
+        if (d.j < nlocal_) count_[d.j][0] += 1.0;
     }
 
     bool is_wall_;
@@ -173,6 +176,8 @@ private:
     std::vector<Bridge> pairTable_, wallTable_;   // [itype*ntypes1_ + jtype]
     Bridge unequal_;
     FixPropertyAtom *bridges_;    // liquidBridges
+    double **count_;              // its per-atom array during a pair pass (0: not counting)
+    int nlocal_;
 };
 
 } // namespace ContactModels
