@@ -51,7 +51,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        reconstruct
         (
             phig/rAUf - gradpWeight*fvc::snGrad(p)*mesh.magSf()
         )

@@ -108,6 +108,22 @@ phi.oldTime();
 const bool faceVelocity(pimple.dict().getOrDefault<bool>("faceVelocity", true));
 Info<< "faceVelocity " << faceVelocity << nl << endl;
 
+// Face -> cell reconstruction of fvc::reconstruct, with its geometric tensor
+// inv(sum(Sf Sf/|Sf|)) computed once (static mesh): the solver's hot spot
+const surfaceVectorField SfHat("SfHat", mesh.Sf()/mesh.magSf());
+const volTensorField reconstructInv
+(
+    "reconstructInv",
+    inv(fvc::surfaceSum(SfHat*mesh.Sf()))
+);
+auto reconstruct = [&](const tmp<surfaceScalarField>& flux)
+{
+    return tmp<volVectorField>
+    (
+        new volVectorField("reconstruct", reconstructInv & fvc::surfaceSum(SfHat*flux))
+    );
+};
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);

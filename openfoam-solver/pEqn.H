@@ -46,14 +46,14 @@ while (pimple.correctNonOrthogonal())
             // U from the face velocities phi/eps_f, the ones continuity (7)
             // holds for: no spike where Ksl and eps change from cell to cell
             // (a bed surface); see README
-            U = fvc::reconstruct(phi/voidfractionf);
+            U = reconstruct(phi/voidfractionf);
         }
         else
         {
             // U from the cell's momentum balance with the face pressure
             // gradient (OpenFOAM's usual form)
             U = HbyA
-              + rAU*fvc::reconstruct((phig - pEqn.flux()/voidfractionf)/rAUf);
+              + rAU*reconstruct((phig - pEqn.flux()/voidfractionf)/rAUf);
         }
         U.correctBoundaryConditions();
     }
