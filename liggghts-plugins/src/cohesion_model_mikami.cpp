@@ -201,6 +201,10 @@ FixPropertyAtom *CohesionModel<COHESION_MIKAMI>::liquidBridges()
         const char *arg[] = { "liquidBridges", "all", "property/atom", "liquidBridges", "vector",
                               "no", "no", "no", "0.", "0." };
         fix = modify->add_fix_property_atom(10, const_cast<char**>(arg), CALLER);
+        // Modify::setup() would reset a just-created fix to its default values after
+        // the first force evaluation, i.e. after the counting; the pair pass resets it
+        fix->just_created = 0;
+        fix->set_all(0.0, false);
     }
     return fix;
 }
@@ -215,10 +219,10 @@ void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, Contac
 void CohesionModel<COHESION_MIKAMI>::beginPass(SurfacesIntersectData &sidata, ForceData &, ForceData &)
 {
     count_ = 0;
-    if (!bridges_ || !sidata.computeflag) return;
-    count_ = bridges_->array_atom;
+    if (!bridges_ || !sidata.computeflag || !bridges_->array_atom) return;
+    count_ = bridges_->array_atom[0];      // LAMMPS' 2-d arrays are one contiguous block
     nlocal_ = atom->nlocal;
-    for (int i = 0; i < nlocal_; ++i) count_[i][0] = count_[i][1] = 0.0;
+    for (int i = 0; i < 2*nlocal_; ++i) count_[i] = 0.0;
 }
 
 CohesionModel<COHESION_MIKAMI>::Bridge
@@ -278,7 +282,7 @@ double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &r
                 if (p.wet) reach = std::max(reach, p.hc*Mikami::effectiveRadius(1.0, rho)/(1.0 + rho));
             }
         }
-    return 1.0 + 1.05*reach;       // 5 % margin
+    return 1.0 + 1.01*reach;       // 1 % margin against round-off
 }
 
 } // namespace ContactModels

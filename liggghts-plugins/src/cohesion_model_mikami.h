@@ -160,8 +160,8 @@ private:
             return;
         }
         if (!count_ || !d.computeflag) return;
-        count_[d.i][0] += 1.0;
-        if (d.j < nlocal_) count_[d.j][0] += 1.0;
+        count_[2*d.i] += 1.0;                               // rows of 2, one block
+        if (d.j < nlocal_) count_[2*d.j] += 1.0;
     }
 
     bool is_wall_;
@@ -176,7 +176,7 @@ private:
     std::vector<Bridge> pairTable_, wallTable_;   // [itype*ntypes1_ + jtype]
     Bridge unequal_;
     FixPropertyAtom *bridges_;    // liquidBridges
-    double **count_;              // its per-atom array during a pair pass (0: not counting)
+    double *count_;               // its per-atom array (pp, pw) during a pair pass (0: not counting)
     int nlocal_;
 };
 
