@@ -3,6 +3,7 @@
 
 #include "lammps.h"
 #include "input.h"
+#include "variable.h"
 #include "atom.h"
 #include "modify.h"
 #include "fix.h"
@@ -31,7 +32,7 @@ int demEngine::mikamiPluginVersion()
 #endif
 }
 
-int demEngine::readCoupleEvery(const std::string& script)
+std::string demEngine::coupleEveryToken(const std::string& script)
 {
     std::ifstream in(script);
     std::string line;
@@ -43,10 +44,30 @@ int demEngine::readCoupleEvery(const std::string& script)
         for (std::string s; words >> s;) w.push_back(s);
         if (w.size() >= 6 && w[0] == "fix" && w[3] == "couple/cfd" && w[4] == "couple_every")
         {
-            return std::atoi(w[5].c_str());
+            return w[5];
         }
     }
-    return -1;
+    return "";
+}
+
+int demEngine::resolveCoupleEvery(const std::string& token) const
+{
+    // a literal, or a LIGGGHTS variable (${name}, $x, v_name) evaluated after the script ran
+    std::string name;
+    if (token.size() > 3 && token.compare(0, 2, "${") == 0 && token.back() == '}')
+        name = token.substr(2, token.size() - 3);
+    else if (token.size() == 2 && token[0] == '$')
+        name = token.substr(1);
+    else if (token.size() > 2 && token.compare(0, 2, "v_") == 0)
+        name = token.substr(2);
+    if (name.empty())
+        return token.empty() ? -1 : std::atoi(token.c_str());
+    std::vector<char> buf(name.begin(), name.end());
+    buf.push_back('\0');
+    const char* value = lmp_->input->variable->retrieve(buf.data());
+    if (!value)
+        lmp_->error->all(FLERR, ("cfdDem coupling: couple_every refers to the undefined variable " + name).c_str());
+    return std::atoi(value);
 }
 
 demEngine::demEngine(const std::string& script, const std::string& logFile, bool screen)
@@ -58,7 +79,7 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
             throw std::runtime_error("cannot open DEM script " + script);
         }
     }
-    coupleEvery_ = readCoupleEvery(script);
+    const std::string coupleEvery = coupleEveryToken(script);
 
     int initialised = 0;
     MPI_Initialized(&initialised);
@@ -83,6 +104,7 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
 
     mikamiPluginVersion();
     lmp_->input->file(script.c_str());
+    coupleEvery_ = resolveCoupleEvery(coupleEvery);
 
     if (lmp_->atom->map_style != 1)
     {

@@ -80,7 +80,10 @@ public:
 
 private:
     int coupleEvery_ = -1;
-    static int readCoupleEvery(const std::string& script);
+    //- the couple_every argument of 'fix ... couple/cfd' as written in the script
+    static std::string coupleEveryToken(const std::string& script);
+    //- its value (a literal or a LIGGGHTS variable), once the script has run
+    int resolveCoupleEvery(const std::string& token) const;
 };
 
 } // namespace cfdDemLiggghts
