@@ -80,11 +80,7 @@ public:
     __attribute__((always_inline)) inline void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces)
     {
         double &state = scdata.contact_history[history_offset_];
-        if (hysteresis_ && state == 0.0)                    // never touched, or ruptured
-        {
-            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
-            return;
-        }
+        if (hysteresis_ && state == 0.0) return;            // never touched, or ruptured (flag cleared then)
         double R;
         const Bridge *b = bridgeOf(scdata, R);
         if (!b) return;

@@ -21,6 +21,7 @@ import json
 import os
 import platform
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -74,6 +75,7 @@ fix wz0 all wall/gran {m} primitive type 1 zplane 0.0
 DRY = "model hooke/stiffness tangential history"
 # mikami_dry_walls: wet pairs, dry walls (the walls' rupture distance sets the
 # neighbour range of all pairs, see README).
+REPORT_ONLY = False
 MODELS = [("dry", DRY, DRY),
           ("mikami", DRY + " cohesion mikami", DRY + " cohesion mikami"),
           ("mikami_dry_walls", DRY + " cohesion mikami", DRY),
@@ -140,8 +142,6 @@ awk -v l="$1" -v hz="$(getconf CLK_TCK)" '{print l, ($14 + $15)/hz}' /proc/$p/st
 def benchmark(restart, steps, repeats):
     with open(os.path.join(WORK, "cpu.sh"), "w") as f:
         f.write(CPU_SH)
-    if os.path.exists(os.path.join(WORK, "cpu_times.txt")):
-        os.remove(os.path.join(WORK, "cpu_times.txt"))
     script = COMMON + "read_restart %s\n" % restart + PROPERTIES + "timestep %g\nfix integr all nve/sphere\n" % DT
     script += "thermo_style custom step atoms\nthermo %d\n" % steps
     order = []
@@ -155,7 +155,12 @@ def benchmark(restart, steps, repeats):
             script += "shell sh cpu.sh %s_%d_start\nrun %d\nshell sh cpu.sh %s_%d_end\n" % (name, r, steps, name, r)
             script += "".join("unfix %s\n" % w for w in ("wx0", "wx1", "wy0", "wy1", "wz0"))
             order.append(name)
-    text = run_liggghts(script, "bench")
+    if REPORT_ONLY:
+        text = open(os.path.join(WORK, "log.bench"), errors="replace").read()
+    else:
+        if os.path.exists(os.path.join(WORK, "cpu_times.txt")):
+            os.remove(os.path.join(WORK, "cpu_times.txt"))
+        text = run_liggghts(script, "bench")
     loops = [(float(t), int(n), int(a)) for t, n, a in
              re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)]
     if len(loops) != len(order):
@@ -200,9 +205,13 @@ def plot(rates, path):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--steps", type=int, default=3000)
-    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--report-only", action="store_true",
+                    help="re-read the last run's log.bench and cpu_times.txt instead of running")
     args = ap.parse_args()
+    global REPORT_ONLY
+    REPORT_ONLY = args.report_only
     if not os.access(LAUNCHER, os.X_OK):
         sys.exit("plugin_bench: %s not found: build the target liggghts-mikami first" % LAUNCHER)
     os.makedirs(WORK, exist_ok=True)
@@ -210,6 +219,9 @@ def main():
     t0 = time.time()
     restart = settle()
     rates, all_rates, wall, all_wall, natoms, unoptimized, neighs = benchmark(restart, args.steps, args.repeats)
+    ratios = {"mikami_over_dry": [d / m for d, m in zip(all_rates["dry"], all_rates["mikami"])],
+              "mikami_over_easo": [e / m for e, m in zip(all_rates["easo"], all_rates["mikami"])],
+              "mikami_dry_walls_over_dry": [d / m for d, m in zip(all_rates["dry"], all_rates["mikami_dry_walls"])]}
     res = {
         "benchmark": "plugin_bench: cohesion mikami vs cohesion off vs easo/capillary/viscous",
         "particles": natoms, "steps_per_run": args.steps, "repeats": args.repeats, "dt_s": DT, "kn_N_per_m": KN,
@@ -220,12 +232,17 @@ def main():
         "particle_steps_per_wall_s": wall,
         "particle_steps_per_wall_s_all_repeats": all_wall,
         "load_average_1min_at_end": os.getloadavg()[0],
-        # cost ratios (time per step relative); <= 1.25 and <= 1 are the targets
+        # cost ratios (CPU time per step, best repeat of each model); <= 1.25 and <= 1 are the targets
         "mikami_over_dry": rates["dry"] / rates["mikami"],
         "mikami_over_easo": rates["easo"] / rates["mikami"],
         "mikami_dry_walls_over_dry": rates["dry"] / rates["mikami_dry_walls"],
         "neighbours_per_atom": neighs,
         "easo_over_dry": rates["dry"] / rates["easo"],
+        # the same ratios repeat by repeat (adjacent runs) and their medians
+        "ratios_per_repeat": ratios,
+        "median_mikami_over_dry": statistics.median(ratios["mikami_over_dry"]),
+        "median_mikami_over_easo": statistics.median(ratios["mikami_over_easo"]),
+        "median_mikami_dry_walls_over_dry": statistics.median(ratios["mikami_dry_walls_over_dry"]),
         "targets": {"mikami_over_dry": 1.25, "mikami_over_easo": 1.0},
         "liggghts_unoptimized_style_warning": unoptimized,
         "machine": platform.node(), "cores_used": 1, "wall_time_s": round(time.time() - t0, 1),
