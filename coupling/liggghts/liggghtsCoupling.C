@@ -4,6 +4,7 @@
 #include "interpolationCellPoint.H"
 #include "fvcGrad.H"
 #include "fvcReconstruct.H"
+#include "FlatOutput.H"
 #include <stdexcept>
 
 namespace Foam
@@ -30,21 +31,26 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
 {
     const dictionary& d = dict_;
 
-    // every entry this model reads, with its default (see coupling/README.md)
-    static const wordList known
+    // Every entry of constant/couplingProperties anyone reads: this model (see
+    // coupling/README.md) and the gas solver (openfoam-solver/createFields.H:
+    // modelType; couplingModel::New: couplingModel).  Anything else is a typo
+    // (couplingIntervall) that would silently fall back to a default.
+    static const wordList modelKeys
     {
-        "couplingModel", "demScript", "couplingInterval", "voidage", "drag",
-        "modelType", "alphaMin", "interpolation", "gasFeedback", "demLog",
-        "demScreen", "gasVelocity"
+        "demScript", "couplingInterval", "voidage", "drag", "modelType",
+        "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
+        "gasVelocity"
     };
+    static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
     {
-        if (!known.found(e.keyword()))
+        if (!modelKeys.found(e.keyword()) && !solverKeys.found(e.keyword()))
         {
-            WarningInFunction
-                << "Entry '" << e.keyword() << "' in " << d.name()
-                << " is not read by couplingModel liggghts (known: "
-                << known << ")" << nl << endl;
+            FatalIOErrorInFunction(d)
+                << "Unknown entry '" << e.keyword() << "' in " << d.name()
+                << " (couplingModel liggghts); known entries: "
+                << flatOutput(modelKeys) << " and, for the solver, " << flatOutput(solverKeys)
+                << exit(FatalIOError);
         }
     }
 

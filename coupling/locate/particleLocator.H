@@ -1,16 +1,26 @@
 /*---------------------------------------------------------------------------*\
     cfdDem: particleLocator
 
-    The cell of this processor's mesh holding a point.  Tries the cell found
-    last time (the seed) and its face neighbours, then OpenFOAM's cell octree
-    (polyMesh::cellTree) - never a linear search over cells.  -1: not in this
-    processor's part of the mesh.
+    The cell of this processor's mesh holding a point.
+
+    Structured meshes (every cell an axis-aligned box of one rectilinear
+    lattice, as blockMesh writes them, also after a decomposition): the cell
+    comes from the point's lattice index, three binary searches in the
+    lattice coordinates and one table look-up - no face tests, no octree.
+    Detected once at construction (each cell's points must be the 8 corners of
+    its lattice box); otherwise:
+
+    General meshes: the cell found last time (the seed), its face neighbours,
+    then OpenFOAM's cell octree (polyMesh::cellTree) - never a linear search.
+
+    -1: not in this processor's part of the mesh.
 \*---------------------------------------------------------------------------*/
 #ifndef cfdDem_particleLocator_H
 #define cfdDem_particleLocator_H
 
 #include "fvMesh.H"
 #include "treeBoundBox.H"
+#include <vector>
 
 namespace Foam
 {
@@ -22,12 +32,29 @@ class particleLocator
     const fvMesh& mesh_;
     treeBoundBox bounds_;           // of this processor's cells, slightly grown
 
+    // structured lattice (empty when the mesh is not one)
+    std::vector<double> coord_[3];  // lattice planes per direction, ascending
+    std::vector<label> cellAt_;     // cell of lattice box (i, j, k), -1: none here
+
+    //- Detect a rectilinear lattice of box cells, fill coord_ and cellAt_
+    bool detectLattice();
+
+    label findInLattice(const point& p) const;
+
 public:
 
     explicit particleLocator(const fvMesh& mesh);
 
     //- Cell holding p, trying seed (and its neighbours) first
-    label find(const point& p, label seed = -1) const;
+    label find(const point& p, label seed = -1) const
+    {
+        return structured() ? findInLattice(p) : findGeneral(p, seed);
+    }
+
+    label findGeneral(const point& p, label seed) const;
+
+    //- True when the mesh is a lattice of box cells (the fast path)
+    bool structured() const { return !cellAt_.empty(); }
 
     //- False when no point within R of c can be on this processor
     bool mayHold(const point& c, scalar R) const

@@ -23,3 +23,6 @@ cfddem_add_test(coupling_single_sphere LABEL coupling TIMEOUT 300
 # fixed packed bed: dP against the Di Felice sum at the measured eps (2 %) and Ergun (15 %)
 cfddem_add_test(coupling_packed_bed LABEL coupling TIMEOUT 300
     COMMAND ${_dir}/run_case.sh packed-bed --short)
+# an unknown couplingProperties entry (typo) stops cfdDemFoam before the first step, naming file and entry
+cfddem_add_test(coupling_bad_input LABEL coupling TIMEOUT 120
+    COMMAND ${_py} ${_dir}/test_bad_input.py)
