@@ -3,28 +3,20 @@
 //   d(eps U)/dt + div(eps U U) = -[eps] grad p + div(nu eps grad U) + eps g
 //                                - (Ksl/rho)(U - Us)
 // [eps] only for modelType A.  Ksl U is implicit (fvm::Sp); Ksl Us explicit.
-// The pressure gradient and gravity are applied on the faces (pEqn.H), so that
-// a bed at rest keeps a hydrostatic/drag balance across a step in eps.
+// The pressure gradient and gravity act on the faces (pEqn.H), so that a bed
+// keeps its drag/pressure balance across a step in eps.
 
 // eps on the faces.  On boundaries the cell's eps: the momentum balance of a
 // boundary face is the cell's (a bed sitting on the distributor feels its drag
 // pressure gradient down to the inlet face); voidfraction's own boundary value
 // only sets the gas flux there, phi = eps_b U_b.Sf (constrainPressure, pEqn.H).
 surfaceScalarField voidfractionf("voidfractionf", fvc::interpolate(voidfraction));
-forAll(voidfractionf.boundaryField(), patchi)
-{
-    if (!voidfractionf.boundaryField()[patchi].coupled())
-    {
-        voidfractionf.boundaryFieldRef()[patchi] =
-            voidfraction.boundaryField()[patchi].patchInternalField();
-    }
-}
 
-// weight of grad p in eq. (8): 1 (model B) or eps (model A)
-surfaceScalarField gradpWeight("gradpWeight", voidfractionf);
+// weight of grad p in eq. (8): 1 (model B) or eps (model A), cells and faces
+volScalarField gradpWeightc("gradpWeightc", voidfraction);
 if (!modelA)
 {
-    gradpWeight = dimensionedScalar("one", dimless, 1.0);
+    gradpWeightc = dimensionedScalar("one", dimless, 1.0);
 }
 
 fvVectorMatrix UEqn
@@ -39,11 +31,31 @@ fvVectorMatrix UEqn
 
 UEqn.relax();
 
-volScalarField rAU(1.0/UEqn.A());
-surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+// Resistance to the gas volume flux on the faces.  With U = q/eps the cell
+// balance reads  (A/(eps w)) q = H/w - grad p + (eps/w) g,  w the weight of
+// grad p.  Interpolating A/(eps w) (not 1/A) adds the resistances of the two
+// half cells in series, so the pressure drop across the face at a bed
+// surface is the bed's half-cell drag.  On boundaries: the cell's values.
+const volScalarField AbyEps("AbyEps", UEqn.A()/(voidfraction*gradpWeightc));
+surfaceScalarField AbyEpsf("AbyEpsf", fvc::interpolate(AbyEps));
+surfaceScalarField gradpWeight("gradpWeight", fvc::interpolate(gradpWeightc));
 
-// eps g of eq. (8) as a face flux (interstitial units, scaled by 1/A)
-surfaceScalarField phig("phig", rAUf*voidfractionf*(g & mesh.Sf()));
+forAll(voidfractionf.boundaryField(), patchi)
+{
+    if (!voidfractionf.boundaryField()[patchi].coupled())
+    {
+        voidfractionf.boundaryFieldRef()[patchi] =
+            voidfraction.boundaryField()[patchi].patchInternalField();
+        gradpWeight.boundaryFieldRef()[patchi] =
+            gradpWeightc.boundaryField()[patchi].patchInternalField();
+        AbyEpsf.boundaryFieldRef()[patchi] =
+            UEqn.A()().boundaryField()[patchi].patchInternalField()
+           /(voidfractionf.boundaryField()[patchi]*gradpWeight.boundaryField()[patchi]);
+    }
+}
+
+// eps g of eq. (8) as a force through the faces
+surfaceScalarField phig("phig", voidfractionf*(g & mesh.Sf()));
 
 if (pimple.momentumPredictor())
 {
@@ -51,9 +63,6 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        reconstruct
-        (
-            phig/rAUf - gradpWeight*fvc::snGrad(p)*mesh.magSf()
-        )
+        reconstruct(phig - gradpWeight*fvc::snGrad(p)*mesh.magSf())
     );
 }

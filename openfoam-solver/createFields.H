@@ -103,8 +103,9 @@ surfaceScalarField phi
 );
 phi.oldTime();
 
-// PIMPLE { faceVelocity yes; } (default): the corrected U is reconstructed
-// from the face velocities phi/eps_f; no: from the cell's momentum balance
+// PIMPLE { faceVelocity yes; } (default): the corrected U is the superficial
+// velocity reconstructed from the face fluxes phi over eps; no: U from the
+// cell's momentum balance (OpenFOAM's usual form)
 const bool faceVelocity(pimple.dict().getOrDefault<bool>("faceVelocity", true));
 Info<< "faceVelocity " << faceVelocity << nl << endl;
 

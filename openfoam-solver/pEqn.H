@@ -1,23 +1,33 @@
 // Pressure from continuity, eq. (7):  d(eps)/dt + div(eps U) = 0.
-// With U = HbyA + rAU (eps g - [eps] grad p) on the faces, the gas volume
-// flux is phi = eps_f (phiHbyA - rAU_f [eps_f] snGrad p |Sf|), so
-//   div(eps_f rAU_f [eps_f] grad p) = d(eps)/dt + div(eps_f phiHbyA)
-// ([eps_f] only for modelType A).
+// The gas volume flux through a face follows from the face momentum balance
+// (UEqn.H, w = 1 for model B, eps for model A)
+//   phi = ((H/w)_f + (eps/w)_f g.Sf - snGrad(p) |Sf|)/(A/(eps w))_f
+// so that with phiHbyA = ((H/w)_f + (eps/w)_f g.Sf)/(A/(eps w))_f
+//   div(1/(A/(eps w))_f grad p) = d(eps)/dt + div(phiHbyA)
 
-// HbyA keeps the cell values on fixed-velocity boundaries (no constrainHbyA):
-// there the boundary face gets the cell's drag/pressure balance, so the first
-// cell of a bed on the distributor is not left with half its pressure gradient
-volVectorField HbyA("HbyA", rAU*UEqn.H());
+// H/w keeps the cell values on all non-coupled boundaries (no constrainHbyA):
+// there the boundary face gets the cell's drag/pressure balance
+volVectorField H("H", UEqn.H());
+volVectorField HbyW("HbyW", H/gradpWeightc);
+forAll(HbyW.boundaryField(), patchi)
+{
+    if (!HbyW.boundaryField()[patchi].coupled())
+    {
+        HbyW.boundaryFieldRef()[patchi] =
+            HbyW.boundaryField()[patchi].patchInternalField();
+    }
+}
 
-// superficial (gas volume) flux without the pressure gradient
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
-    voidfractionf*(fvc::flux(HbyA) + phig)
-  + voidfractionf*rAUf*fvc::ddtCorr(voidfraction, U, phi)
+    (
+        fvc::flux(HbyW)
+      + (phig + fvc::ddtCorr(voidfraction, U, phi))/gradpWeight
+    )/AbyEpsf
 );
 
-surfaceScalarField Dp("Dp", voidfractionf*gradpWeight*rAUf);
+surfaceScalarField Dp("Dp", 1.0/AbyEpsf);
 
 // fixedFluxPressure boundaries: snGrad p such that phi = eps_b U_b.Sf
 constrainPressure(p, voidfraction, U, phiHbyA, Dp);
@@ -43,17 +53,17 @@ while (pimple.correctNonOrthogonal())
 
         if (faceVelocity)
         {
-            // U from the face velocities phi/eps_f, the ones continuity (7)
-            // holds for: no spike where Ksl and eps change from cell to cell
-            // (a bed surface); see README
-            U = reconstruct(phi/voidfractionf);
+            // U from the gas volume fluxes phi, the ones continuity (7) holds
+            // for: the cell's superficial velocity over the cell's eps.  No
+            // spike where Ksl and eps change from cell to cell (a bed
+            // surface), exact for a step in eps at constant flux; see README
+            U = reconstruct(phi)/voidfraction;
         }
         else
         {
-            // U from the cell's momentum balance with the face pressure
-            // gradient (OpenFOAM's usual form)
-            U = HbyA
-              + rAU*reconstruct((phig - pEqn.flux()/voidfractionf)/rAUf);
+            // U from the cell's momentum balance with the face forces
+            // (OpenFOAM's usual form)
+            U = (H + reconstruct(phig - gradpWeight*AbyEpsf*pEqn.flux()))/UEqn.A();
         }
         U.correctBoundaryConditions();
     }

@@ -7,12 +7,14 @@ Continuity (7) integrated from the inlet gives the exact superficial velocity
     q(z, t) = U0 + (1 - eps_bed) z_s'(t) s(z - z_s(t)),
 so the interstitial velocity is u = q/eps.  Checked over one period, for both
 momentum forms, with a CFD step of 5e-4 s (Ksl dt/rho = 3.2 in the bed):
-  - no spurious velocity spike: max |U - q/eps| <= 2 % of the bed's
-    interstitial velocity U0/eps_bed.  The exact face velocities averaged to
-    the cell centres already differ from q/eps by 1.8 % on this mesh (1 mm
-    cells, 10 mm smoothing; computed below, second order: 0.5 % at 0.5 mm);
-    OpenFOAM's usual cell-centred velocity correction gives 6.7 % at the
-    surface, which the test also runs (faceVelocity no) to show the check bites;
+  - no spurious velocity spike: max |U - q/eps| <= 1 % of the bed's
+    interstitial velocity U0/eps_bed.  The exact superficial face velocities
+    averaged to the cell centres and divided by the cell's eps (what the
+    solver's face-velocity reconstruction does) differ from q/eps by the
+    amount computed below on this mesh (1 mm cells, 10 mm smoothing); the
+    first-order d(eps)/dt adds ~0.1 %.  OpenFOAM's usual cell-centred velocity
+    correction gives several % at the surface; the test runs it too
+    (faceVelocity no) to show that the check bites;
   - the discrete continuity residual of each cell,
     V (eps^n - eps^(n-1))/dt + sum(phi), with eps^(n-1) from the analytic
     eps(z, t - dt), is at solver tolerance: <= 1e-8 of the inflow."""
@@ -49,11 +51,11 @@ zf = np.arange(201) * dz
 trunc = 0.0
 for tv in np.arange(0.05, 0.5001, 0.025):
     e = eps_an(zc, tv)
-    ef = np.r_[e[0], 0.5 * (e[1:] + e[:-1]), e[-1]]
     qf = q_an(zf, tv)
-    trunc = max(trunc, np.max(np.abs(0.5 * (qf[1:] / ef[1:] + qf[:-1] / ef[:-1])
+    trunc = max(trunc, np.max(np.abs(0.5 * (qf[1:] + qf[:-1]) / e
                                       - q_an(zc, tv) / e)) / (U0 / epsBed))
 print('discretisation error of the face -> cell average alone: %.4f' % trunc)
+BOUND = 0.01
 
 
 def worst_spike(case, m, z):
@@ -100,7 +102,7 @@ for model in ('B', 'A'):
         worst_c = max(worst_c, np.abs(res).max() / (U0 * A))
     st.check_below('model %s: eps written vs analytic eps(z, t)' % model, worst_eps, 1e-10)
     print('model %s: largest |U - q/eps| at t = %.3f s, z = %.4f m' % (model, at_u[0], at_u[1]))
-    st.check_below('model %s: max |U - q/eps| / (U0/eps_bed)' % model, worst_u, 0.02)
+    st.check_below('model %s: max |U - q/eps| / (U0/eps_bed)' % model, worst_u, BOUND)
     st.check_below('model %s: max cell continuity residual / inflow' % model, worst_c, 1e-8)
 
 # the same run with the cell-centred velocity correction: the spike the check catches
@@ -111,6 +113,6 @@ st.solve(case)
 m = foamio.Mesh(case)
 spike, at = worst_spike(case, m, m.C[:, 2])
 print('faceVelocity no: largest |U - q/eps| at t = %.3f s, z = %.4f m' % at)
-st.check_below('faceVelocity no: spike exceeds the 2 %% bound (%.4f > 0.02)' % spike,
-               0.02, spike)
+st.check_below('faceVelocity no: spike exceeds the bound (%.4f > %g)' % (spike, BOUND),
+               BOUND, spike)
 st.finish()
