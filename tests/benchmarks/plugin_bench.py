@@ -185,20 +185,25 @@ def benchmark(restart, steps, repeats):
             loops[0][2], whitelist, per_model)
 
 
-def plot(rates, path):
+def plot(rates, all_rates, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     names = ["dry", "mikami", "mikami_dry_walls", "easo"]
-    fig, ax = plt.subplots(figsize=(5, 3.2))
-    bars = ax.bar(["off", "mikami", "mikami,\ndry walls", "easo/capillary/\nviscous"],
-                  [rates[n] / 1e6 for n in names], color=["0.6", "tab:blue", "tab:cyan", "tab:orange"])
-    for b, n in zip(bars, names):
-        ax.text(b.get_x() + b.get_width() / 2, b.get_height(), "%.2fx dry" % (rates["dry"] / rates[n]),
-                ha="center", va="bottom", fontsize=8)
+    fig, ax = plt.subplots(figsize=(5.5, 3.4))
+    x = range(len(names))
+    bars = ax.bar(x, [rates[n] / 1e6 for n in names], color=["0.6", "tab:blue", "tab:cyan", "tab:orange"],
+                  label="best repeat")
+    for k, n in enumerate(names):
+        ax.plot([k] * len(all_rates[n]), [v / 1e6 for v in all_rates[n]], "k.", ms=4,
+                label="each repeat" if k == 0 else None)
+        ax.text(k, rates[n] / 1e6, "cost %.2fx" % (rates["dry"] / rates[n]), ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(list(x))
+    ax.set_xticklabels(["off", "mikami", "mikami,\ndry walls", "easo/capillary/\nviscous\n(dry walls)"])
     ax.set_ylabel("million particle-steps / CPU s")
     ax.set_xlabel("cohesion model")
-    ax.set_title("25,000-sphere settled bed, k = 800 N/m, dt = 1e-6 s", fontsize=9)
+    ax.set_title("25,000-sphere settled bed, k = 800 N/m, dt = 1e-6 s, 1 core", fontsize=9)
+    ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 
@@ -247,9 +252,15 @@ def main():
         "liggghts_unoptimized_style_warning": unoptimized,
         "machine": platform.node(), "cores_used": 1, "wall_time_s": round(time.time() - t0, 1),
     }
+    if REPORT_ONLY and os.path.exists(os.path.join(RESULTS, "plugin.json")):
+        # figures of the run itself, not of this re-reading
+        old = json.load(open(os.path.join(RESULTS, "plugin.json")))
+        for key in ("load_average_1min_at_end", "wall_time_s"):
+            if key in old:
+                res[key] = old[key]
     with open(os.path.join(RESULTS, "plugin.json"), "w") as f:
         json.dump(res, f, indent=2)
-    plot(rates, os.path.join(RESULTS, "plugin.png"))
+    plot(rates, all_rates, os.path.join(RESULTS, "plugin.png"))
     print(json.dumps(res, indent=2))
 
 
