@@ -38,9 +38,20 @@ write_dump(0, seg, os.path.join(post, "dump0.liggghts"))
 write_dump(50000, mix, os.path.join(post, "dump50000.liggghts"))
 write_dump(100000, mix, os.path.join(post, "dump100000.liggghts"), truncate=True)
 
+# the solver's inlet pressure (kinematic, OpenFOAM time from 0 = the end of settling at 0.5 s):
+# 400 m2/s2 before 0.03 s, 520 after; dP_bed = rho p - rho g (gas column 0.1 m)
+pdir = os.path.join(case, "postProcessing", "inletPressure", "0")
+os.makedirs(pdir, exist_ok=True)
+with open(os.path.join(pdir, "surfaceFieldValue.dat"), "w") as f:
+    f.write("# Time  areaAverage(p)\n")
+    for k in range(1, 101):
+        t = k * 1e-3
+        f.write("%g %g\n" % (t, 400.0 if t < 0.03 - 1e-12 else 520.0))
+
 cmd = [sys.executable, os.path.join(root, "tools", "cfddem_post", "monitor.py"), case,
        "--t-start", "0.5", "--t-end", "0.6", "--block", "0.008", "0.008", "0.008",
-       "--box", "0", str(Lx), "0", str(Ly), "0", "0.04"]
+       "--box", "0", str(Lx), "0", str(Ly), "0", "0.04",
+       "--t-gas", "0.5", "--rho-gas", "1.2", "--gas-column", "0.1"]
 p = subprocess.run(cmd, capture_output=True, text=True)
 print(p.stdout, p.stderr)
 failures = []
@@ -68,6 +79,10 @@ if len(rows) == 2:
     check("particles", int(rows[0]["particles"]) == N, rows[0]["particles"])
     check("Lacey segregated = 0", abs(float(rows[0]["lacey"])) < 1e-9, rows[0]["lacey"])
     check("Lacey random ~ 1", abs(float(rows[1]["lacey"]) - 1) < 0.02, rows[1]["lacey"])
+    # interval (0.5, 0.55]: samples 0.501..0.550 -> 29 at 400, 21 at 520
+    dp_ref = 1.2 * (29 * 400.0 + 21 * 520.0) / 50 - 1.2 * 9.81 * 0.1
+    check("dP joined as the interval mean (hand value %.3f Pa)" % dp_ref,
+          abs(float(rows[1]["dp_bed"]) - dp_ref) < 1e-3, rows[1]["dp_bed"])
     ke = 0.5 * 2500 * 4 / 3 * np.pi * 0.0005 ** 3 * 0.2 ** 2
     check("mean kinetic energy (hand value %.4e J)" % ke,
           abs(float(rows[0]["mean_ke"]) / ke - 1) < 1e-5, rows[0]["mean_ke"])

@@ -24,7 +24,7 @@ COLUMNS = ["t", "lacey", "lacey_samples", "particles_per_sample", "bed_height",
            "mean_ke", "particles", "dp_bed"]
 
 
-def read_pressure_drop(case, rho_gas, gas_column):
+def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
     """(t, dp_bed [Pa]) from the solver's `inletPressure` function object (surfaceFieldValue,
     areaAverage of the kinematic p on the inlet; the outlet is at p = 0):
         dp_bed = rho_gas * p_inlet - rho_gas * g * gas_column
@@ -41,14 +41,27 @@ def read_pressure_drop(case, rho_gas, gas_column):
                     t, p = (float(v) for v in line.split()[:2])
                 except ValueError:
                     continue
-                out.append((t, rho_gas * p - rho_gas * 9.81 * gas_column))
+                out.append((t + t_offset, rho_gas * p - rho_gas * 9.81 * gas_column))
     return out
 
 
-def nearest(series, t):
+def interval_mean(series, t0, t1):
+    """Mean of the samples in (t0, t1]; the nearest sample when there are none."""
     if not series:
         return float("nan")
-    return min(series, key=lambda p: abs(p[0] - t))[1]
+    vals = [v for (t, v) in series if t0 < t <= t1]
+    if vals:
+        return sum(vals) / len(vals)
+    t_near, v_near = min(series, key=lambda p: abs(p[0] - t1))
+    return v_near if abs(t_near - t1) <= (t1 - t0 if t1 > t0 else 0.0) + 1e-12 else float("nan")
+
+
+def write_rows(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(COLUMNS)
+        for row in rows:
+            w.writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
 
 
 def alive(pid):
@@ -76,6 +89,8 @@ def main(argv=None):
     ap.add_argument("--rho-gas", type=float, default=1.205, help="gas density [kg/m3]")
     ap.add_argument("--gas-column", type=float, default=0.0,
                     help="height of the gas column whose weight is subtracted from dP [m]")
+    ap.add_argument("--t-gas", type=float, default=0.0,
+                    help="simulated time at which the solver's time is 0 (the end of settling) [s]")
     ap.add_argument("--pid", type=int, help="process to follow")
     ap.add_argument("--poll", type=float, default=2.0)
     ap.add_argument("--label", default="")
@@ -85,8 +100,8 @@ def main(argv=None):
     os.makedirs(out_dir, exist_ok=True)
     out_path = os.path.join(out_dir, "particles.csv")
     done = set()
-    with open(out_path, "w", newline="") as f:
-        csv.writer(f).writerow(COLUMNS)
+    rows = []
+    write_rows(out_path, rows)
     wall0 = time.time()
     t_first = None
     status = 0
@@ -114,9 +129,11 @@ def main(argv=None):
                                              a.min_particles, a.min_samples)
                 except LaceyError:
                     M, ns, nps = float("nan"), 0, float("nan")
+                t_prev = rows[-1][0] if rows else t
                 row = [t, M, ns, nps, bed_height(xyz[:, 2], r),
                        mean_kinetic_energy(snap.vel(), r, a.density), len(snap),
-                       nearest(read_pressure_drop(a.case, a.rho_gas, a.gas_column), t)]
+                       interval_mean(read_pressure_drop(a.case, a.rho_gas, a.gas_column, a.t_gas), t_prev, t)]
+                rows.append(row)
                 with open(out_path, "a", newline="") as f:
                     csv.writer(f).writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
                 if t_first is None:
@@ -130,6 +147,12 @@ def main(argv=None):
                          row[4] * 1e3, len(snap)), flush=True)
             done.add(path)
         if not running:
+            # the solver's pressure output is complete now: join it again, as the mean over
+            # each interval between dumps
+            dp = read_pressure_drop(a.case, a.rho_gas, a.gas_column, a.t_gas)
+            for k, row in enumerate(rows):
+                row[7] = interval_mean(dp, rows[k - 1][0] if k else row[0], row[0])
+            write_rows(out_path, rows)
             break
         time.sleep(a.poll)
     return status

@@ -1,0 +1,88 @@
+# Functions for the fluidized-bed cases' Allrun scripts (sourced, bash).
+#
+# A bed case is an OpenFOAM case (0/ constant/ system/) whose DEM side is
+# cases/common/DEM: in.settle (insert, settle with no gas, tag two layers by height)
+# and in.fluidize (the coupled run, read by cfdDemFoam through couplingProperties).
+# Each variant (dry, wet, ...) runs in its own folder run/<label>/ made from the case.
+#
+# The Allrun sets, before calling these functions:
+#   BED_N BED_LX BED_LY BED_LZ   particles, bed size [m] (must match system/blockMeshDict)
+#   BED_TSETTLE BED_DT           settling time, DEM time step [s]
+#   BED_BLOCK="dx dy dz"         Lacey sample block [m]
+#   BED_DUMP BED_VTK             dump intervals [DEM steps]
+
+: "${CFDDEM_ROOT:?source etc/cfddem.sh first (./cfddem run does it)}"
+BED_COMMON=$CFDDEM_ROOT/cases/common
+BED_PY=${CFDDEM_PYTHON:-/usr/bin/python3}
+
+bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
+
+# bed_settle <dir>: insert and settle the bed with LIGGGHTS alone -> <dir>/settled.restart
+# (reused when it was made with the same parameters)
+# (LIGGGHTS 3.8 crashes in Region::reset_random with -screen none: screen goes to a file)
+bed_settle() {
+    local dir=$1
+    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$BED_DT"
+    mkdir -p "$dir"
+    if [ -f "$dir/settled.restart" ] && [ "$(cat "$dir/settled.key" 2>/dev/null)" = "$key" ]; then
+        echo "[settle] reusing $dir/settled.restart ($key)"
+        return 0
+    fi
+    echo "[settle] $BED_N spheres, $BED_TSETTLE s with no gas (LIGGGHTS alone), log $dir/log.settle"
+    rm -f "$dir/settled.restart" "$dir/settled.key"
+    (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
+        -var N "$BED_N" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
+        -var tsettle "$BED_TSETTLE" -var dt "$BED_DT" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
+        || bed_die "settling failed, see $dir/log.settle"
+    grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
+    grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
+    echo "$key" > "$dir/settled.key"
+}
+
+# bed_prepare <case> <rundir> <contact file> <phi> <restart> [endTime]
+# Make the run folder from the OpenFOAM case, with the coupled DEM script and its parameters.
+bed_prepare() {
+    local case=$1 run=$2 contact=$3 phi=$4 restart=$5 endTime=${6:-}
+    rm -rf "$run"; mkdir -p "$run/DEM/post"
+    cp -r "$case/0" "$case/constant" "$case/system" "$run/"
+    cp "$BED_COMMON"/DEM/*.liggghts "$BED_COMMON/DEM/in.fluidize" "$run/DEM/"
+    local ci
+    ci=$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$run/constant/couplingProperties")
+    [ -n "$ci" ] || bed_die "$case/constant/couplingProperties: no couplingInterval entry"
+    cat > "$run/DEM/run-parameters.liggghts" <<PAR
+# written by Allrun (cases/common/bedcase.sh)
+variable restart          string $restart
+variable Lx               equal $BED_LX
+variable Ly               equal $BED_LY
+variable contact          string $contact
+variable phi              equal $phi
+variable dt               equal $BED_DT
+variable couplingInterval equal $ci
+variable dumpEvery        equal $BED_DUMP
+variable vtkEvery         equal $BED_VTK
+PAR
+    [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
+    (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
+}
+
+# bed_run <rundir> <label> <t_end>: cfdDemFoam in <rundir> with the monitor printing progress
+# (t_end: simulated end time including settling, for the ETA); returns the solver's status
+bed_run() {
+    local run=$1 label=$2 tend=$3
+    local col
+    # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
+    col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*1e-9/6/($BED_LX*$BED_LY))")
+    (cd "$run" && exec cfdDemFoam > log.cfdDemFoam 2>&1) &
+    local pid=$!
+    # shellcheck disable=SC2086
+    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/monitor.py" "$run" --label "$label" \
+        --t-start 0 --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
+        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --pid "$pid" --poll 5 || true
+    local rc=0
+    wait "$pid" || rc=$?
+    if [ $rc -ne 0 ]; then
+        echo "[$label] cfdDemFoam failed (exit $rc); last lines of $run/log.cfdDemFoam:" >&2
+        tail -n 15 "$run/log.cfdDemFoam" >&2
+    fi
+    return $rc
+}
