@@ -17,6 +17,13 @@ BED_PY=${CFDDEM_PYTHON:-/usr/bin/python3}
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
+# bed_settle_dir: the folder of the settled bed for the current BED_* parameters, shared
+# by every case with the same bed (cases/common/settled/<parameters>/, or under
+# $BED_SETTLED_ROOT when set)
+bed_settle_dir() {
+    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt${BED_DT}"
+}
+
 # bed_settle <dir>: insert and settle the bed with LIGGGHTS alone -> <dir>/settled.restart
 # (reused when it was made with the same parameters)
 # (LIGGGHTS 3.8 crashes in Region::reset_random with -screen none: screen goes to a file)
