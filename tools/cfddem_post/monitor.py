@@ -14,6 +14,7 @@ import math
 import os
 import sys
 import time
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from cfddem_post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
@@ -21,7 +22,16 @@ from cfddem_post.lacey import lacey_index, LaceyError        # noqa: E402
 from cfddem_post.bed import bed_height, mean_kinetic_energy  # noqa: E402
 
 COLUMNS = ["t", "lacey", "lacey_samples", "particles_per_sample", "bed_height",
-           "mean_ke", "particles", "dp_bed"]
+           "mean_ke", "particles", "dp_bed", "bridges"]
+
+
+def live_bridges(snap):
+    """Live liquid bridges of a wet run's dump: pp bridges (each counted by both
+    particles in f_liquidBridges[1]) plus particle-wall bridges; nan for a dry dump."""
+    try:
+        return float(np.sum(snap.col("f_liquidBridges[1]")) / 2 + np.sum(snap.col("f_liquidBridges[2]")))
+    except KeyError:
+        return float("nan")
 
 
 def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
@@ -132,7 +142,8 @@ def main(argv=None):
                 t_prev = rows[-1][0] if rows else t
                 row = [t, M, ns, nps, bed_height(xyz[:, 2], r),
                        mean_kinetic_energy(snap.vel(), r, a.density), len(snap),
-                       interval_mean(read_pressure_drop(a.case, a.rho_gas, a.gas_column, a.t_gas), t_prev, t)]
+                       interval_mean(read_pressure_drop(a.case, a.rho_gas, a.gas_column, a.t_gas), t_prev, t),
+                       live_bridges(snap)]
                 rows.append(row)
                 with open(out_path, "a", newline="") as f:
                     csv.writer(f).writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
@@ -141,10 +152,11 @@ def main(argv=None):
                 wall = time.time() - wall0
                 frac = (t - t_first) / max(1e-30, a.t_end - t_first)
                 eta = wall * (1 - frac) / frac if frac > 0 else float("nan")
-                print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %.3f  dP = %.1f Pa  H = %.1f mm  N = %d"
+                print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %.3f  dP = %.1f Pa  H = %.1f mm  N = %d%s"
                       % (a.label or os.path.basename(os.path.abspath(a.case)), t, wall,
                          "%6.0f s" % eta if math.isfinite(eta) else "   ?  ", M, row[7],
-                         row[4] * 1e3, len(snap)), flush=True)
+                         row[4] * 1e3, len(snap),
+                         "" if math.isnan(row[8]) else "  bridges %d" % row[8]), flush=True)
             done.add(path)
         if not running:
             # the solver's pressure output is complete now: join it again, as the mean over

@@ -1,0 +1,238 @@
+#!/usr/bin/env python3
+"""Speed versus error of a bed case over its numerical settings (issue 6).
+
+Every setting starts from the same settled bed (cases/common/settled/) and runs the dry
+variant for the same simulated time; the reference is DEM dt 1e-6 s, couplingInterval 100,
+4 mm cells, divided voidage. For each setting the script records the wall time per
+simulated second (and its ratio to the reference, measured in the same invocation) and
+the error against the reference in time-averaged dP, time-averaged bed height and the
+Lacey index curve (max abs difference). A repeat of the reference from a perturbed bed
+(the settling seed changed) measures the chaotic noise floor that no setting can beat.
+
+    speed_vs_error.py [--case quickstart] [--tgas 0.6] [--jobs 2] [--only ref,dt2e-6,...]
+
+Writes tests/benchmarks/results/speed-vs-error.csv and speed-vs-error.png, and prints the
+fastest setting within the error budget (5 % in dP and bed height, 0.05 in M).
+"""
+import argparse
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem_post.plots import read_csv  # noqa: E402
+import numpy as np  # noqa: E402
+
+BUDGET = {"dp": 0.05, "height": 0.05, "lacey": 0.05}
+
+# name: (DEM dt, couplingInterval, cells per 4 mm reference cell edge factor, voidage, seed)
+SETTINGS = {
+    "ref":        (1e-6, 100, 1.0, "divided", None),
+    "noise":      (1e-6, 100, 1.0, "divided", 32452843),   # perturbed bed: the noise floor
+    "dt2e-6":     (2e-6, 50, 1.0, "divided", None),        # same CFD step 1e-4 s
+    "dt5e-6":     (5e-6, 20, 1.0, "divided", None),
+    "ci50":       (1e-6, 50, 1.0, "divided", None),
+    "ci200":      (1e-6, 200, 1.0, "divided", None),
+    "dt2e-6ci100": (2e-6, 100, 1.0, "divided", None),      # CFD step 2e-4 s
+    "cells8mm":   (1e-6, 100, 2.0, "divided", None),
+    "centre":     (1e-6, 100, 1.0, "centre", None),
+}
+
+
+def sh(cmd, cwd=None, log=None):
+    out = open(log, "w") if log else subprocess.DEVNULL
+    r = subprocess.run(["bash", "-c", cmd], cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
+    if log:
+        out.close()
+    return r.returncode
+
+
+def case_params(case):
+    """BED_* of the case's Allrun (the assignments at the top)."""
+    text = open(os.path.join(case, "Allrun")).read()
+    env = {}
+    for m in re.finditer(r"\b(BED_[A-Z]+|TGAS)=(\"[^\"]*\"|\S+)", text):
+        env.setdefault(m.group(1), m.group(2).strip('"'))
+    return env
+
+
+def set_entry(path, key, value):
+    s = open(path).read()
+    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, s)
+    if n == 0:
+        raise SystemExit("%s: no entry %s" % (path, key))
+    open(path, "w").write(s2)
+
+
+def prepare(name, setting, case, work, env, tgas):
+    dt, ci, coarsen, voidage, seed = setting
+    run = os.path.join(work, name)
+    e = dict(env)
+    if seed:
+        e["BED_SETTLED_ROOT"] = os.path.join(work, "settled-seed%d" % seed)
+    exports = " ".join("%s=%r" % kv for kv in e.items())
+    settle_seed = ("sed -i 's/^variable seed .*/variable seed     index %d/' $BED_COMMON/DEM/in.settle.tmp && " % seed) if seed else ""
+    script = f"""set -e; export {exports}; . {ROOT}/etc/cfddem.sh; . {ROOT}/cases/common/bedcase.sh
+settled=$(bed_settle_dir)
+bed_settle "$settled" > {work}/{name}.settle.log 2>&1
+bed_prepare {case} {run} contact.liggghts 0 "$settled/settled.restart" {tgas}
+"""
+    if seed:
+        # the perturbed bed: the same script with another insertion seed
+        script = script.replace('bed_settle "$settled"',
+                                'BED_SETTLE_SEED=%d bed_settle "$settled"' % seed)
+    if sh(script, log=os.path.join(work, name + ".prepare.log")) != 0:
+        raise SystemExit("%s: preparing failed, see %s/%s.prepare.log" % (name, work, name))
+    set_entry(os.path.join(run, "constant/couplingProperties"), "couplingInterval", ci)
+    set_entry(os.path.join(run, "constant/couplingProperties"), "voidage", voidage)
+    set_entry(os.path.join(run, "system/controlDict"), "deltaT", "%g" % (dt * ci))
+    p = os.path.join(run, "DEM/run-parameters.liggghts")
+    s = open(p).read()
+    s = re.sub(r"(?m)^variable dt .*$", "variable dt               equal %g" % dt, s)
+    s = re.sub(r"(?m)^variable couplingInterval .*$", "variable couplingInterval equal %d" % ci, s)
+    # dumps at the same simulated times whatever dt
+    s = re.sub(r"(?m)^variable dumpEvery .*$", "variable dumpEvery        equal %d" % round(float(env["BED_DUMP"]) * 1e-6 / dt), s)
+    s = re.sub(r"(?m)^variable vtkEvery .*$", "variable vtkEvery         equal %d" % round(float(env["BED_VTK"]) * 1e-6 / dt), s)
+    open(p, "w").write(s)
+    if coarsen != 1.0:
+        bm = os.path.join(run, "system/blockMeshDict")
+        s = open(bm).read()
+        m = re.search(r"\((\d+) (\d+) (\d+)\) simpleGrading", s)
+        n = [max(1, int(round(int(v) / coarsen))) for v in m.groups()]
+        s = s.replace(m.group(0), "(%d %d %d) simpleGrading" % tuple(n))
+        open(bm, "w").write(s)
+        if sh("blockMesh > log.blockMesh 2>&1", cwd=run) != 0:
+            raise SystemExit("%s: blockMesh failed" % name)
+    return run
+
+
+def run_one(name, run, env, tgas):
+    col = float(env["BED_LZ"]) - int(env["BED_N"]) * np.pi * 1e-9 / 6 / (float(env["BED_LX"]) * float(env["BED_LY"]))
+    t0 = time.time()
+    rc = sh(f". {ROOT}/etc/cfddem.sh; cfdDemFoam", cwd=run, log=os.path.join(run, "log.cfdDemFoam"))
+    wall = time.time() - t0
+    if rc != 0:
+        return name, None, wall
+    ts = float(env["BED_TSETTLE"])
+    mon = [os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3"), os.path.join(ROOT, "tools/cfddem_post/monitor.py"), run,
+           "--t-gas", str(ts), "--t-end", str(ts + tgas), "--block", *env["BED_BLOCK"].split(),
+           "--box", "0", env["BED_LX"], "0", env["BED_LY"], "0", env["BED_LZ"], "--gas-column", str(col)]
+    subprocess.run(mon, stdout=subprocess.DEVNULL)
+    cpu = None
+    for line in open(os.path.join(run, "log.cfdDemFoam")):
+        m = re.match(r"ExecutionTime = ([\d.eE+-]+) s", line)
+        if m:
+            cpu = float(m.group(1))
+    return name, cpu, wall
+
+
+def metrics(d, t_from):
+    sel = d["t"] >= t_from
+    return (float(np.nanmean(d["dp_bed"][sel])), float(np.nanmean(d["bed_height"][sel])))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--case", default="quickstart")
+    ap.add_argument("--tgas", type=float, default=None, help="fluidization time [s] (default: the case's)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--only", default="", help="comma-separated subset of: " + ",".join(SETTINGS))
+    ap.add_argument("--work", default=None)
+    ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
+    a = ap.parse_args()
+    case = a.case if os.path.isdir(a.case) else os.path.join(ROOT, "cases", a.case)
+    env = case_params(case)
+    tgas = a.tgas or float(env.get("TGAS", 0.6))
+    names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
+    if "ref" not in names:
+        names.insert(0, "ref")
+    work = a.work or os.path.join(ROOT, "build", "speed-vs-error", os.path.basename(case))
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    print("speed vs error: %s, %g s of gas, settings %s, work %s" % (case, tgas, ",".join(names), work), flush=True)
+    runs = {n: prepare(n, SETTINGS[n], case, work, env, tgas) for n in names}
+    results = {}
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for name, cpu, wall in pool.map(lambda n: run_one(n, runs[n], env, tgas), names):
+            results[name] = (cpu, wall)
+            print("  %-12s %s" % (name, "FAILED" if cpu is None else "cpu %.0f s, wall %.0f s" % (cpu, wall)), flush=True)
+
+    ts = float(env["BED_TSETTLE"])
+    t_from = ts + 0.25 * tgas            # time averages after the start-up transient
+    ref = read_csv(os.path.join(runs["ref"], "postProcessing/particles.csv"))
+    dp0, h0 = metrics(ref, t_from)
+    cpu0 = results["ref"][0]
+    rows = []
+    for n in names:
+        cpu, wall = results[n]
+        dt, ci, coarsen, voidage, seed = SETTINGS[n]
+        row = {"setting": n, "dem_dt": dt, "coupling_interval": ci, "cfd_dt": dt * ci,
+               "cell_mm": 4.0 * coarsen, "voidage": voidage, "perturbed_bed": bool(seed)}
+        if cpu is None:
+            row.update(status="failed")
+            rows.append(row)
+            continue
+        d = read_csv(os.path.join(runs[n], "postProcessing/particles.csv"))
+        dp, h = metrics(d, t_from)
+        # Lacey curves at the reference's dump times
+        m_ref = np.interp(ref["t"], d["t"], d["lacey"])
+        dm = float(np.nanmax(np.abs(m_ref - ref["lacey"])))
+        row.update(status="ok", cpu_s_per_sim_s=cpu / tgas, speedup_vs_ref=cpu0 / cpu,
+                   dp_mean_Pa=dp, dp_err=abs(dp / dp0 - 1), bed_height_mm=1e3 * h, height_err=abs(h / h0 - 1),
+                   lacey_max_abs_diff=dm,
+                   within_budget=bool(abs(dp / dp0 - 1) <= BUDGET["dp"] and abs(h / h0 - 1) <= BUDGET["height"]
+                                      and dm <= BUDGET["lacey"]))
+        rows.append(row)
+    os.makedirs(a.out, exist_ok=True)
+    keys = ["setting", "status", "dem_dt", "coupling_interval", "cfd_dt", "cell_mm", "voidage", "perturbed_bed",
+            "cpu_s_per_sim_s", "speedup_vs_ref", "dp_mean_Pa", "dp_err", "bed_height_mm", "height_err",
+            "lacey_max_abs_diff", "within_budget"]
+    csv_path = os.path.join(a.out, "speed-vs-error.csv")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, "")) for k in keys})
+    ok = [r for r in rows if r.get("status") == "ok" and not r["perturbed_bed"] and r["setting"] != "ref"]
+    within = [r for r in ok if r["within_budget"]]
+    best = max(within, key=lambda r: r["speedup_vs_ref"]) if within else None
+    noise = next((r for r in rows if r["perturbed_bed"] and r.get("status") == "ok"), None)
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), dpi=120)
+    for ax, key, lab, lim in zip(axes, ["dp_err", "height_err", "lacey_max_abs_diff"],
+                                 ["|dP / dP_ref - 1|", "|H / H_ref - 1|", "max |M - M_ref|"],
+                                 [BUDGET["dp"], BUDGET["height"], BUDGET["lacey"]]):
+        for r in rows:
+            if r.get("status") != "ok" or r["setting"] == "ref":
+                continue
+            ax.scatter(r["cpu_s_per_sim_s"], r[key], marker="x" if r["perturbed_bed"] else "o")
+            ax.annotate(r["setting"], (r["cpu_s_per_sim_s"], r[key]), fontsize=7)
+        ax.axhline(lim, color="r", ls="--", lw=0.8, label="budget")
+        ax.set_xlabel("CPU s per simulated s")
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("speed vs error, %s (reference: dt 1e-6 s, couplingInterval 100, 4 mm cells, divided); "
+                 "x = perturbed bed (noise floor)" % os.path.basename(case), fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "speed-vs-error.png"))
+    print("wrote %s" % csv_path)
+    if noise:
+        print("noise floor (perturbed bed): dP %.1f %%, H %.1f %%, M %.3f"
+              % (100 * noise["dp_err"], 100 * noise["height_err"], noise["lacey_max_abs_diff"]))
+    print("fastest within the budget: %s" % (("%s (%.2fx the reference)" % (best["setting"], best["speedup_vs_ref"]))
+                                            if best else "none"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
