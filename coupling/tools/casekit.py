@@ -127,13 +127,13 @@ def coupling_properties(case, **entries):
     foam(f"{case}/constant/couplingProperties", "dictionary", body)
 
 
-def dem_header(lo, hi, dt, N, force="couple/cfd/force", gravity=True, extra="", pre=""):
+def dem_header(lo, hi, dt, N, force="couple/cfd/force", gravity=True, extra="", pre="", boundary="f f f"):
     (x0, y0, z0), (x1, y1, z1) = lo, hi
     g = "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n" if gravity else ""
     return f"""units si
 atom_style granular
 atom_modify map array
-boundary f f f
+boundary {boundary}
 newton off
 communicate single vel yes
 {pre}region domain block {x0} {x1} {y0} {y1} {z0} {z1} units box
@@ -260,22 +260,29 @@ def difelice_bed_dpdl(U, eps, d, rho=RHO_F, mu=MU_F):
 
 def bed_case(case, N=2000, Lx=0.016, Ly=0.008, H=0.1, cell=0.004, dt=5e-6, interval=40,
              settle=0.25, frozen=False, levels=((0.3, 0.1),), modelType="B", nprocs=1,
-             dem_split="2 1 1", cfd_split="(1 1 2)", seed=15485863, avg_from=0.5, lateral=None):
+             dem_split="2 1 1", cfd_split="(1 1 2)", seed=15485863, avg_from=0.5, lateral=None,
+             restart=None, periodic=False):
     """Insert N spheres (d 1 mm, 2500 kg/m3) in an Lx x Ly base, let them settle
     (DEM only, in the script), then couple; the inlet superficial velocity steps
-    through levels = ((U [m/s], duration [s]), ...).  frozen: the DEM stops
-    integrating after settling (a fixed bed)."""
+    through levels = ((U [m/s], duration [s][, skip [s]]), ...) (skip: the start of
+    the level left out of its average, default avg_from x duration).  frozen: the DEM stops
+    integrating after settling (a fixed bed).  restart: instead of inserting and
+    settling, start from this LIGGGHTS restart (path relative to the case, written
+    by bed_settle with LIGGGHTS alone; its DEM/settled.dump must be in the case).
+    periodic: the DEM is periodic across x and y (no side walls: no wall friction
+    carrying part of the bed, no wall layering of eps); with lateral=(1, 1) the gas
+    is 1-D, so slip side walls on the CFD side are the same flow."""
     n = (round(Lx / cell), round(Ly / cell), round(H / cell))
     if lateral:                         # cells across the base (1, 1: a 1-D bed)
         n = (lateral[0], lateral[1], n[2])
-    T = sum(d for _, d in levels)
+    T = sum(lv[1] for lv in levels)
     box_case(case, (0, 0, 0), (Lx, Ly, H), n, U_in=(0, 0, levels[0][0]), U0=(0, 0, 0),
              deltaT=dt * interval, endTime=T, writeInterval=T,
              coupling=dict(demScript="DEM/in.liggghts", couplingInterval=interval,
                            voidage="centre", modelType=modelType))
     # stepped inlet velocity
     table, t = [], 0.0
-    for U, d in levels:
+    for U, d, *_ in levels:
         table.append(f"({t + (1e-9 if t > 0 else 0)!r} (0 0 {U}))")
         t += d
         table.append(f"({t!r} (0 0 {U}))")
@@ -298,10 +305,16 @@ functions
     foam(f"{case}/system/decomposeParDict", "dictionary",
          f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n {cfd_split}; }}\n")
     pre = f"processors {dem_split}\n" if nprocs > 1 else ""
-    walls = "".join(
-        f"fix w{i} all wall/gran model hooke/stiffness tangential history primitive type 1 {p}\n"
-        for i, p in enumerate((f"xplane 0.0", f"xplane {Lx}", "yplane 0.0", f"yplane {Ly}",
-                               "zplane 0.0", f"zplane {H}")))
+    walls = bed_walls(Lx, Ly, H, periodic)
+    if restart:
+        write(f"{case}/DEM/in.liggghts", restart_header(restart, dt, interval, pre=pre, extra=walls,
+                                                        boundary="p p f" if periodic else "f f f")
+              + bed_monitor(interval, frozen))
+        write(f"{case}/reference.txt", f"N {N}\nLx {Lx}\nLy {Ly}\nH {H}\ncell {cell}\nn {n[0]} {n[1]} {n[2]}\n"
+              f"dt {dt}\ninterval {interval}\nsettleSteps 0\n"
+              f"levels {' '.join(':'.join(str(a) for a in lv) for lv in levels)}\navgFrom {avg_from}\nmodelType {modelType}\n"
+              f"nprocs {nprocs}\n")
+        return
     dem = dem_header((0, 0, 0), (Lx, Ly, H), dt, interval, pre=pre, extra=walls)
     zfill = 0.0005 + N * 5.235988e-10 / 0.15 / (Lx * Ly)
     nsettle = round(settle / dt)
@@ -321,39 +334,154 @@ unfix ins
 run {nsettle}
 velocity all set 0. 0. 0.
 write_dump all custom DEM/settled.dump id x y z radius
-{"unfix integr" if frozen else ""}
+""" + bed_monitor(interval, frozen, computes=False)
+    write(f"{case}/DEM/in.liggghts", dem)
+    write(f"{case}/reference.txt", f"N {N}\nLx {Lx}\nLy {Ly}\nH {H}\ncell {cell}\nn {n[0]} {n[1]} {n[2]}\ndt {dt}\n"
+          f"interval {interval}\nsettleSteps {nsettle + 1}\nlevels {' '.join(':'.join(str(a) for a in lv) for lv in levels)}\n"
+          f"avgFrom {avg_from}\nmodelType {modelType}\n")
+
+
+def bed_walls(Lx, Ly, H, periodic=False):
+    """Primitive walls of the bed box; periodic: bottom and top only (x, y periodic)."""
+    planes = ("zplane 0.0", f"zplane {H}")
+    if not periodic:
+        planes = (f"xplane 0.0", f"xplane {Lx}", "yplane 0.0", f"yplane {Ly}") + planes
+    return "".join(
+        f"fix w{i} all wall/gran model hooke/stiffness tangential history primitive type 1 {p}\n"
+        for i, p in enumerate(planes))
+
+
+def bed_monitor(interval, frozen=False, computes=True):
+    """DEM/bed.dat: step, mean particle height, kinetic energy every interval."""
+    c = """compute zp all property/atom z
+compute zmean all reduce ave c_zp
+compute zmax all reduce max c_zp
+thermo_style custom step atoms ke c_zmean c_zmax
+thermo 10000
+thermo_modify lost ignore norm no
+""" if computes else ""
+    return c + f"""{"unfix integr" if frozen else ""}
 variable st equal step
 variable zm equal c_zmean
 variable ke equal ke
 fix pr all print {interval} "${{st}} ${{zm}} ${{ke}}" file DEM/bed.dat screen no title "# step zmean ke"
 """
-    write(f"{case}/DEM/in.liggghts", dem)
-    write(f"{case}/reference.txt", f"N {N}\nLx {Lx}\nLy {Ly}\nH {H}\ncell {cell}\nn {n[0]} {n[1]} {n[2]}\ndt {dt}\n"
-          f"interval {interval}\nsettleSteps {nsettle + 1}\nlevels {' '.join(f'{u}:{d}' for u, d in levels)}\n"
-          f"avgFrom {avg_from}\nmodelType {modelType}\n")
 
 
-def bed_levels(case):
-    """Time-averaged dP (bed only: inlet - outlet - gas column) and mean z per level.
-    Each level is averaged over its last (1 - avgFrom) part."""
+def restart_header(restart, dt, N, force="couple/cfd/force", pre="", extra="", boundary="f f f"):
+    """A coupled DEM script starting from a restart of a bed_settle run (same
+    materials; the restart's step counter is 0 = CFD time 0)."""
+    return f"""units si
+atom_style granular
+atom_modify map array
+boundary {boundary}
+newton off
+communicate single vel yes
+{pre}read_restart {restart}
+neighbor 0.0002 bin
+neigh_modify delay 0
+fix m1 all property/global kn peratomtypepair 1 800
+fix m2 all property/global kt peratomtypepair 1 228.6
+fix m3 all property/global gamman peratomtypepair 1 2343.7
+fix m4 all property/global gammat peratomtypepair 1 2343.7
+fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
+pair_style gran model hooke/stiffness tangential history
+pair_coeff * *
+timestep {dt}
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix integr all nve/sphere
+{extra}
+fix cfd all couple/cfd couple_every {N} mpi
+fix cfd2 all {force}
+"""
+
+
+def bed_settle(folder, N=3000, Lx=0.016, Ly=0.008, H=0.1, dt=5e-6, settle=0.25, seed=15485863,
+               periodic=False):
+    """LIGGGHTS alone: insert N of the paper's spheres in an Lx x Ly x H box (the
+    materials of dem_header, the walls of bed_walls), let them settle under gravity
+    for `settle` s, write folder/settled.restart and folder/settled.dump.
+    Returns the script's path (run it in folder's parent: paths are DEM/...)."""
+    name = os.path.basename(folder.rstrip("/"))
+    dem = dem_header((0, 0, 0), (Lx, Ly, H), dt, 1, extra=bed_walls(Lx, Ly, H, periodic),
+                     boundary="p p f" if periodic else "f f f").split("fix cfd all")[0]
+    zfill = 0.0005 + N * 5.235988e-10 / 0.15 / (Lx * Ly)
+    dem += f"""fix pts all particletemplate/sphere 49979687 atom_type 1 density constant {RHO_P} radius constant 0.0005
+fix pdd all particledistribution/discrete 67867967 1 pts 1.0
+region fill block 0.0005 {Lx - 0.0005} 0.0005 {Ly - 0.0005} 0.0005 {zfill} units box
+fix ins all insert/pack seed {seed} distributiontemplate pdd vel constant 0. 0. -0.3 &
+    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
+compute zp all property/atom z
+compute zmean all reduce ave c_zp
+compute zmax all reduce max c_zp
+thermo_style custom step atoms ke c_zmean c_zmax
+thermo 10000
+thermo_modify lost ignore norm no
+run 1
+unfix ins
+run {round(settle / dt)}
+velocity all set 0. 0. 0.
+reset_timestep 0
+write_restart {name}/settled.restart
+write_dump all custom {name}/settled.dump id x y z radius
+"""
+    write(f"{folder}/in.settle", dem)
+    return f"{folder}/in.settle"
+
+
+def bed_series(case):
+    """Time series of the bed: t, dP of the bed (inlet - outlet - gas column) [Pa],
+    mean particle height [m], per CFD step; and the levels ((U, duration, skip), ...)."""
     ref = {}
     for l in open(f"{case}/reference.txt"):
         k, *v = l.split()
         ref[k] = v
-    levels = [tuple(float(a) for a in s.split(":")) for s in ref["levels"]]
+    levels = []
+    for s in ref["levels"]:
+        v = [float(a) for a in s.split(":")]
+        levels.append((v[0], v[1], v[2] if len(v) > 2 else float(ref["avgFrom"][0]) * v[1]))
     H = float(ref["H"][0])
-    avg_from = float(ref["avgFrom"][0])
     pin = {round(r[0], 9): r[1] for r in read_table(f"{case}/postProcessing/pInlet/0/surfaceFieldValue.dat")}
     pout = {round(r[0], 9): r[1] for r in read_table(f"{case}/postProcessing/pOutlet/0/surfaceFieldValue.dat")}
     dt = float(ref["dt"][0])
     s0 = int(ref["settleSteps"][0])
-    bed = [((r[0] - s0) * dt, r[1]) for r in read_table(f"{case}/DEM/bed.dat")]
+    bed = {round((r[0] - s0) * dt, 9): r[1] for r in read_table(f"{case}/DEM/bed.dat")}
+    ts = sorted(t for t in pin if t in pout)
+    dp = [RHO_F * (pin[t] - pout[t]) - RHO_F * G * H for t in ts]
+    z = [bed.get(t, float("nan")) for t in ts]
+    return ts, dp, z, levels
+
+
+def whole_cycles(t, z, a, b, halfwidth=0.04):
+    """Sub-window [ta, tb] of [a, b] from the first to the last local minimum of the
+    bed height z(t) (minimum within +-halfwidth s): an average over whole cycles of a
+    slugging bed, where the bed's momentum is the same at both ends.  None when
+    fewer than two minima (no cycle)."""
+    idx = [i for i, ti in enumerate(t) if a < ti <= b + 1e-12]
+    mins = []
+    for i in idx:
+        near = [z[j] for j in idx if abs(t[j] - t[i]) <= halfwidth]
+        if z[i] == min(near) and t[i] - a >= halfwidth and b - t[i] >= halfwidth:
+            mins.append(t[i])
+    return (mins[0], mins[-1], len(mins) - 1) if len(mins) >= 2 else None
+
+
+def bed_levels(case, cycles=False, details=False):
+    """Time-averaged dP (bed only: inlet - outlet - gas column) and mean z per level.
+    Each level (U, duration[, skip]) is averaged from skip (default avgFrom x
+    duration) to its end; cycles: over whole cycles of the bed height within that
+    window (whole_cycles) when it has some."""
+    t, dp, z, levels = bed_series(case)
     out, t0 = [], 0.0
-    for U, d in levels:
-        a, b = t0 + avg_from * d, t0 + d
-        dps = [RHO_F * (pin[t] - pout[t]) - RHO_F * G * H for t in pin if a < t <= b + 1e-12 and t in pout]
-        zs = [z for t, z in bed if a < t <= b + 1e-12]
-        out.append((U, sum(dps) / len(dps), sum(zs) / len(zs) if zs else float("nan")))
+    for U, d, skip in levels:
+        a, b, n = t0 + skip, t0 + d, 0
+        if cycles:
+            w = whole_cycles(t, z, a, b)
+            if w:
+                a, b, n = w
+        sel = [i for i, ti in enumerate(t) if a < ti <= b + 1e-12]
+        row = (U, sum(dp[i] for i in sel) / len(sel), sum(z[i] for i in sel) / len(sel))
+        out.append(row + ((a, b, n),) if details else row)
         t0 += d
     return out
 

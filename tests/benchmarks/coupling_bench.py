@@ -4,7 +4,14 @@ cells (cases/templates/bed-64x8x800), a fixed number of DEM steps coupled
 (cfdDemFoam + couplingModel liggghts, couplingInterval 100) against LIGGGHTS alone
 on the same particles (the same restart) in the same invocation.
 Writes tests/benchmarks/results/coupling.json and coupling.png.
-usage: coupling_bench.py [steps]   (default 5000 DEM steps; env CFDDEM_BUILD)"""
+
+The machine is shared: each run is repeated (default 3) and the best kept.  The
+primary figure is CPU time (user + sys of the run's processes, all ranks, from
+getrusage) of the stepping alone: the CPU of a run of `steps` DEM steps minus that
+of a run of one coupling interval (start-up: mesh, restart, LIGGGHTS set-up),
+for both codes alike.  Wall-clock ratios (LIGGGHTS' loop time against the coupled
+run's own timer) are reported beside it.
+usage: coupling_bench.py [steps [repeats]]   (default 3000 DEM steps, 3; env CFDDEM_BUILD)"""
 import json
 import os
 import re
@@ -12,13 +19,15 @@ import shutil
 import subprocess
 import sys
 import time
+import resource
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(root, "coupling", "tools"))
 import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
-steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
+steps = int(sys.argv[1]) if len(sys.argv) > 1 else 3000
+repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
 shutil.rmtree(work, ignore_errors=True)
@@ -62,7 +71,16 @@ ck.write(f"{work}/in.prep", prep)
 ck.run([lmp, "-in", "in.prep"], work, "log.prep", env=env)
 
 
-def dem_script(procs, coupled):
+def cpu_run(cmd, cwd, log):
+    """Run cmd; return (output, CPU seconds of it and its children)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    _, out = ck.run(cmd, cwd, log, env=env)
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return out, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+
+
+def dem_script(procs, coupled, nsteps=None):
+    nsteps = steps if nsteps is None else nsteps
     s = common.format(procs=procs).replace("region domain block 0 0.064 0 0.008 0 0.8 units box\n", "")
     s += f"""read_restart bed.restart
 neighbor 0.0002 bin
@@ -77,55 +95,84 @@ thermo 1000
     if coupled:
         s += f"fix cfd all couple/cfd couple_every {interval} mpi\nfix cfd2 all couple/cfd/force\n"
     else:
-        s += f"run {steps}\n"
+        s += f"run {nsteps}\n"
     return s
 
 
 results = {}
+timer = re.compile(r"cfdDem timing \[s\]: total (\S+) dem (\S+) exchange (\S+) locate (\S+) voidage (\S+) "
+                   r"force (\S+) cfd (\S+) couplings (\d+) particles (\d+) demSteps (\d+)")
 for np_ in (1, 2):
     procs = "* 1 *" if np_ == 1 else "1 1 2"
     mpi = [] if np_ == 1 else ["mpirun", "-np", "2", "--oversubscribe"]
-    # LIGGGHTS alone
-    ck.write(f"{work}/in.alone", dem_script(procs, False))
-    _, out = ck.run(mpi + [lmp, "-in", "in.alone"], work, f"log.alone.np{np_}", env=env)
-    t_alone = float(re.findall(r"Loop time of ([0-9.eE+-]+)", out)[-1])
-    # coupled
+    # coupled case (the template, run for `steps` or for one interval)
     case = f"{work}/coupled-np{np_}"
     shutil.copytree(os.path.join(root, "cases/templates/bed-64x8x800"), case)
     ck.coupling_properties(case, demScript="../in.coupled", couplingInterval=interval,
                            voidage="centre", modelType="B")
-    cd = open(f"{case}/system/controlDict").read()
-    cd = re.sub(r"endTime\s+[^;]+;", f"endTime {steps * dt};", cd)
-    cd = re.sub(r"writeInterval\s+[^;]+;", f"writeInterval {steps * dt};", cd)
-    open(f"{case}/system/controlDict", "w").write(cd)
     ck.write(f"{work}/in.coupled", dem_script(procs, True).replace("read_restart bed.restart", "read_restart ../bed.restart"))
     ck.run(["blockMesh"], case, "log.blockMesh", env=env)
     cmd = ["cfdDemFoam"]
     if np_ > 1:
         ck.run(["decomposePar", "-force"], case, "log.decomposePar", env=env)
         cmd = mpi + cmd + ["-parallel"]
-    _, out = ck.run(cmd, case, "log.cfdDemFoam", env=env)
-    m = re.search(r"cfdDem timing \[s\]: total (\S+) dem (\S+) exchange (\S+) locate (\S+) voidage (\S+) "
-                  r"force (\S+) cfd (\S+) couplings (\d+) particles (\d+) demSteps (\d+)", out)
-    tot, dem, exch, loc, void, force, cfd = (float(m.group(i)) for i in range(1, 8))
-    nsteps, npart = int(m.group(10)), int(m.group(9))
+    cd0 = open(f"{case}/system/controlDict").read()
+
+    def coupled(n):
+        cd = re.sub(r"endTime\s+[^;]+;", f"endTime {n * dt};", cd0)
+        cd = re.sub(r"writeInterval\s+[^;]+;", f"writeInterval {n * dt};", cd)
+        open(f"{case}/system/controlDict", "w").write(cd)
+        out, cpu = cpu_run(cmd, case, "log.cfdDemFoam")
+        return timer.search(out), cpu
+
+    def alone(n):
+        ck.write(f"{work}/in.alone", dem_script(procs, False, n))
+        out, cpu = cpu_run(mpi + [lmp, "-in", "in.alone"], work, f"log.alone.np{np_}")
+        return float(re.findall(r"Loop time of ([0-9.eE+-]+)", out)[-1]), cpu
+
+    best = {}
+    for rep in range(repeats):
+        t_alone, c_alone = alone(steps)
+        _, c_alone0 = alone(interval)
+        m, c_cpl = coupled(steps)
+        _, c_cpl0 = coupled(interval)
+        tot = float(m.group(1))
+        cand = {"alone_wall": t_alone, "alone_cpu": c_alone - c_alone0,
+                "coupled_wall": tot, "coupled_cpu": c_cpl - c_cpl0}
+        print(f"np {np_} repeat {rep + 1}: " + ", ".join(f"{k} {v:.3f} s" for k, v in cand.items()), flush=True)
+        for k, v in cand.items():
+            best[k] = min(best.get(k, 1e300), v)
+        if tot == best["coupled_wall"]:
+            split = dict(zip(("dem", "exchange", "locate", "voidage", "force", "cfd"),
+                             (float(m.group(i)) for i in range(2, 8))))
+            nsteps, npart = int(m.group(10)), int(m.group(9))
+    nst = steps - interval          # the steps the CPU differences cover
     r = {
-        "particles": npart, "dem_steps": nsteps, "coupling_interval": interval,
-        "dem_alone_seconds": t_alone, "coupled_seconds": tot,
-        "dem_alone_particle_steps_per_s": npart * steps / t_alone,
-        "coupled_particle_steps_per_s": npart * nsteps / tot,
-        "split_seconds": {"dem": dem, "exchange": exch, "locate": loc, "voidage": void,
-                          "force": force, "cfd": cfd},
+        "particles": npart, "dem_steps": nsteps, "coupling_interval": interval, "repeats": repeats,
+        "dem_alone_wall_seconds": best["alone_wall"], "coupled_wall_seconds": best["coupled_wall"],
+        "dem_alone_cpu_seconds": best["alone_cpu"], "coupled_cpu_seconds": best["coupled_cpu"],
+        "cpu_seconds_cover_steps": nst,
+        "dem_alone_particle_steps_per_s": npart * steps / best["alone_wall"],
+        "coupled_particle_steps_per_s": npart * nsteps / best["coupled_wall"],
+        "dem_alone_particle_steps_per_cpu_s": npart * nst / best["alone_cpu"],
+        "coupled_particle_steps_per_cpu_s": npart * nst / best["coupled_cpu"],
+        "split_seconds": split,
     }
-    r["coupled_over_dem"] = r["coupled_particle_steps_per_s"] / r["dem_alone_particle_steps_per_s"]
+    r["coupled_over_dem_cpu"] = r["coupled_particle_steps_per_cpu_s"] / r["dem_alone_particle_steps_per_cpu_s"]
+    r["coupled_over_dem_wall"] = r["coupled_particle_steps_per_s"] / r["dem_alone_particle_steps_per_s"]
     results[f"np{np_}"] = r
-    print(f"np {np_}: LIGGGHTS alone {r['dem_alone_particle_steps_per_s']:.3g} p-steps/s, coupled "
-          f"{r['coupled_particle_steps_per_s']:.3g} p-steps/s, ratio {r['coupled_over_dem']:.3f}; split {r['split_seconds']}")
+    print(f"np {np_}: LIGGGHTS alone {r['dem_alone_particle_steps_per_cpu_s']:.3g} p-steps/CPU-s, coupled "
+          f"{r['coupled_particle_steps_per_cpu_s']:.3g}: ratio (CPU) {r['coupled_over_dem_cpu']:.3f}, "
+          f"(wall) {r['coupled_over_dem_wall']:.3f}; split of the best coupled run {split}", flush=True)
 
 summary = {
     "benchmark": "coupling: paper's dry bed, 25000 spheres, 16x2x200 cells, couplingInterval 100",
-    "coupled_over_dem": results["np1"]["coupled_over_dem"],
-    "coupled_over_dem_np2": results["np2"]["coupled_over_dem"],
+    "measure": "coupled_over_dem*: particle-steps per CPU second (user+sys, all ranks) of the stepping, "
+               "best of the repeats; *_wall: the same from wall-clock loop times",
+    "coupled_over_dem": results["np1"]["coupled_over_dem_cpu"],
+    "coupled_over_dem_np2": results["np2"]["coupled_over_dem_cpu"],
+    "coupled_over_dem_wall": results["np1"]["coupled_over_dem_wall"],
+    "coupled_over_dem_np2_wall": results["np2"]["coupled_over_dem_wall"],
     "target": 0.70,
     "date": time.strftime("%Y-%m-%d %H:%M"),
     "runs": results,
@@ -139,15 +186,19 @@ try:
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.5))
     labels = ["np1", "np2"]
-    ax[0].bar([0, 1], [results[k]["dem_alone_particle_steps_per_s"] for k in labels], 0.35, label="LIGGGHTS alone")
-    ax[0].bar([0.35, 1.35], [results[k]["coupled_particle_steps_per_s"] for k in labels], 0.35, label="coupled")
-    ax[0].set_xticks([0.17, 1.17]); ax[0].set_xticklabels(labels); ax[0].set_ylabel("particle-steps / s"); ax[0].legend()
+    ax[0].bar([0, 1], [results[k]["dem_alone_particle_steps_per_cpu_s"] for k in labels], 0.35, label="LIGGGHTS alone")
+    ax[0].bar([0.35, 1.35], [results[k]["coupled_particle_steps_per_cpu_s"] for k in labels], 0.35, label="coupled")
+    for x, k in zip([0.35, 1.35], labels):
+        ax[0].text(x, results[k]["coupled_particle_steps_per_cpu_s"], f"{results[k]['coupled_over_dem_cpu']:.2f}",
+                   ha="center", va="bottom", fontsize=8)
+    ax[0].set_xticks([0.17, 1.17]); ax[0].set_xticklabels(labels); ax[0].set_ylabel("particle-steps / CPU s (all ranks)")
+    ax[0].axhline(0, color="k", lw=0.5); ax[0].legend(fontsize=7)
     bottom = [0, 0]
     for part in ("dem", "exchange", "locate", "voidage", "force", "cfd"):
         v = [results[k]["split_seconds"][part] for k in labels]
         ax[1].bar([0, 1], v, bottom=bottom, label=part)
         bottom = [a + b for a, b in zip(bottom, v)]
-    ax[1].set_xticks([0, 1]); ax[1].set_xticklabels(labels); ax[1].set_ylabel("coupled run, s"); ax[1].legend(fontsize=7)
+    ax[1].set_xticks([0, 1]); ax[1].set_xticklabels(labels); ax[1].set_ylabel("coupled run, wall s (best)"); ax[1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out.replace(".json", ".png"), dpi=100)
 except Exception as e:

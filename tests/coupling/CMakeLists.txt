@@ -26,3 +26,9 @@ cfddem_add_test(coupling_packed_bed LABEL coupling TIMEOUT 300
 # an unknown couplingProperties entry (typo) stops cfdDemFoam before the first step, naming file and entry
 cfddem_add_test(coupling_bad_input LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_bad_input.py)
+# fluidization curve (short): fixed-bed dP vs the Di Felice sum, fluidized dP = W/A (model A and B), U_mf
+cfddem_add_test(coupling_fluidization_curve LABEL coupling TIMEOUT 420 PROCESSORS 2
+    COMMAND ${_dir}/run_case.sh fluidization-curve --short)
+# the fluidized bed serial vs mpirun -np 2 (DEM split in x, CFD in z): time-averaged dP and bed height (2 %)
+cfddem_add_test(coupling_fluidization_np2 LABEL coupling TIMEOUT 420 PROCESSORS 2
+    COMMAND ${_dir}/run_case.sh fluidization-curve --np2)

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Fluidization curve checks (run by Allrun after the cases):
+  fixed bed (U <= 0.85 U_mf,ref): dP against the Di Felice sum at the measured eps (2 %)
+      and Ergun at the measured layer eps (printed, reference only);
+  fluidized (U >= 1.15 U_mf,ref): time-averaged dP = buoyant bed weight / area (2 %),
+      model B and A, averaged over whole slugging cycles of the bed height;
+  U_mf from the curve (fixed-bed fit a U + b U^2 meets the measured plateau) against the
+      fixed-bed Di Felice force balance at the measured eps (10 %); Wen & Yu printed;
+  --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %).
+Writes fluidization.csv and fluidization.png."""
+import math
+import os
+import sys
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "coupling", "tools"))
+import casekit as ck
+
+np2 = "--np2" in sys.argv
+chk = ck.Checks()
+cases = [l.split() for l in open(os.path.join(here, "cases.txt"))]
+first = os.path.join(here, cases[0][0])
+
+# --- independent references at the measured eps (the settled bed, centre binning) --------
+W = ck.bed_weight_per_area(first)
+P, eps_i, eps, n, h, A = ck.bed_cells(first)
+zs = [p[2] for p in P]
+H_bed = 2 * sum(zs) / len(zs)
+eps_bulk = 1 - sum(4 / 3 * math.pi * p[3] ** 3 for p in P) / (A * H_bed)
+U_mf_ref = ck.bisect(lambda U: ck.difelice_bed_dp(first, U) - W, 0.05, 3.0)
+U_mf_ergun = ck.bisect(lambda U: ck.ergun_bed_dp(first, U) - W, 0.05, 3.0)
+d, g = 0.001, ck.G
+Ar = ck.RHO_F * (ck.RHO_P - ck.RHO_F) * g * d ** 3 / ck.MU_F ** 2
+U_wy = (math.sqrt(33.7 ** 2 + 0.0408 * Ar) - 33.7) * ck.MU_F / (ck.RHO_F * d)
+# the same force balance at eps = 0.40 (physics.md: 0.581 m/s, Ergun 0.560 m/s)
+Vp = 4 / 3 * math.pi * (d / 2) ** 3
+w04 = (1 - 0.4) * (ck.RHO_P - ck.RHO_F) * g          # buoyant weight per bed volume
+U_04 = ck.bisect(lambda U: ck.difelice_bed_dpdl(U, 0.4, d) - w04, 0.05, 3.0)
+U_04e = ck.bisect(lambda U: ck.ergun_dpdl(U, 0.4, d) - w04, 0.05, 3.0)
+print(f"bed: {len(P)} particles, 2 x mean height {H_bed * 1e3:.2f} mm, bulk eps {eps_bulk:.4f}, "
+      f"mean eps of the particles' cells {sum(eps_i) / len(eps_i):.4f}")
+print(f"buoyant weight / area W/A = {W:.2f} Pa")
+print(f"U_mf references: Di Felice force balance at the measured eps {U_mf_ref:.4f} m/s, Ergun {U_mf_ergun:.4f} m/s;"
+      f" at eps 0.40: Di Felice {U_04:.4f} m/s (physics.md 0.581), Ergun {U_04e:.4f} (0.560);"
+      f" Wen & Yu {U_wy:.4f} m/s (0.537)")
+
+rows = []
+series = {}
+for name, nprocs in cases:
+    case = os.path.join(here, name)
+    model = open(f"{case}/reference.txt").read().split("modelType")[1].split()[0]
+    levels = ck.bed_levels(case, cycles=True, details=True)
+    Umax = max(l[0] for l in levels)
+    seen_max, pts = False, []
+    for U, dp, zm, (a, b, ncyc) in levels:
+        direction = "falling" if seen_max else "rising"
+        seen_max = seen_max or U == Umax
+        ref = ck.difelice_bed_dp(case, U) if U < 1.5 * U_mf_ref else float("nan")
+        erg = ck.ergun_bed_dp(case, U) if U < 1.5 * U_mf_ref else float("nan")
+        rows.append((name, model, int(nprocs), direction, U, dp, zm, a, b, ncyc, ref, erg, W))
+        pts.append((direction, U, dp, zm, ncyc))
+        print(f"[{name}] {direction:7s} U = {U:.3f} m/s: dP = {dp:8.3f} Pa (dP/(W/A) {dp / W:.4f}), mean z "
+              f"{zm * 1e3:.3f} mm, averaged {a:.3f}-{b:.3f} s ({ncyc} whole cycles); Di Felice sum {ref:.3f} Pa, "
+              f"Ergun {erg:.3f} Pa")
+    series[name] = (model, pts)
+
+if not np2:
+    for name, (model, pts) in series.items():
+        for direction, U, dp, zm, ncyc in pts:
+            if direction == "rising" and U <= 0.85 * U_mf_ref:
+                chk.rel(f"[{name}] fixed bed U = {U} m/s: dP against the Di Felice sum at the measured eps",
+                        dp, ck.difelice_bed_dp(os.path.join(here, name), U), 0.02)
+            if U >= 1.15 * U_mf_ref:
+                chk.rel(f"[{name}] fluidized U = {U} m/s ({direction}): dP against W/A", dp, W, 0.02)
+                chk.true(f"[{name}] fluidized U = {U} m/s: averaged over whole cycles", ncyc >= 1, f"({ncyc})")
+        # U_mf from the curve: fixed-bed branch (rising, dP < 0.9 plateau) fitted with a U + b U^2
+        rise = [(U, dp) for dr, U, dp, _, _ in pts if dr == "rising"]
+        plateau = [dp for dr, U, dp, _, _ in pts if U >= 1.15 * U_mf_ref]
+        Pm = sum(plateau) / len(plateau)
+        fix = [(U, dp) for U, dp in rise if dp < 0.9 * Pm]
+        s11 = sum(U ** 2 for U, _ in fix); s12 = sum(U ** 3 for U, _ in fix); s22 = sum(U ** 4 for U, _ in fix)
+        r1 = sum(U * dp for U, dp in fix); r2 = sum(U * U * dp for U, dp in fix)
+        det = s11 * s22 - s12 * s12
+        a_, b_ = (r1 * s22 - r2 * s12) / det, (s11 * r2 - s12 * r1) / det
+        U_mf = (-a_ + math.sqrt(a_ * a_ + 4 * b_ * Pm)) / (2 * b_)
+        print(f"[{name}] fixed-bed fit dP = {a_:.2f} U + {b_:.2f} U^2 over {len(fix)} points, plateau {Pm:.2f} Pa")
+        chk.rel(f"[{name}] U_mf from the curve against the Di Felice force balance at the measured eps",
+                U_mf, U_mf_ref, 0.10)
+        print(f"[{name}] U_mf from the curve {U_mf:.4f} m/s; Wen & Yu {U_wy:.4f} m/s ({(U_mf / U_wy - 1) * 100:+.1f} %)")
+        series[name] = (model, pts, U_mf)
+else:
+    (_, p1), (_, p2) = series["B-np1"], series["B-np2"]
+    for (_, U, dp1, z1, _), (_, _, dp2, z2, _) in zip(p1, p2):
+        chk.rel(f"U = {U} m/s: time-averaged dP, np 2 (DEM x-split, CFD z-split) against serial", dp2, dp1, 0.02)
+        chk.rel(f"U = {U} m/s: time-averaged mean bed height, np 2 against serial", z2, z1, 0.02)
+        chk.rel(f"U = {U} m/s: serial dP against W/A", dp1, W, 0.02)
+
+with open(os.path.join(here, "fluidization.csv"), "w") as f:
+    f.write("case,modelType,ranks,direction,U_m_s,dP_Pa,mean_z_m,avg_from_s,avg_to_s,whole_cycles,"
+            "DiFelice_sum_Pa,Ergun_Pa,W_over_A_Pa\n")
+    for r in rows:
+        f.write(",".join(f"{v:.6g}" if isinstance(v, float) else str(v) for v in r) + "\n")
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    Us = [0.02 * k for k in range(1, 76)]
+    Uf = [u for u in Us if u <= 1.5 * U_mf_ref]
+    ax.plot(Uf, [ck.difelice_bed_dp(first, u) for u in Uf], "k-", lw=1, label="fixed bed: Di Felice sum, measured eps")
+    ax.plot(Uf, [ck.ergun_bed_dp(first, u) for u in Uf], "k--", lw=1, label="fixed bed: Ergun, measured eps")
+    ax.axhline(W, color="gray", lw=1, label=f"W/A = {W:.1f} Pa")
+    ax.axvline(U_mf_ref, color="gray", ls=":", lw=1, label=f"U_mf Di Felice balance {U_mf_ref:.3f} m/s")
+    ax.axvline(U_wy, color="gray", ls="-.", lw=1, label=f"U_mf Wen & Yu {U_wy:.3f} m/s")
+    style = {"rising": "o", "falling": "v"}
+    for name, s in series.items():
+        for direction in ("rising", "falling"):
+            q = [(U, dp) for dr, U, dp, _, _ in s[1] if dr == direction]
+            if q:
+                ax.plot(*zip(*q), style[direction], mfc="none" if direction == "falling" else None,
+                        label=f"{name} (model {s[0]}) {direction}")
+    ax.set_xlabel("superficial gas velocity U [m/s]")
+    ax.set_ylabel("bed pressure drop dP [Pa]")
+    ax.set_ylim(0, 1.35 * W)
+    ax.set_title(f"{len(P)} spheres 1 mm, 8 x 8 mm periodic column")
+    ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, "fluidization.png"), dpi=110)
+    print("wrote fluidization.csv, fluidization.png")
+except Exception as e:
+    print("no plot:", e)
+chk.done()
