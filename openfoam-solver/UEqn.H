@@ -36,7 +36,8 @@ UEqn.relax();
 // grad p.  Interpolating A/(eps w) (not 1/A) adds the resistances of the two
 // half cells in series, so the pressure drop across the face at a bed
 // surface is the bed's half-cell drag.  On boundaries: the cell's values.
-const volScalarField AbyEps("AbyEps", UEqn.A()/(voidfraction*gradpWeightc));
+const volScalarField A("A", UEqn.A());
+const volScalarField AbyEps("AbyEps", A/(voidfraction*gradpWeightc));
 surfaceScalarField AbyEpsf("AbyEpsf", fvc::interpolate(AbyEps));
 surfaceScalarField gradpWeight("gradpWeight", fvc::interpolate(gradpWeightc));
 
@@ -49,7 +50,7 @@ forAll(voidfractionf.boundaryField(), patchi)
         gradpWeight.boundaryFieldRef()[patchi] =
             gradpWeightc.boundaryField()[patchi].patchInternalField();
         AbyEpsf.boundaryFieldRef()[patchi] =
-            UEqn.A()().boundaryField()[patchi].patchInternalField()
+            A.boundaryField()[patchi].patchInternalField()
            /(voidfractionf.boundaryField()[patchi]*gradpWeight.boundaryField()[patchi]);
     }
 }

@@ -63,7 +63,7 @@ while (pimple.correctNonOrthogonal())
         {
             // U from the cell's momentum balance with the face forces
             // (OpenFOAM's usual form)
-            U = (H + reconstruct(phig - gradpWeight*AbyEpsf*pEqn.flux()))/UEqn.A();
+            U = (H + reconstruct(phig - gradpWeight*AbyEpsf*pEqn.flux()))/A;
         }
         U.correctBoundaryConditions();
     }
