@@ -119,7 +119,13 @@ for np_ in (1, 2):
     cd0 = open(f"{case}/system/controlDict").read()
 
     def coupled(n):
-        cd = re.sub(r"endTime\s+[^;]+;", f"endTime {n * dt};", cd0)
+        # every run from time 0: no time folders of the previous run
+        for d in [case] + [f"{case}/{p}" for p in os.listdir(case) if p.startswith("processor")]:
+            for t in os.listdir(d):
+                if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
+                    shutil.rmtree(f"{d}/{t}")
+        cd = re.sub(r"startFrom\s+[^;]+;", "startFrom startTime;", cd0)
+        cd = re.sub(r"endTime\s+[^;]+;", f"endTime {n * dt};", cd)
         cd = re.sub(r"writeInterval\s+[^;]+;", f"writeInterval {n * dt};", cd)
         open(f"{case}/system/controlDict", "w").write(cd)
         out, cpu = cpu_run(cmd, case, "log.cfdDemFoam")
