@@ -77,6 +77,9 @@ if not np2:
         plateau = [dp for dr, U, dp, _, _ in pts if U >= 1.15 * U_mf_ref]
         Pm = sum(plateau) / len(plateau)
         fix = [(U, dp) for U, dp in rise if dp < 0.9 * Pm]
+        if len(fix) < 2:
+            print(f"[{name}] {len(fix)} fixed-bed point(s): no U_mf fit (needs 2)")
+            continue
         s11 = sum(U ** 2 for U, _ in fix); s12 = sum(U ** 3 for U, _ in fix); s22 = sum(U ** 4 for U, _ in fix)
         r1 = sum(U * dp for U, dp in fix); r2 = sum(U * U * dp for U, dp in fix)
         det = s11 * s22 - s12 * s12
