@@ -120,7 +120,33 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
 
     const int ntypes = registry.max_type();
     double thetaMax = 0.0;
-    for (int t = 1; t <= ntypes; ++t) thetaMax = std::max(thetaMax, contactAngle_[t]);
+    for (int t = 1; t <= ntypes; ++t)
+    {
+        // the regression (15)-(22) is fitted for wetting liquids: 0 <= theta <= 90 degrees
+        if (!(contactAngle_[t] >= 0.0 && contactAngle_[t] <= 0.5*M_PI + 1e-12))
+        {
+            char msg[256];
+            snprintf(msg, sizeof(msg), "%s: fix property/global contactAngle, atom type %d: value %g degrees, "
+                     "need 0 <= contactAngle <= 90", CALLER, t, contactAngle_[t]*180.0/M_PI);
+            error->all(FLERR, msg);
+        }
+        thetaMax = std::max(thetaMax, contactAngle_[t]);
+    }
+    // V^ of equal wet spheres of each type: outside 1e-5 ... 0.05 the regression is extrapolated
+    for (int t = 1; t <= ntypes && comm->me == 0; ++t)
+    {
+        if (!(liquidContent_[t] > 0.0)) continue;
+        const double Vhat = Mikami::scaledVolume(Mikami::pairVolume(liquidContent_[t], 1.0, liquidContent_[t], 1.0),
+                                                 1.0, Mikami::VolumeScaling(scaling_));
+        if (Vhat < 1e-5 || Vhat > 0.05)
+        {
+            char msg[300];
+            snprintf(msg, sizeof(msg), "%s: atom type %d: liquidContent %g gives bridge volume V^ = %g, outside "
+                     "1e-5 ... 0.05 where the Mikami regression is sensible (extrapolated)", CALLER, t,
+                     liquidContent_[t], Vhat);
+            error->warning(FLERR, msg);
+        }
+    }
     if (thetaMax > 0.0 && comm->me == 0)
     {
         char msg[400];
