@@ -9,12 +9,16 @@
 #include "fix.h"
 #include "update.h"
 #include "error.h"
+#include "domain.h"
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <cstring>
+#include <cstdio>
+#include <iostream>
+#include <cstdlib>
 
 #ifdef CFDDEM_HAVE_MIKAMI
 extern "C" int cfddem_mikami_plugin_version();
@@ -22,6 +26,27 @@ extern "C" int cfddem_mikami_plugin_version();
 
 namespace cfdDemLiggghts
 {
+
+namespace
+{
+    // LIGGGHTS' error->all() ends the process with exit(1) after writing its message to
+    // the screen (here /dev/null) and the log: repeat the log's last ERROR line on stderr,
+    // so the user sees why the run stopped and which file to read.
+    std::string exitLog, exitScript;
+    bool exitReport = false;
+    void reportLiggghtsExit()
+    {
+        if (!exitReport) return;
+        std::ifstream in(exitLog);
+        std::string line, last;
+        while (std::getline(in, line))
+            if (line.compare(0, 5, "ERROR") == 0) last = line;
+        std::cout.flush();
+        if (!last.empty())
+            std::fprintf(stderr, "\ncfdDem: LIGGGHTS stopped in DEM script %s:\n    %s\n    (full LIGGGHTS output in %s)\n",
+                         exitScript.c_str(), last.c_str(), exitLog.c_str());
+    }
+}
 
 int demEngine::mikamiPluginVersion()
 {
@@ -78,6 +103,11 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
         {
             throw std::runtime_error("cannot open DEM script " + script);
         }
+        probe.peek();                        // a directory opens but cannot be read
+        if (!probe.good())
+        {
+            throw std::runtime_error("cannot read DEM script " + script + " (a directory, empty or unreadable)");
+        }
     }
     const std::string coupleEvery = coupleEveryToken(script);
 
@@ -100,6 +130,10 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    exitLog = logFile;
+    exitScript = script;
+    if (!exitReport) std::atexit(reportLiggghtsExit);
+    exitReport = true;
     lmp_ = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), comm_);
 
     mikamiPluginVersion();
@@ -123,6 +157,7 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
 
 demEngine::~demEngine()
 {
+    exitReport = false;
     delete lmp_;
     MPI_Comm_free(&comm_);
     if (ownsMpi_)
@@ -149,6 +184,20 @@ void demEngine::run(int nSteps)
     if (!firstRun_) cmd += " pre no post no";     // nothing changed but per-atom data
     firstRun_ = false;
     lmp_->input->one(cmd.c_str());
+}
+
+void demEngine::box(double lo[3], double hi[3]) const
+{
+    for (int d = 0; d < 3; ++d)
+    {
+        lo[d] = lmp_->domain->boxlo[d];
+        hi[d] = lmp_->domain->boxhi[d];
+    }
+}
+
+void demEngine::command(const std::string& line)
+{
+    lmp_->input->one(line.c_str());
 }
 
 void demEngine::densityRange(double& lo, double& hi) const

@@ -55,6 +55,12 @@ public:
     //- The `couple_every` of the script's fix couple/cfd (-1 when absent)
     int coupleEvery() const { return coupleEvery_; }
 
+    //- Global DEM box [m] (LIGGGHTS' domain boxlo, boxhi)
+    void box(double lo[3], double hi[3]) const;
+
+    //- One LIGGGHTS command (e.g. write_restart), on every rank
+    void command(const std::string& line);
+
     //- Smallest and largest particle density [kg/m3] over all particles
     void densityRange(double& lo, double& hi) const;
 
