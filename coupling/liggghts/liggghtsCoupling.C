@@ -39,7 +39,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     {
         "demScript", "couplingInterval", "voidage", "drag", "modelType",
         "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
-        "gasVelocity"
+        "gasVelocity", "guard"
     };
     static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
@@ -110,7 +110,8 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
 Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const fvMesh& mesh)
 :
     couplingModel(dict, mesh),
-    locate_(mesh)
+    locate_(mesh),
+    guard_(dict, mesh)
 {
     readSettings();
     voidage_ = voidageModel::New(dict, mesh);
@@ -174,6 +175,26 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
             << "Entry 'couplingInterval' " << couplingInterval_
             << " differs from couple_every " << dem_->coupleEvery()
             << " of fix couple/cfd in " << script << exit(FatalIOError);
+    }
+    // the CFD mesh must contain the DEM domain (else particles leave the gas unnoticed)
+    {
+        double lo[3], hi[3];
+        dem_->box(lo, hi);
+        const boundBox& bb = mesh.bounds();
+        const scalar tol = 1e-9*mag(bb.span());
+        bool inside = true;
+        for (direction d = 0; d < 3; ++d)
+        {
+            inside = inside && lo[d] >= bb.min()[d] - tol && hi[d] <= bb.max()[d] + tol;
+        }
+        if (!inside)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'demScript': the DEM domain (" << lo[0] << " " << lo[1] << " " << lo[2]
+                << ") (" << hi[0] << " " << hi[1] << " " << hi[2] << ") of " << script
+                << " is not inside the CFD mesh " << bb << " (constant/polyMesh)"
+                << exit(FatalIOError);
+        }
     }
     if (mesh.time().controlDict().getOrDefault<Switch>("adjustTimeStep", false))
     {
@@ -382,6 +403,9 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         startTime_ = mesh_.time().value() - dtCfd;
         exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
         startupChecks(U);
+        double rhoHi = 0;
+        dem_->densityRange(rhoParticle_, rhoHi);
+        guardCheck(U, voidfraction, Ksl, Us);
     }
     else
     {
@@ -399,8 +423,33 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     time_.dem += seconds(t0, steadyClock::now());
 
     exchange(U, p, voidfraction, Ksl, Us);
+    guardCheck(U, voidfraction, Ksl, Us);
     ++nCouplings_;
     lastExit_ = steadyClock::now();
+}
+
+void Foam::cfdDem::liggghtsCoupling::guardCheck
+(
+    const volVectorField& U,
+    const volScalarField& voidfraction,
+    const volScalarField& Ksl,
+    const volVectorField& Us
+)
+{
+    // the last state: OpenFOAM time folder + LIGGGHTS restart when finite, a dump otherwise
+    auto writeState = [this](bool finite) -> std::string
+    {
+        const std::string step = std::to_string(dem_->step());
+        if (!finite)
+        {
+            dem_->command("write_dump all custom guard-" + step + ".dump id type x y z vx vy vz radius");
+            return "guard-" + step + ".dump (particles; not restartable: non-finite values)";
+        }
+        const_cast<Time&>(mesh_.time()).writeNow();
+        dem_->command("write_restart guard-" + step + ".restart");
+        return "time folder " + std::string(mesh_.time().timeName()) + " and LIGGGHTS guard-" + step + ".restart";
+    };
+    guard_.check(dem_->step(), P_, beta_, rhoParticle_, voidfraction, Ksl, Us, U, writeState);
 }
 
 // * * * * * * * * * * * * * * * * Reports * * * * * * * * * * * * * * * * //

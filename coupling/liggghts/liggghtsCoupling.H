@@ -22,6 +22,7 @@
 #include "particleLocator.H"
 #include "voidageModel.H"
 #include "dragModel.H"
+#include "couplingGuard.H"
 #include <memory>
 #include <chrono>
 
@@ -59,6 +60,8 @@ private:
     particleLocator locate_;
     autoPtr<voidageModel> voidage_;
     autoPtr<dragModel> drag_;
+    couplingGuard guard_;                  // blow-up precursors, every interval
+    scalar rhoParticle_ = 0;               // smallest particle density [kg/m3]
 
     particleCloud P_;
     labelList seed_;                       // last cell of each particle
@@ -86,6 +89,8 @@ private:
         volVectorField& Us
     );
     void locateParticles();
+    void guardCheck(const volVectorField& U, const volScalarField& voidfraction,
+                    const volScalarField& Ksl, const volVectorField& Us);
     scalar pressureDrop(const volScalarField& p) const;
 
 public:

@@ -1,0 +1,369 @@
+#include "couplingGuard.H"
+#include "fvcSurfaceIntegrate.H"
+#include <algorithm>
+#include <cmath>
+
+const char* const Foam::cfdDem::couplingGuard::quantityNames[] =
+{
+    "none",
+    "NaN/Inf particle position",
+    "NaN/Inf particle velocity",
+    "NaN/Inf or non-positive particle radius",
+    "NaN/Inf drag coefficient beta",
+    "NaN/Inf voidfraction",
+    "NaN/Inf Ksl",
+    "NaN/Inf Us",
+    "NaN/Inf gas velocity U",
+    "NaN/Inf pressure p",
+    "overlap / smaller radius",
+    "particle CFL",
+    "fluid CFL",
+    "kinetic energy jump (E now / E before)"
+};
+
+namespace
+{
+    enum : Foam::label
+    {
+        NONE, NAN_X, NAN_V, NAN_R, NAN_BETA, NAN_EPS, NAN_KSL, NAN_US, NAN_U, NAN_P,
+        OVERLAP, PCFL, FCFL, KEJUMP
+    };
+
+    bool finite3(const double* a) { return std::isfinite(a[0] + a[1] + a[2]); }
+
+    void worse(Foam::cfdDem::couplingGuard::finding& f, const Foam::cfdDem::couplingGuard::finding& g)
+    {
+        if (g.severity() > f.severity()) f = g;
+    }
+}
+
+Foam::scalar Foam::cfdDem::couplingGuard::finding::severity() const
+{
+    if (what == NONE) return 0;
+    if (!finite) return GREAT;
+    return limit > 0 ? value/limit : GREAT;
+}
+
+Foam::cfdDem::couplingGuard::couplingGuard(const dictionary& couplingDict, const fvMesh& mesh)
+:
+    mesh_(mesh),
+    active_(true),
+    maxOverlap_(0.3),
+    maxCFL_(1),
+    maxKEJump_(1e3)
+{
+    const dictionary* g = couplingDict.findDict("guard");
+    if (!g) return;
+    for (const entry& e : *g)
+    {
+        static const wordList known{"active", "maxOverlapFraction", "maxCFL", "maxKineticEnergyJump"};
+        if (!known.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(*g)
+                << "Unknown entry 'guard." << e.keyword() << "' in " << couplingDict.name()
+                << "; known: " << known << exit(FatalIOError);
+        }
+    }
+    active_ = g->getOrDefault<Switch>("active", true);
+    maxOverlap_ = g->getCheckOrDefault<scalar>("maxOverlapFraction", maxOverlap_, [](scalar x){ return x > 0; });
+    maxCFL_ = g->getCheckOrDefault<scalar>("maxCFL", maxCFL_, [](scalar x){ return x > 0; });
+    maxKEJump_ = g->getCheckOrDefault<scalar>("maxKineticEnergyJump", maxKEJump_, [](scalar x){ return x > 1; });
+}
+
+// * * * * * * * * * * * * * * * * * Checks * * * * * * * * * * * * * * * * //
+
+void Foam::cfdDem::couplingGuard::particleValues
+(
+    const particleCloud& P,
+    const std::vector<double>& beta,
+    finding& f
+) const
+{
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalarField& V = mesh_.V();
+    for (label i = 0; i < P.n && f.finite; ++i)
+    {
+        const double r = P.r[i];
+        if (r == 0) continue;                               // unused id
+        finding g;
+        g.particle = i + 1;
+        g.finite = false;
+        if (!finite3(&P.x[3*i])) g.what = NAN_X;
+        else if (!finite3(&P.v[3*i])) g.what = NAN_V;
+        else if (!(r > 0) || !std::isfinite(r)) g.what = NAN_R;
+        else if (i < label(beta.size()) && !std::isfinite(beta[i])) g.what = NAN_BETA;
+        if (g.what != NONE)
+        {
+            g.cell = P.cell.size() > i ? P.cell[i] : -1;
+            g.value = std::isfinite(r) ? r : 0;
+            worse(f, g);
+            continue;
+        }
+        // particle CFL on the rank holding its cell
+        const label c = P.cell.size() > i ? P.cell[i] : -1;
+        if (c >= 0)
+        {
+            finding h;
+            h.what = PCFL;
+            h.value = mag(P.velocity(i))*dt/Foam::cbrt(V[c]);
+            h.limit = maxCFL_;
+            h.particle = i + 1;
+            h.cell = c;
+            if (h.value > h.limit) worse(f, h);
+        }
+    }
+}
+
+void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
+{
+    // bins of size >= 2 r_max: a touching pair lies in the same or a neighbouring bin
+    const label n = P.n;
+    double lo[3] = {GREAT, GREAT, GREAT}, hi[3] = {-GREAT, -GREAT, -GREAT}, rMax = 0;
+    label nLive = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (!(P.r[i] > 0)) continue;
+        ++nLive;
+        rMax = std::max(rMax, P.r[i]);
+        for (int d = 0; d < 3; ++d)
+        {
+            lo[d] = std::min(lo[d], P.x[3*i + d]);
+            hi[d] = std::max(hi[d], P.x[3*i + d]);
+        }
+    }
+    if (nLive < 2) return;
+    // no more bins than 8 per particle: O(N) memory and time
+    double h = 2*rMax;
+    const double vol = (hi[0] - lo[0] + h)*(hi[1] - lo[1] + h)*(hi[2] - lo[2] + h);
+    h = std::max(h, std::cbrt(vol/(8.0*nLive)));
+    long nb[3];
+    for (int d = 0; d < 3; ++d) nb[d] = std::max(1L, long((hi[d] - lo[d])/h) + 1);
+    const long nBins = nb[0]*nb[1]*nb[2];
+
+    auto binIndex = [&](const double* x, long ijk[3])
+    {
+        for (int d = 0; d < 3; ++d) ijk[d] = std::min(nb[d] - 1, long((x[d] - lo[d])/h));
+        return (ijk[2]*nb[1] + ijk[1])*nb[0] + ijk[0];
+    };
+    binOf_.assign(n, -1);
+    binStart_.assign(nBins + 1, 0);
+    for (label i = 0; i < n; ++i)
+    {
+        if (!(P.r[i] > 0)) continue;
+        long ijk[3];
+        binOf_[i] = binIndex(&P.x[3*i], ijk);
+        ++binStart_[binOf_[i] + 1];
+    }
+    for (long b = 0; b < nBins; ++b) binStart_[b + 1] += binStart_[b];
+    order_.assign(nLive, 0);
+    {
+        std::vector<int> fill(binStart_.begin(), binStart_.end() - 1);
+        for (label i = 0; i < n; ++i)
+        {
+            if (binOf_[i] >= 0) order_[fill[binOf_[i]]++] = i;
+        }
+    }
+
+    finding worst;
+    for (label i = 0; i < n; ++i)
+    {
+        if (binOf_[i] < 0) continue;
+        long ijk[3];
+        binIndex(&P.x[3*i], ijk);
+        for (long dz = -1; dz <= 1; ++dz)
+        for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx)
+        {
+            const long a = ijk[0] + dx, b = ijk[1] + dy, c = ijk[2] + dz;
+            if (a < 0 || b < 0 || c < 0 || a >= nb[0] || b >= nb[1] || c >= nb[2]) continue;
+            const long bin = (c*nb[1] + b)*nb[0] + a;
+            for (int k = binStart_[bin]; k < binStart_[bin + 1]; ++k)
+            {
+                const label j = order_[k];
+                if (j <= i) continue;
+                double d2 = 0;
+                for (int d = 0; d < 3; ++d) d2 += sqr(P.x[3*i + d] - P.x[3*j + d]);
+                const double sumR = P.r[i] + P.r[j];
+                if (d2 >= sumR*sumR) continue;
+                const double frac = (sumR - std::sqrt(d2))/std::min(P.r[i], P.r[j]);
+                if (frac > worst.value)
+                {
+                    worst.what = OVERLAP;
+                    worst.value = frac;
+                    worst.particle = i + 1;
+                    worst.particle2 = j + 1;
+                }
+            }
+        }
+    }
+    worst.limit = maxOverlap_;
+    if (worst.what != NONE && worst.value > worst.limit)
+    {
+        const label i = worst.particle - 1;
+        worst.cell = P.cell.size() > i ? P.cell[i] : -1;
+        worse(f, worst);
+    }
+}
+
+void Foam::cfdDem::couplingGuard::cellFields
+(
+    const volScalarField& eps, const volScalarField& Ksl, const volVectorField& Us,
+    const volVectorField& U, const volScalarField* p, finding& f
+) const
+{
+    auto scan = [&](const scalarField& s, label what)
+    {
+        forAll(s, c)
+        {
+            if (!std::isfinite(s[c]))
+            {
+                finding g; g.what = what; g.cell = c; g.finite = false;
+                worse(f, g);
+                return;
+            }
+        }
+    };
+    auto scanV = [&](const vectorField& s, label what)
+    {
+        forAll(s, c)
+        {
+            if (!std::isfinite(s[c].x() + s[c].y() + s[c].z()))
+            {
+                finding g; g.what = what; g.cell = c; g.finite = false;
+                worse(f, g);
+                return;
+            }
+        }
+    };
+    scan(eps.primitiveField(), NAN_EPS);
+    scan(Ksl.primitiveField(), NAN_KSL);
+    scanV(Us.primitiveField(), NAN_US);
+    scanV(U.primitiveField(), NAN_U);
+    if (p) scan(p->primitiveField(), NAN_P);
+    if (!f.finite) return;
+
+    // fluid CFL: OpenFOAM's 0.5 sum_f |phi_f| dt / V (from U when there is no phi yet)
+    const scalar dt = mesh_.time().deltaTValue();
+    scalarField Co;
+    if (mesh_.foundObject<surfaceScalarField>("phi"))
+    {
+        const surfaceScalarField& phi = mesh_.lookupObject<surfaceScalarField>("phi");
+        Co = 0.5*fvc::surfaceSum(mag(phi))().primitiveField()/mesh_.V()*dt;
+    }
+    else
+    {
+        Co = mag(U.primitiveField())*dt/Foam::cbrt(mesh_.V().field());
+    }
+    finding g;
+    g.what = FCFL;
+    g.limit = maxCFL_;
+    forAll(Co, c)
+    {
+        if (Co[c] > g.value) { g.value = Co[c]; g.cell = c; }
+    }
+    if (g.value > g.limit) worse(f, g);
+}
+
+Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
+(
+    const particleCloud& P,
+    const std::vector<double>& beta,
+    scalar rhoParticle,
+    const volScalarField& eps,
+    const volScalarField& Ksl,
+    const volVectorField& Us,
+    const volVectorField& U
+)
+{
+    finding f;
+    if (!active_) return f;
+    ++nChecks_;
+
+    // particle data is the same on every rank; the cells are each rank's own
+    particleValues(P, beta, f);
+    if (f.finite) overlaps(P, f);
+    const volScalarField* p =
+        mesh_.foundObject<volScalarField>("p") ? &mesh_.lookupObject<volScalarField>("p") : nullptr;
+    cellFields(eps, Ksl, Us, U, p, f);
+    if (f.what != NONE) f.proc = Pstream::myProcNo();
+
+    // kinetic energy of the particles, eq.: E = sum rho_p V_p |v|^2 / 2
+    if (f.finite)
+    {
+        scalar E = 0, Vp = 0;
+        for (label i = 0; i < P.n; ++i)
+        {
+            if (!(P.r[i] > 0)) continue;
+            E += 0.5*rhoParticle*P.volume(i)*magSqr(P.velocity(i));
+            Vp += P.volume(i);
+        }
+        const scalar Efloor = 0.5*rhoParticle*Vp*sqr(0.1);     // every particle at 0.1 m/s
+        if (lastKE_ >= 0)
+        {
+            finding g;
+            g.what = KEJUMP;
+            g.value = E/max(lastKE_, Efloor);
+            g.limit = maxKEJump_;
+            if (g.value > g.limit) worse(f, g);
+        }
+        lastKE_ = E;
+    }
+
+    // the worst finding over the ranks (lowest rank on a tie), known to all
+    if (Pstream::parRun())
+    {
+        List<scalarList> all(Pstream::nProcs());
+        all[Pstream::myProcNo()] = scalarList
+        ({
+            scalar(f.what), f.value, f.limit, scalar(f.particle), scalar(f.particle2),
+            scalar(f.cell), scalar(f.proc), scalar(f.finite)
+        });
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        finding best;
+        forAll(all, proci)
+        {
+            const scalarList& a = all[proci];
+            finding g;
+            g.what = label(a[0]); g.value = a[1]; g.limit = a[2];
+            g.particle = label(a[3]); g.particle2 = label(a[4]);
+            g.cell = label(a[5]); g.proc = label(a[6]); g.finite = a[7] > 0.5;
+            worse(best, g);
+        }
+        f = best;
+    }
+    return f;
+}
+
+void Foam::cfdDem::couplingGuard::check
+(
+    long demStep,
+    const particleCloud& P,
+    const std::vector<double>& beta,
+    scalar rhoParticle,
+    const volScalarField& eps,
+    const volScalarField& Ksl,
+    const volVectorField& Us,
+    const volVectorField& U,
+    const std::function<std::string(bool finite)>& writeState
+)
+{
+    const finding f = inspect(P, beta, rhoParticle, eps, Ksl, Us, U);
+    if (f.ok()) return;
+
+    const std::string written = writeState ? writeState(f.finite) : std::string();
+    OStringStream where;
+    if (f.particle > 0) where << " particle " << f.particle;
+    if (f.particle2 > 0) where << " and particle " << f.particle2;
+    if (f.cell >= 0) where << " cell " << f.cell << (Pstream::parRun() ? " on processor " + Foam::name(f.proc) : "");
+    OStringStream amount;
+    if (f.finite) amount << " = " << f.value << " above the limit " << f.limit;
+    FatalErrorInFunction
+        << "cfdDem guard: " << quantityNames[f.what] << amount.str().c_str()
+        << " at DEM step " << demStep << " (t = " << mesh_.time().timeName() << " s):"
+        << where.str().c_str() << nl
+        << "    limits: couplingProperties guard { maxOverlapFraction " << maxOverlap_
+        << "; maxCFL " << maxCFL_ << "; maxKineticEnergyJump " << maxKEJump_ << "; }" << nl
+        << "    last state: " << written.c_str() << nl
+        << exit(FatalError);
+}

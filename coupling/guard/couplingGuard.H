@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+    cfdDem: couplingGuard
+
+    Checked every coupling interval, on what the coupling already holds (every
+    particle on every rank, the exchanged cell fields), for what precedes a
+    blow-up:
+
+      - NaN/Inf in particle x, v, r, the drag coefficients beta, and in the
+        exchanged fields eps, Ksl, Us and the gas U, p
+      - overlap of two particles above maxOverlapFraction of the smaller radius,
+            delta = r_i + r_j - |x_i - x_j| > f_max min(r_i, r_j)
+        (all pairs, binned on a grid of cells >= 2 r_max: O(N))
+      - particle CFL  |v| dt_CFD / cbrt(V_cell)  > maxCFL
+      - fluid CFL     0.5 sum_f |phi_f| dt / V   > maxCFL   (OpenFOAM's Courant number)
+      - particle kinetic energy E = sum m_p |v|^2/2 (m_p = rho_p V_p, rho_p the
+        smallest density of the DEM) growing by more than maxKineticEnergyJump
+        from one interval to the next (from at least the energy of all particles
+        at 0.1 m/s, so a bed starting from rest does not trip it)
+
+    On a violation the run stops (FatalError, non-zero exit) with the step,
+    the particle id(s) or cell, the quantity, its value and the limit, after
+    writeState(finite) wrote what is left to inspect.
+
+    couplingProperties:
+        guard
+        {
+            active               true;   // default
+            maxOverlapFraction   0.3;
+            maxCFL               1;
+            maxKineticEnergyJump 1e3;
+        }
+\*---------------------------------------------------------------------------*/
+#ifndef cfdDem_couplingGuard_H
+#define cfdDem_couplingGuard_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "particleCloud.H"
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace Foam
+{
+namespace cfdDem
+{
+
+class couplingGuard
+{
+public:
+    //- What it found, worst first; empty quantity = all well
+    struct finding
+    {
+        label what = 0;         // index into quantityNames, 0 = all well
+        scalar value = 0, limit = 0;
+        label particle = -1, particle2 = -1;   // LIGGGHTS ids (1-based), -1 none
+        label cell = -1, proc = -1;            // cell on processor proc, -1 none
+        bool finite = true;                    // false: NaN/Inf found
+        bool ok() const { return what == 0; }
+        //- value/limit, infinite for NaN/Inf: the worst finding wins
+        scalar severity() const;
+    };
+    static const char* const quantityNames[];
+
+private:
+    const fvMesh& mesh_;
+    bool active_;
+    scalar maxOverlap_, maxCFL_, maxKEJump_;
+    scalar lastKE_ = -1;
+    label nChecks_ = 0;
+
+    // binning buffers (kept between calls)
+    std::vector<int> binStart_, order_;
+    std::vector<long> binOf_;
+
+    void particleValues(const particleCloud& P, const std::vector<double>& beta, finding& f) const;
+    void overlaps(const particleCloud& P, finding& f);
+    void cellFields
+    (
+        const volScalarField& eps, const volScalarField& Ksl, const volVectorField& Us,
+        const volVectorField& U, const volScalarField* p, finding& f
+    ) const;
+
+public:
+    couplingGuard(const dictionary& couplingDict, const fvMesh& mesh);
+
+    bool active() const { return active_; }
+    scalar maxOverlapFraction() const { return maxOverlap_; }
+    scalar maxCFL() const { return maxCFL_; }
+    scalar maxKineticEnergyJump() const { return maxKEJump_; }
+
+    //- All checks; nothing written, nothing stopped
+    finding inspect
+    (
+        const particleCloud& P,
+        const std::vector<double>& beta,
+        scalar rhoParticle,
+        const volScalarField& eps,
+        const volScalarField& Ksl,
+        const volVectorField& Us,
+        const volVectorField& U
+    );
+
+    //- inspect(); on a finding: writeState(finite), then FatalError with
+    //  the DEM step, particle/cell, quantity, value and limit
+    void check
+    (
+        long demStep,
+        const particleCloud& P,
+        const std::vector<double>& beta,
+        scalar rhoParticle,
+        const volScalarField& eps,
+        const volScalarField& Ksl,
+        const volVectorField& Us,
+        const volVectorField& U,
+        const std::function<std::string(bool finite)>& writeState
+    );
+};
+
+} // namespace cfdDem
+} // namespace Foam
+
+#endif
