@@ -1,2 +1,8 @@
 cfddem_add_test(reliability_broken_environment LABEL reliability TIMEOUT 120
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/broken_environment.sh)
+
+# bad input, table-driven: >= 25 distinct bad entries (couplingProperties, transportProperties,
+# controlDict, 0/ fields, DEM script, Mikami properties, mesh vs DEM domain), each must stop
+# cfdDemFoam before its first step, non-zero exit, message naming the file and the entry
+cfddem_add_test(reliability_bad_input LABEL reliability TIMEOUT 180
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput.py serial)

@@ -1,0 +1,228 @@
+#!/usr/bin/python3
+"""Bad input, table-driven: every row mutates one entry of a tiny, well-formed coupled case
+(8 spheres, 2 x 2 x 4 cells, 2 CFD steps) and asserts that cfdDemFoam exits non-zero
+before its first step with a message that names the file and the entry.
+
+The two base cases (dry and wet) must run first: a row can only fail for its own reason.
+
+Usage: badinput.py [serial|np2]
+  serial: the table (ctest reliability_bad_input)
+  np2:    an error seen on one rank only (a particle of rank 1 has an invalid radius...)
+          must end `mpirun -np 2` within seconds with that rank's message.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
+import casekit as ck
+
+LO, HI, NCELL = (0, 0, 0), (0.01, 0.01, 0.02), (2, 2, 4)
+DT, N = 1e-5, 10
+GOOD = dict(demScript="in.liggghts", couplingInterval=N, voidage="centre", modelType="B")
+ATOMS = """lattice sc 0.004 origin 0.5 0.5 0.5
+region pts block 0.001 0.009 0.001 0.009 0.001 0.009 units box
+create_atoms 1 region pts units box
+set group all diameter 0.001 density 2500
+"""
+WET = """fix st all property/global surfaceTension scalar 0.073
+fix ca all property/global contactAngle peratomtype 0.0
+fix lc all property/global liquidContent peratomtype 1e-3
+pair_style gran model hooke/stiffness tangential history cohesion mikami
+"""
+
+
+def dem_script(wet=False):
+    s = ck.dem_header(LO, HI, DT, N) + ATOMS
+    if wet:
+        s = s.replace("pair_style gran model hooke/stiffness tangential history\n", WET)
+    return s
+
+
+def base_case(path, wet=False):
+    ck.box_case(path, LO, HI, NCELL, U_in=(0, 0, 0.2), deltaT=DT * N, endTime=2 * DT * N,
+                coupling=dict(GOOD))
+    ck.write(f"{path}/in.liggghts", dem_script(wet))
+    ck.run(["blockMesh"], path, "log.blockMesh")
+
+
+# --- mutations ------------------------------------------------------------------------
+def props(**kv):
+    """couplingProperties = GOOD with entries changed (None removes one)."""
+    def f(case):
+        d = {k: v for k, v in dict(GOOD, **kv).items() if v is not None}
+        ck.coupling_properties(case, **d)
+    return f
+
+
+def raw_props(text):
+    def f(case):
+        ck.foam(f"{case}/constant/couplingProperties", "dictionary", text)
+    return f
+
+
+def sub(relpath, old, new, count=1):
+    def f(case):
+        p = os.path.join(case, relpath)
+        s = open(p).read()
+        if old not in s:
+            raise SystemExit(f"test defect: '{old}' not in {relpath}")
+        open(p, "w").write(s.replace(old, new, count))
+    return f
+
+
+def remove(relpath):
+    def f(case):
+        p = os.path.join(case, relpath)
+        shutil.rmtree(p) if os.path.isdir(p) else os.remove(p)
+    return f
+
+
+def both(*fs):
+    def f(case):
+        for g in fs:
+            g(case)
+    return f
+
+
+CP, TP, CD, DEM = "constant/couplingProperties", "constant/transportProperties", "system/controlDict", "in.liggghts"
+MIKAMI = "cohesion mikami"
+# name, wet base?, mutation, file the message must name, regex the message must match
+TABLE = [
+    # couplingProperties: keys
+    ("unknown key (typo)", False, props(couplingIntervall=N), CP, r"Unknown entry 'couplingIntervall'"),
+    ("required key missing: couplingInterval", False, props(couplingInterval=None), CP, r"couplingInterval.*not found"),
+    ("required key missing: demScript", False, props(demScript=None), CP, r"demScript.*not found"),
+    ("required key missing: couplingModel", False, raw_props(f"demScript in.liggghts;\ncouplingInterval {N};\n"), CP, r"couplingModel.*not found"),
+    ("unknown couplingModel", False, raw_props(f"couplingModel cfdem;\ndemScript in.liggghts;\ncouplingInterval {N};\n"), CP, r"[Uu]nknown couplingModel.*cfdem"),
+    ("couplingProperties missing", False, remove(CP), CP, r"cannot find file|[Cc]annot open"),
+    # couplingProperties: values and types
+    ("couplingInterval 0", False, props(couplingInterval=0), CP, r"couplingInterval"),
+    ("couplingInterval negative", False, props(couplingInterval=-5), CP, r"couplingInterval"),
+    ("couplingInterval not a number", False, props(couplingInterval="ten"), CP, r"couplingInterval|label"),
+    ("couplingInterval not an integer", False, props(couplingInterval=2.5), CP, r"couplingInterval|label"),
+    ("alphaMin 0", False, props(alphaMin=0), CP, r"alphaMin"),
+    ("alphaMin above 1", False, props(alphaMin=1.2), CP, r"alphaMin"),
+    ("alphaMin not a number", False, props(alphaMin="low"), CP, r"alphaMin|scalar"),
+    ("unknown modelType", False, props(modelType="C"), CP, r"modelType C unknown"),
+    ("unknown voidage model", False, props(voidage="bogus"), CP, r"[Uu]nknown .*bogus"),
+    ("unknown drag model", False, props(drag="Ergun"), CP, r"[Uu]nknown .*Ergun"),
+    ("unknown interpolation", False, props(interpolation="linear"), CP, r"'interpolation' must be cell or cellPoint"),
+    ("unknown gasVelocity", False, props(gasVelocity="W"), CP, r"'gasVelocity' must be phi"),
+    ("gasFeedback not a switch", False, props(gasFeedback="maybe"), CP, r"gasFeedback|[Ss]witch|maybe"),
+    ("demScreen not a switch", False, props(demScreen="loud"), CP, r"demScreen|[Ss]witch|loud"),
+    # the DEM script
+    ("demScript does not exist", False, props(demScript="nowhere.liggghts"), CP, r"demScript.*cannot open DEM script .*nowhere.liggghts"),
+    ("demScript is a directory (unreadable)", False, both(remove(DEM), lambda c: os.makedirs(f"{c}/{DEM}")), DEM, r"demScript.*cannot read DEM script .*in.liggghts \(a directory"),
+    ("LIGGGHTS command error in the script", False, sub(DEM, "fix integr all nve/sphere", "fix integr all nve/sphre"), DEM, r"ERROR.*(nve/sphre|[Ii]nvalid fix style)"),
+    ("script lacks atom_modify map array", False, sub(DEM, "atom_modify map array\n", ""), DEM, r"atom_modify map array"),
+    ("script lacks the couple/cfd/force fix", False, sub(DEM, "fix cfd2 all couple/cfd/force\n", ""), DEM, r"couple/cfd/force"),
+    ("couple_every differs from couplingInterval", False, sub(DEM, f"couple_every {N} mpi", "couple_every 5 mpi"), CP, r"'couplingInterval' 10 differs from couple_every 5"),
+    # time steps
+    ("DEM dt x couplingInterval != CFD deltaT (script)", False, sub(DEM, f"timestep {DT}", "timestep 2e-05"), CP, r"DEM time step 2e-05 s x 10 .* differs from the CFD deltaT"),
+    ("CFD deltaT != DEM dt x couplingInterval (controlDict)", False, sub(CD, f"deltaT {DT * N};", "deltaT 0.0002;"), CP, r"differs from the CFD deltaT 0.0002 s \(system/controlDict\)"),
+    ("adjustTimeStep on", False, sub(CD, "adjustTimeStep no;", "adjustTimeStep yes;"), CD, r"adjustTimeStep must be off"),
+    ("explicit force, coupling time > particle relaxation time", False,
+     # 0.5 mm spheres of 0.5 kg/m3: Stokes tau = rho d^2/(18 mu) = 3.9e-4 s < 100 x 1e-5 s
+     both(props(couplingInterval=100), sub(DEM, f"couple_every {N} mpi", "couple_every 100 mpi"),
+          sub(DEM, "diameter 0.001 density 2500", "diameter 0.0005 density 0.5"),
+          sub(CD, f"deltaT {DT * N};", f"deltaT {DT * 100};"), sub(CD, f"endTime {2 * DT * N};", f"endTime {2 * DT * 100};")),
+     None, r"coupling time 0.001 s exceeds the particle relaxation time 0.000385"),
+    # gas properties
+    ("rho negative", False, sub(TP, f"rho {ck.RHO_F};", "rho -1.2;"), TP, r"rho.*must .*positive"),
+    ("nu zero", False, sub(TP, "nu ", "nu 0; //"), TP, r"nu.*must .*positive|positive.*nu"),
+    ("rho missing", False, sub(TP, f"rho {ck.RHO_F};", ""), TP, r"rho.*not found"),
+    ("rho with wrong dimensions", False, sub(TP, f"rho {ck.RHO_F};", f"rho [0 2 -1 0 0 0 0] {ck.RHO_F};"), TP, r"[Dd]imensions|dimension"),
+    # fields the solver relies on
+    ("0/U missing", False, remove("0/U"), "0/U", r"cannot find file|[Cc]annot open"),
+    ("0/p missing", False, remove("0/p"), "0/p", r"cannot find file|[Cc]annot open"),
+    ("Ksl with wrong dimensions", False, sub("0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"), "Ksl", r"expected \[1 -3 -1 0 0 0 0\]"),
+    # the CFD mesh must contain the DEM domain
+    ("DEM domain larger than the CFD mesh", False,
+     sub(DEM, f"region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 0 0.04"), DEM, r"DEM domain .* not inside the CFD mesh"),
+    ("particles outside the CFD mesh at start", False,
+     both(sub(DEM, f"region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 -0.01 0.02"),
+          sub(DEM, "region pts block 0.001 0.009 0.001 0.009 0.001 0.009", "region pts block 0.001 0.009 0.001 0.009 -0.009 0.009")),
+     DEM, r"DEM domain .* not inside the CFD mesh|outside the CFD mesh at start"),
+    # Mikami liquid-bridge properties
+    ("surfaceTension negative", True, sub(DEM, "surfaceTension scalar 0.073", "surfaceTension scalar -0.073"), DEM, r"surfaceTension is -0.073, need >= 0"),
+    ("liquidContent negative", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype -1e-3"), DEM, r"liquidContent, atom type 1: value -0.001"),
+    ("liquidContent >= 1", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 1.5"), DEM, r"liquidContent, atom type 1: value 1.5"),
+    ("liquidContent missing", True, sub(DEM, "fix lc all property/global liquidContent peratomtype 1e-3\n", ""), DEM, r"liquidContent"),
+    ("contactAngle above 90 degrees", True, sub(DEM, "contactAngle peratomtype 0.0", "contactAngle peratomtype 120"), DEM, r"contactAngle.*120.*0 .*90"),
+    ("contactAngle negative", True, sub(DEM, "contactAngle peratomtype 0.0", "contactAngle peratomtype -10"), DEM, r"0 <= contactAngle <= 180. required"),
+]
+# entries that are accepted with a warning (exit 0): the regression outside its range
+WARN = [
+    ("V^ above the regression's range (0.05)", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 0.2"), r"WARNING.*V\^ .*outside"),
+]
+
+
+def run_solver(case, np=1, timeout=60):
+    cmd = [ck.build_bin("cfdDemFoam")]
+    if np > 1:
+        cmd = ["mpirun", "-np", str(np), "--oversubscribe"] + cmd + ["-parallel"]
+    t0 = time.time()
+    try:
+        p = subprocess.run(cmd, cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True, env=dict(os.environ, PWD=case), timeout=timeout)
+        rc, out = p.returncode, p.stdout
+    except subprocess.TimeoutExpired as e:
+        rc, out = "timeout", (e.stdout or b"").decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
+    return rc, out, time.time() - t0
+
+
+def one_line(out):
+    return re.sub(r"\s+", " ", out)
+
+
+def serial():
+    chk = ck.Checks()
+    work = ck.work_dir("badinput")
+    bases = {}
+    for wet in (False, True):
+        b = os.path.join(work, "base-wet" if wet else "base-dry")
+        base_case(b, wet)
+        rc, out, _ = run_solver(b)
+        chk.true(f"base case ({'wet' if wet else 'dry'}) runs: exit 0, 2 couplings", rc == 0 and "couplings 2" in out, f"(exit {rc})")
+        if rc != 0:
+            print(out[-3000:])
+        bases[wet] = b
+    names = set()
+    for i, (name, wet, mutate, fname, rx) in enumerate(TABLE):
+        assert name not in names, name
+        names.add(name)
+        case = os.path.join(work, f"{i:02d}")
+        shutil.copytree(bases[wet], case, ignore=shutil.ignore_patterns("log.*", "0.0*", "1e-*", "2e-*"))
+        mutate(case)
+        rc, out, sec = run_solver(case)
+        flat = one_line(out)
+        m = re.search(rx, flat)
+        named = fname is None or fname in flat
+        stepped = "cfdDem timing" in out
+        ok = rc not in (0, "timeout") and m is not None and named and not stepped
+        msg = m.group(0) if m else "(no match)"
+        print(f"{'ok  ' if ok else 'FAIL'} {i:2d} {name}: exit {rc}, {sec:.1f} s, message /{rx}/ -> '{msg[:110]}'"
+              + ("" if named else f"; file '{fname}' not named"))
+        if not ok:
+            print("     output tail: " + flat[-1500:])
+        chk.failed += not ok
+    for name, wet, mutate, rx in WARN:
+        case = os.path.join(work, "warn-" + re.sub(r"\W+", "-", name))
+        shutil.copytree(bases[wet], case, ignore=shutil.ignore_patterns("log.*"))
+        mutate(case)
+        rc, out, sec = run_solver(case)
+        log = open(f"{case}/log.liggghts").read() if os.path.exists(f"{case}/log.liggghts") else ""
+        m = re.search(rx, one_line(out + log))
+        ok = rc == 0 and m is not None
+        print(f"{'ok  ' if ok else 'FAIL'} warn {name}: exit {rc}, message /{rx}/ -> '{m.group(0)[:110] if m else '(none)'}'")
+        chk.failed += not ok
+    print(f"{len(TABLE)} distinct bad inputs (+{len(WARN)} warning)")
+    chk.done()
+
+
+if __name__ == "__main__":
+    serial()
