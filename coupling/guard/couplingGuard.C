@@ -264,6 +264,26 @@ void Foam::cfdDem::couplingGuard::cellFields
     if (g.value > g.limit) worse(f, g);
 }
 
+void Foam::cfdDem::couplingGuard::countLeavers(const particleCloud& P)
+{
+    labelList gone;
+    const label n = P.n;
+    for (label i = 0; i < label(alive_.size()); ++i)
+    {
+        if (alive_[i] && !(i < n && P.r[i] > 0)) gone.append(i + 1);
+    }
+    alive_.assign(n, 0);
+    for (label i = 0; i < n; ++i) alive_[i] = P.r[i] > 0;
+    if (gone.size())
+    {
+        nLeft_ += gone.size();
+        Info<< "cfdDem: " << gone.size() << " particle(s) left the DEM domain by t = "
+            << mesh_.time().timeName() << " s (removed by LIGGGHTS), ids "
+            << SubList<label>(gone, min(gone.size(), label(10)))
+            << (gone.size() > 10 ? " ..." : "") << "; " << nLeft_ << " left in total" << nl;
+    }
+}
+
 Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
 (
     const particleCloud& P,
@@ -276,6 +296,7 @@ Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
 )
 {
     finding f;
+    countLeavers(P);
     if (!active_) return f;
     ++nChecks_;
 
@@ -355,7 +376,8 @@ void Foam::cfdDem::couplingGuard::check
     OStringStream where;
     if (f.particle > 0) where << " particle " << f.particle;
     if (f.particle2 > 0) where << " and particle " << f.particle2;
-    if (f.cell >= 0) where << " cell " << f.cell << (Pstream::parRun() ? " on processor " + Foam::name(f.proc) : "");
+    if (f.cell >= 0) where << " cell " << f.cell;
+    if (f.cell >= 0 && Pstream::parRun()) where << " on processor " << f.proc;
     OStringStream amount;
     if (f.finite) amount << " = " << f.value << " above the limit " << f.limit;
     FatalErrorInFunction

@@ -12,6 +12,8 @@
         (all pairs, binned on a grid of cells >= 2 r_max: O(N))
       - particle CFL  |v| dt_CFD / cbrt(V_cell)  > maxCFL
       - fluid CFL     0.5 sum_f |phi_f| dt / V   > maxCFL   (OpenFOAM's Courant number)
+      - particles that left the DEM domain (LIGGGHTS deletes them; an id that
+        disappears) are counted and reported by id, whether active or not
       - particle kinetic energy E = sum m_p |v|^2/2 (m_p = rho_p V_p, rho_p the
         smallest density of the DEM) growing by more than maxKineticEnergyJump
         from one interval to the next (from at least the energy of all particles
@@ -69,6 +71,10 @@ private:
     scalar maxOverlap_, maxCFL_, maxKEJump_;
     scalar lastKE_ = -1;
     label nChecks_ = 0;
+    std::vector<char> alive_;              // ids present at the last check
+    label nLeft_ = 0;                      // particles that left the DEM domain so far
+
+    void countLeavers(const particleCloud& P);
 
     // binning buffers (kept between calls)
     std::vector<int> binStart_, order_;
@@ -89,6 +95,8 @@ public:
     scalar maxOverlapFraction() const { return maxOverlap_; }
     scalar maxCFL() const { return maxCFL_; }
     scalar maxKineticEnergyJump() const { return maxKEJump_; }
+    //- Particles that left the DEM domain (deleted by LIGGGHTS) since the start
+    label nLeft() const { return nLeft_; }
 
     //- All checks; nothing written, nothing stopped
     finding inspect

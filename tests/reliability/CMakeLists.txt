@@ -6,3 +6,7 @@ cfddem_add_test(reliability_broken_environment LABEL reliability TIMEOUT 120
 # cfdDemFoam before its first step, non-zero exit, message naming the file and the entry
 cfddem_add_test(reliability_bad_input LABEL reliability TIMEOUT 180
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput.py serial)
+# mpirun -np 2: an error only one rank sees (its processor*/0 file) ends the job within
+# seconds with that rank's message; the guard stops both ranks; a particle leaving is counted
+cfddem_add_test(reliability_bad_input_np2 LABEL reliability TIMEOUT 180 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput.py np2)

@@ -224,5 +224,54 @@ def serial():
     chk.done()
 
 
+def np2():
+    """mpirun -np 2: an error only one rank sees must end the whole job within seconds
+    (MPI_Abort, not a hang in the next collective) with that rank's message."""
+    chk = ck.Checks()
+    work = ck.work_dir("badinput-np2")
+    limit = 30.0     # s; a clean start-up and stop takes about 3 s here
+    base = os.path.join(work, "base")
+    base_case(base)
+    ck.foam(f"{base}/system/decomposeParDict", "dictionary",
+            "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (1 1 2); }\n")
+    ck.run(["decomposePar", "-force"], base, "log.decomposePar")
+    rc, out, sec = run_solver(base, np=2)
+    chk.true("base case np 2 runs: exit 0, 2 couplings", rc == 0 and "couplings 2" in out, f"(exit {rc}, {sec:.1f} s)")
+    rows = [
+        # processor1's copy of a field is broken: only rank 1 reads it
+        ("processor1/0/U unreadable (rank 1 only)", sub("processor1/0/U", "internalField", "internalField nonuniform List<vector> 3(", 1),
+         r"\[1\].*(FATAL|ERROR).*processor1/0/U|processor1/0/U.*FATAL"),
+        ("processor1/0/Ksl with wrong dimensions (rank 1 only)", sub("processor1/0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"),
+         r"expected \[1 -3 -1 0 0 0 0\]"),
+        # one particle (on rank 1: z > 10 mm) at 500 m/s: particle CFL 10, the guard stops all ranks
+        ("one particle at 500 m/s (guard)", sub(DEM, "set group all diameter 0.001 density 2500\n",
+                                                 "set group all diameter 0.001 density 2500\nset atom 8 vz 500.0\n"),
+         r"cfdDem guard: particle CFL = 10 above the limit 1 at DEM step 0 .*particle 8"),
+        # the same with the guard off: the particle leaves the DEM box in the first interval
+        ("particle leaves the DEM domain (guard off): counted, run goes on",
+         both(sub(DEM, "set group all diameter 0.001 density 2500\n", "set group all diameter 0.001 density 2500\nset atom 8 vz 500.0\n"),
+              sub(CP, "modelType B;", "modelType B;\nguard { active false; }")),
+         r"cfdDem: 1 particle\(s\) left the DEM domain by t = 0.0001 s \(removed by LIGGGHTS\), ids 1\(8\); 1 left in total"),
+    ]
+    for name, mutate, rx in rows:
+        case = os.path.join(work, re.sub(r"\W+", "-", name))
+        shutil.copytree(base, case, ignore=shutil.ignore_patterns("log.*"))
+        for d in ("processor0", "processor1"):
+            for t in os.listdir(f"{case}/{d}"):
+                if t not in ("0", "constant"):
+                    shutil.rmtree(f"{case}/{d}/{t}")
+        mutate(case)
+        rc, out, sec = run_solver(case, np=2, timeout=limit + 30)
+        m = re.search(rx, one_line(out))
+        expect_rc0 = "run goes on" in name
+        ok = (rc == 0 if expect_rc0 else rc not in (0, "timeout")) and sec < limit and m is not None
+        print(f"{'ok  ' if ok else 'FAIL'} np2 {name}: exit {rc} after {sec:.1f} s (limit {limit:.0f} s), "
+              f"message /{rx}/ -> '{m.group(0)[:120] if m else '(none)'}'")
+        if not ok:
+            print("     output tail: " + one_line(out)[-1500:])
+        chk.failed += not ok
+    chk.done()
+
+
 if __name__ == "__main__":
-    serial()
+    np2() if sys.argv[1:] == ["np2"] else serial()
