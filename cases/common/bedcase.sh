@@ -29,7 +29,8 @@ bed_settle_dir() {
 # (LIGGGHTS 3.8 crashes in Region::reset_random with -screen none: screen goes to a file)
 bed_settle() {
     local dir=$1
-    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$BED_DT"
+    local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
+    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$BED_DT seed=$seed"
     mkdir -p "$dir"
     if [ -f "$dir/settled.restart" ] && [ "$(cat "$dir/settled.key" 2>/dev/null)" = "$key" ]; then
         echo "[settle] reusing $dir/settled.restart ($key)"
@@ -39,7 +40,7 @@ bed_settle() {
     rm -f "$dir/settled.restart" "$dir/settled.key"
     (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
         -var N "$BED_N" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
-        -var tsettle "$BED_TSETTLE" -var dt "$BED_DT" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
+        -var tsettle "$BED_TSETTLE" -var dt "$BED_DT" -var seed "$seed" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
         || bed_die "settling failed, see $dir/log.settle"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
