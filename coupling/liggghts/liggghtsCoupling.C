@@ -39,7 +39,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     {
         "demScript", "couplingInterval", "voidage", "drag", "modelType",
         "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
-        "gasVelocity", "guard"
+        "gasVelocity", "guard", "allowDemOutsideMesh"
     };
     static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
@@ -187,12 +187,19 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
         {
             inside = inside && lo[d] >= bb.min()[d] - tol && hi[d] <= bb.max()[d] + tol;
         }
-        if (!inside)
+        if (!inside && dict.getOrDefault<Switch>("allowDemOutsideMesh", false))
+        {
+            WarningInFunction
+                << "the DEM domain of " << script << " reaches beyond the CFD mesh " << bb
+                << " (allowDemOutsideMesh true): particles there get no gas force" << endl;
+        }
+        else if (!inside)
         {
             FatalIOErrorInFunction(dict)
                 << "Entry 'demScript': the DEM domain (" << lo[0] << " " << lo[1] << " " << lo[2]
                 << ") (" << hi[0] << " " << hi[1] << " " << hi[2] << ") of " << script
-                << " is not inside the CFD mesh " << bb << " (constant/polyMesh)"
+                << " is not inside the CFD mesh " << bb << " (constant/polyMesh);"
+                << " set allowDemOutsideMesh true if that is meant"
                 << exit(FatalIOError);
         }
     }

@@ -19,7 +19,7 @@ for voidage in ("centre", "divided"):
     case = ck.work_dir(f"voidage-{voidage}-np{nprocs}")
     ck.box_case(case, lo, hi, n, deltaT=dt * N, endTime=2 * dt * N,
                 coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage=voidage,
-                              alphaMin=0.01))
+                              alphaMin=0.01, allowDemOutsideMesh="true"))
     # lattice of 3 mm spheres, centres 0.5 mm from the walls (cut by them), one outside
     dem = ck.dem_header((-0.01, -0.01, -0.01), (0.03, 0.03, 0.03), dt, N, gravity=False,
                         pre="processors 1 1 *\n" if nprocs > 1 else "")
