@@ -138,7 +138,7 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
         if (!(liquidContent_[t] > 0.0)) continue;
         const double Vhat = Mikami::scaledVolume(Mikami::pairVolume(liquidContent_[t], 1.0, liquidContent_[t], 1.0),
                                                  1.0, Mikami::VolumeScaling(scaling_));
-        if (Vhat < 1e-5 || Vhat > 0.05)
+        if (Vhat < 1e-5*(1.0 - 1e-9) || Vhat > 0.05*(1.0 + 1e-9))   // V^ = 0.05 itself is inside
         {
             char msg[300];
             snprintf(msg, sizeof(msg), "%s: atom type %d: liquidContent %g gives bridge volume V^ = %g, outside "
