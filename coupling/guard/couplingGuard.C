@@ -207,7 +207,7 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
 
 void Foam::cfdDem::couplingGuard::cellFields
 (
-    const volScalarField& eps, const volScalarField& Ksl, const volVectorField& Us,
+    const volScalarField* eps, const volScalarField* Ksl, const volVectorField* Us,
     const volVectorField& U, const volScalarField* p, finding& f
 ) const
 {
@@ -235,9 +235,9 @@ void Foam::cfdDem::couplingGuard::cellFields
             }
         }
     };
-    scan(eps.primitiveField(), NAN_EPS);
-    scan(Ksl.primitiveField(), NAN_KSL);
-    scanV(Us.primitiveField(), NAN_US);
+    if (eps) scan(eps->primitiveField(), NAN_EPS);
+    if (Ksl) scan(Ksl->primitiveField(), NAN_KSL);
+    if (Us) scanV(Us->primitiveField(), NAN_US);
     scanV(U.primitiveField(), NAN_U);
     if (p) scan(p->primitiveField(), NAN_P);
     if (!f.finite) return;
@@ -305,7 +305,7 @@ Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
     if (f.finite) overlaps(P, f);
     const volScalarField* p =
         mesh_.foundObject<volScalarField>("p") ? &mesh_.lookupObject<volScalarField>("p") : nullptr;
-    cellFields(eps, Ksl, Us, U, p, f);
+    cellFields(&eps, &Ksl, &Us, U, p, f);
     if (f.what != NONE) f.proc = Pstream::myProcNo();
 
     // kinetic energy of the particles, eq.: E = sum rho_p V_p |v|^2 / 2
@@ -319,7 +319,7 @@ Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
             Vp += P.volume(i);
         }
         const scalar Efloor = 0.5*rhoParticle*Vp*sqr(0.1);     // every particle at 0.1 m/s
-        if (lastKE_ >= 0)
+        if (lastKE_ >= 0 && Vp > 0)     // no particles left: nothing to compare
         {
             finding g;
             g.what = KEJUMP;
@@ -330,31 +330,59 @@ Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
         lastKE_ = E;
     }
 
-    // the worst finding over the ranks (lowest rank on a tie), known to all
-    if (Pstream::parRun())
-    {
-        List<scalarList> all(Pstream::nProcs());
-        all[Pstream::myProcNo()] = scalarList
-        ({
-            scalar(f.what), f.value, f.limit, scalar(f.particle), scalar(f.particle2),
-            scalar(f.cell), scalar(f.proc), scalar(f.finite)
-        });
-        Pstream::gatherList(all);
-        Pstream::scatterList(all);
-        finding best;
-        forAll(all, proci)
-        {
-            const scalarList& a = all[proci];
-            finding g;
-            g.what = label(a[0]); g.value = a[1]; g.limit = a[2];
-            g.particle = label(a[3]); g.particle2 = label(a[4]);
-            g.cell = label(a[5]); g.proc = label(a[6]); g.finite = a[7] > 0.5;
-            worse(best, g);
-        }
-        f = best;
-    }
-    return f;
+    return worstOverRanks(f);
 }
+
+Foam::cfdDem::couplingGuard::finding
+Foam::cfdDem::couplingGuard::worstOverRanks(const finding& f)
+{
+    // the worst finding over the ranks (lowest rank on a tie), known to all
+    if (!Pstream::parRun()) return f;
+    List<scalarList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = scalarList
+    ({
+        scalar(f.what), f.value, f.limit, scalar(f.particle), scalar(f.particle2),
+        scalar(f.cell), scalar(f.proc), scalar(f.finite)
+    });
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    finding best;
+    forAll(all, proci)
+    {
+        const scalarList& a = all[proci];
+        finding g;
+        g.what = label(a[0]); g.value = a[1]; g.limit = a[2];
+        g.particle = label(a[3]); g.particle2 = label(a[4]);
+        g.cell = label(a[5]); g.proc = label(a[6]); g.finite = a[7] > 0.5;
+        worse(best, g);
+    }
+    return best;
+}
+
+Foam::cfdDem::couplingGuard::finding
+Foam::cfdDem::couplingGuard::inspectGas(const volVectorField& U) const
+{
+    finding f;
+    if (!active_) return f;
+    const volScalarField* p =
+        mesh_.foundObject<volScalarField>("p") ? &mesh_.lookupObject<volScalarField>("p") : nullptr;
+    cellFields(nullptr, nullptr, nullptr, U, p, f);
+    if (f.what != NONE) f.proc = Pstream::myProcNo();
+    return worstOverRanks(f);
+}
+
+void Foam::cfdDem::couplingGuard::checkGas
+(
+    long demStep,
+    const volVectorField& U,
+    const std::function<std::string(bool finite)>& writeState
+) const
+{
+    const finding f = inspectGas(U);
+    if (f.ok()) return;
+    stop(demStep, f, writeState ? writeState(f.finite) : std::string());
+}
+
 
 void Foam::cfdDem::couplingGuard::check
 (
@@ -372,7 +400,12 @@ void Foam::cfdDem::couplingGuard::check
     const finding f = inspect(P, beta, rhoParticle, eps, Ksl, Us, U);
     if (f.ok()) return;
 
-    const std::string written = writeState ? writeState(f.finite) : std::string();
+    stop(demStep, f, writeState ? writeState(f.finite) : std::string());
+}
+
+void Foam::cfdDem::couplingGuard::stop(long demStep, const finding& f, const std::string& written) const
+{
+
     OStringStream where;
     if (f.particle > 0) where << " particle " << f.particle;
     if (f.particle2 > 0) where << " and particle " << f.particle2;

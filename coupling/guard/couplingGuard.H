@@ -84,9 +84,12 @@ private:
     void overlaps(const particleCloud& P, finding& f);
     void cellFields
     (
-        const volScalarField& eps, const volScalarField& Ksl, const volVectorField& Us,
+        const volScalarField* eps, const volScalarField* Ksl, const volVectorField* Us,
         const volVectorField& U, const volScalarField* p, finding& f
     ) const;
+    //- the worst finding over the ranks, known to all
+    static finding worstOverRanks(const finding& f);
+    void stop(long demStep, const finding& f, const std::string& written) const;
 
 public:
     couplingGuard(const dictionary& couplingDict, const fvMesh& mesh);
@@ -109,6 +112,16 @@ public:
         const volVectorField& Us,
         const volVectorField& U
     );
+
+    //- The gas alone (NaN/Inf in U, p; fluid CFL), before it is used for the
+    //  particle forces: a corrupt gas state stops here, not in a floating-point trap
+    finding inspectGas(const volVectorField& U) const;
+    void checkGas
+    (
+        long demStep,
+        const volVectorField& U,
+        const std::function<std::string(bool finite)>& writeState
+    ) const;
 
     //- inspect(); on a finding: writeState(finite), then FatalError with
     //  the DEM step, particle/cell, quantity, value and limit

@@ -6,6 +6,7 @@
 #include "fvcReconstruct.H"
 #include "FlatOutput.H"
 #include <stdexcept>
+#include <algorithm>
 
 namespace Foam
 {
@@ -403,6 +404,8 @@ void Foam::cfdDem::liggghtsCoupling::evolve
 {
     auto now = steadyClock::now();
     const scalar dtCfd = mesh_.time().deltaTValue();
+    // a corrupt gas state stops here, before it enters the particle forces
+    guard_.checkGas(dem_->step(), U, [this](bool finite){ return writeLastState(finite); });
     if (!started_)
     {
         started_ = true;
@@ -443,21 +446,23 @@ void Foam::cfdDem::liggghtsCoupling::guardCheck
     const volVectorField& Us
 )
 {
-    // the last state: OpenFOAM time folder + LIGGGHTS restart when finite, a dump otherwise
-    auto writeState = [this](bool finite) -> std::string
-    {
-        const std::string step = std::to_string(dem_->step());
-        if (!finite)
-        {
-            dem_->command("write_dump all custom guard-" + step + ".dump id type x y z vx vy vz radius");
-            return "guard-" + step + ".dump (particles; not restartable: non-finite values)";
-        }
-        const_cast<Time&>(mesh_.time()).writeNow();
-        dem_->command("write_restart guard-" + step + ".restart");
-        return "time folder " + std::string(mesh_.time().timeName()) + " and LIGGGHTS guard-" + step + ".restart";
-    };
-    guard_.check(dem_->step(), P_, beta_, rhoParticle_, voidfraction, Ksl, Us, U, writeState);
+    guard_.check(dem_->step(), P_, beta_, rhoParticle_, voidfraction, Ksl, Us, U,
+                 [this](bool finite){ return writeLastState(finite); });
 }
+
+std::string Foam::cfdDem::liggghtsCoupling::writeLastState(bool finite)
+{
+    const std::string step = std::to_string(dem_->step());
+    if (!finite)
+    {
+        dem_->command("write_dump all custom guard-" + step + ".dump id type x y z vx vy vz radius");
+        return "guard-" + step + ".dump (particles; not restartable: non-finite values)";
+    }
+    const_cast<Time&>(mesh_.time()).writeNow();
+    dem_->command("write_restart guard-" + step + ".restart");
+    return "time folder " + std::string(mesh_.time().timeName()) + " and LIGGGHTS guard-" + step + ".restart";
+}
+
 
 // * * * * * * * * * * * * * * * * Reports * * * * * * * * * * * * * * * * //
 
@@ -497,7 +502,8 @@ void Foam::cfdDem::liggghtsCoupling::write() const
     const scalar done = t.value() - startTime_;
     const scalar eta = done > 0 ? wall*(t.endTime().value() - t.value())/done : 0;
     Info<< "cfdDem: t = " << t.timeName() << " s, wall " << wall << " s, ETA " << eta
-        << " s, DEM step " << dem_->step() << ", particles " << P_.n - nLost_
+        << " s, DEM step " << dem_->step() << ", particles "
+        << std::count_if(P_.r.begin(), P_.r.begin() + P_.n, [](double r){ return r > 0; }) - nLost_
         << " (" << nLost_ << " outside the mesh)";
     if (mesh_.foundObject<volScalarField>("p"))
     {

@@ -91,6 +91,8 @@ private:
     void locateParticles();
     void guardCheck(const volVectorField& U, const volScalarField& voidfraction,
                     const volScalarField& Ksl, const volVectorField& Us);
+    //- the guard's last state: time folder + LIGGGHTS restart (finite), a dump otherwise
+    std::string writeLastState(bool finite);
     scalar pressureDrop(const volScalarField& p) const;
 
 public:

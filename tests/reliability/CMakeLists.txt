@@ -10,3 +10,10 @@ cfddem_add_test(reliability_bad_input LABEL reliability TIMEOUT 180
 # seconds with that rank's message; the guard stops both ranks; a particle leaving is counted
 cfddem_add_test(reliability_bad_input_np2 LABEL reliability TIMEOUT 180 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput.py np2)
+
+# hard cases: each runs stably (finite fields, particles accounted for) or is stopped by the
+# guard with step, place and quantity after writing its last state; never a crash or hang
+foreach(_hard tight dt5x outlet wet005 angle40 nangas)
+    cfddem_add_test(reliability_hard_${_hard} LABEL reliability TIMEOUT 180
+        COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hardcases.py ${_hard})
+endforeach()
