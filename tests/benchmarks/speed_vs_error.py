@@ -77,7 +77,6 @@ def prepare(name, setting, case, work, env, tgas):
     if seed:
         e["BED_SETTLED_ROOT"] = os.path.join(work, "settled-seed%d" % seed)
     exports = " ".join("%s=%r" % kv for kv in e.items())
-    settle_seed = ("sed -i 's/^variable seed .*/variable seed     index %d/' $BED_COMMON/DEM/in.settle.tmp && " % seed) if seed else ""
     script = f"""set -e; export {exports}; . {ROOT}/etc/cfddem.sh; . {ROOT}/cases/common/bedcase.sh
 settled=$(bed_settle_dir)
 bed_settle "$settled" > {work}/{name}.settle.log 2>&1
