@@ -1,8 +1,8 @@
-# cfddem_add_test(<name> LABEL <label> [TIMEOUT <s>] [PROCESSORS <n>] COMMAND <cmd>...)
+# cfddem_add_test(<name> LABEL <label>... [TIMEOUT <s>] [PROCESSORS <n>] COMMAND <cmd>...)
 # A ctest test run in the project's environment (see CFDDEM_TEST_ENV), in its own
 # scratch folder <build>/tests/<name>, so tests never write into the source tree.
 function(cfddem_add_test name)
-    cmake_parse_arguments(T "" "LABEL;TIMEOUT;PROCESSORS" "COMMAND" ${ARGN})
+    cmake_parse_arguments(T "" "TIMEOUT;PROCESSORS" "LABEL;COMMAND" ${ARGN})
     if(NOT T_LABEL)
         message(FATAL_ERROR "cfddem_add_test(${name}): LABEL is required (plugin, solver, coupling, cases, reliability)")
     endif()
@@ -16,7 +16,7 @@ function(cfddem_add_test name)
     file(MAKE_DIRECTORY ${_work})
     add_test(NAME ${name} COMMAND ${T_COMMAND} WORKING_DIRECTORY ${_work})
     set_tests_properties(${name} PROPERTIES
-        LABELS ${T_LABEL}
+        LABELS "${T_LABEL}"
         TIMEOUT ${T_TIMEOUT}
         PROCESSORS ${T_PROCESSORS}
         ENVIRONMENT "${CFDDEM_TEST_ENV};CFDDEM_TEST_WORK=${_work}")
