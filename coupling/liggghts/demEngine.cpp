@@ -95,7 +95,8 @@ int demEngine::resolveCoupleEvery(const std::string& token) const
     return std::atoi(value);
 }
 
-demEngine::demEngine(const std::string& script, const std::string& logFile, bool screen)
+demEngine::demEngine(const std::string& script, const std::string& logFile, bool screen,
+                     const std::vector<std::string>& preamble)
 {
     {
         std::ifstream probe(script);
@@ -137,6 +138,7 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     lmp_ = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), comm_);
 
     mikamiPluginVersion();
+    for (const std::string& line : preamble) lmp_->input->one(line.c_str());
     lmp_->input->file(script.c_str());
     coupleEvery_ = resolveCoupleEvery(coupleEvery);
 
@@ -184,6 +186,20 @@ void demEngine::run(int nSteps)
     if (!firstRun_) cmd += " pre no post no";     // nothing changed but per-atom data
     firstRun_ = false;
     lmp_->input->one(cmd.c_str());
+}
+
+bool demEngine::couplingForcesSet() const
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    int set = 0;
+    for (int i = 0; i < atom.nlocal && !set; ++i)
+    {
+        for (int d = 0; d < 3; ++d)
+            if (dragforce_->array_atom[i][d] != 0 || (uf_ && uf_->array_atom[i][d] != 0)) set = 1;
+        if (Ksl_ && Ksl_->vector_atom[i] != 0) set = 1;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &set, 1, MPI_INT, MPI_MAX, comm_);
+    return set != 0;
 }
 
 void demEngine::box(double lo[3], double hi[3]) const

@@ -41,7 +41,9 @@ class demEngine
 public:
 
     //- Start LIGGGHTS and run the script (up to its first coupled run)
-    demEngine(const std::string& script, const std::string& logFile, bool screen);
+    //  (preamble: LIGGGHTS commands run before the script, e.g. variables)
+    demEngine(const std::string& script, const std::string& logFile, bool screen,
+              const std::vector<std::string>& preamble = {});
     ~demEngine();
     demEngine(const demEngine&) = delete;
     demEngine& operator=(const demEngine&) = delete;
@@ -54,6 +56,9 @@ public:
     bool implicitForce() const { return Ksl_ != nullptr; }
     //- The `couple_every` of the script's fix couple/cfd (-1 when absent)
     int coupleEvery() const { return coupleEvery_; }
+
+    //- Any non-zero per-atom coupling force/coefficient (as restored by read_restart)
+    bool couplingForcesSet() const;
 
     //- Global DEM box [m] (LIGGGHTS' domain boxlo, boxhi)
     void box(double lo[3], double hi[3]) const;

@@ -133,6 +133,23 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
 
     const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
     Info<< "    LIGGGHTS output and errors: " << demLog << nl;
+    // restart: a checkpoint is <time>/ with the gas fields and liggghts.restart (written
+    // last, renamed into place): the script gets cfdDemRestart 1 and cfdDemRestartFile
+    const fileName restart(restartFile(mesh.time().timeName()));
+    const bool fromCheckpoint = mesh.time().value() > 0 && isFile(restart);
+    if (mesh.time().value() > 0 && !fromCheckpoint && isFile(restart + ".tmp"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "start time " << mesh.time().timeName() << " has an incomplete LIGGGHTS restart "
+            << fileName(restart + ".tmp").c_str() << " (run killed while writing it): start from the previous time folder"
+            << exit(FatalIOError);
+    }
+    if (fromCheckpoint) Info<< "    restart from checkpoint " << restart << nl;
+    const std::vector<std::string> preamble
+    {
+        "variable cfdDemRestart equal " + std::string(fromCheckpoint ? "1" : "0"),
+        "variable cfdDemRestartFile string " + std::string(fromCheckpoint ? restart : fileName("none"))
+    };
     try
     {
         dem_.reset
@@ -141,7 +158,8 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
             (
                 script,
                 demLog,
-                dict.getOrDefault<Switch>("demScreen", false)
+                dict.getOrDefault<Switch>("demScreen", false),
+                preamble
             )
         );
     }
@@ -149,6 +167,13 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'demScript': " << e.what() << exit(FatalIOError);
+    }
+    // the forces of the last exchange came with the restart: the first DEM interval uses
+    // them, as the uninterrupted run does
+    restarted_ = fromCheckpoint && dem_->couplingForcesSet();
+    if (fromCheckpoint)
+    {
+        Info<< "    coupling forces " << (restarted_ ? "restored from the checkpoint" : "not in the checkpoint: recomputed") << nl;
     }
     Info<< "    Mikami plugin version " << ::cfdDemLiggghts::demEngine::mikamiPluginVersion()
         << ", DEM force fix " << (dem_->implicitForce() ? "couple/cfd/force/implicit" : "couple/cfd/force")
@@ -387,7 +412,14 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     auto t4 = steadyClock::now();
     time_.force += seconds(t3, t4);
 
-    dem_->setForces(beta_, uf_, fExpl_);
+    if (restarted_ && !started_)
+    {
+        // first exchange after a restart: keep the checkpoint's forces
+    }
+    else
+    {
+        dem_->setForces(beta_, uf_, fExpl_);
+    }
     time_.exchange += seconds(t4, steadyClock::now());
 }
 
@@ -408,10 +440,10 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     guard_.checkGas(dem_->step(), U, [this](bool finite){ return writeLastState(finite); });
     if (!started_)
     {
-        started_ = true;
         wallStart_ = now;
         startTime_ = mesh_.time().value() - dtCfd;
         exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
+        started_ = true;
         startupChecks(U);
         double rhoHi = 0;
         dem_->densityRange(rhoParticle_, rhoHi);
@@ -494,9 +526,24 @@ Foam::scalar Foam::cfdDem::liggghtsCoupling::pressureDrop(const volScalarField& 
     return rhoF_*(mean(in) - mean(out));
 }
 
+Foam::fileName Foam::cfdDem::liggghtsCoupling::restartFile(const word& timeName) const
+{
+    return mesh_.time().globalPath()/timeName/"liggghts.restart";
+}
+
 void Foam::cfdDem::liggghtsCoupling::write() const
 {
     if (!started_) return;
+    if (mesh_.time().writeTime())
+    {
+        // checkpoint: the gas fields are written; the LIGGGHTS restart (particles, contact
+        // and liquid-bridge history, per-atom coupling forces) goes last, under a temporary
+        // name renamed when complete, so a killed run leaves no half checkpoint
+        const fileName file(restartFile(mesh_.time().timeName()));
+        if (Pstream::master()) mkDir(file.path());
+        dem_->command("write_restart " + file + ".tmp");
+        if (Pstream::master()) Foam::mv(file + ".tmp", file);
+    }
     const Time& t = mesh_.time();
     const scalar wall = seconds(wallStart_, steadyClock::now());
     const scalar done = t.value() - startTime_;

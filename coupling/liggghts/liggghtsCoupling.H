@@ -69,6 +69,7 @@ private:
     scalarField Vs_;                       // solid volume per cell [m3]
 
     bool started_ = false;
+    bool restarted_ = false;               // from a checkpoint with its coupling forces
     label nCouplings_ = 0;
     label nLost_ = 0;
     scalar thirdLawError_ = 0;             // |sum f_i + int F dV| / sum|f_i|
@@ -111,6 +112,9 @@ public:
     ) override;
 
     void write() const override;
+
+    //- The LIGGGHTS restart of a checkpoint: <case>/<time>/liggghts.restart
+    fileName restartFile(const word& timeName) const;
     bool moving() const override { return true; }
 
     // read-outs for tests and reports
