@@ -42,7 +42,8 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
-    bool firstStep = true;
+    // a coupled checkpoint (<time>/liggghts.restart) carries eps of its time: no reset
+    bool firstStep = !isFile(runTime.globalPath()/runTime.timeName()/"liggghts.restart");
 
     Info<< "\nStarting time loop\n" << endl;
 
