@@ -17,3 +17,8 @@ foreach(_hard tight dt5x outlet wet005 angle40 nangas)
     cfddem_add_test(reliability_hard_${_hard} LABEL reliability TIMEOUT 180
         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hardcases.py ${_hard})
 endforeach()
+
+# restart: checkpoint (<time>/ + liggghts.restart, renamed into place) written and continued;
+# a half-written one refused, the previous one still continues (equality: known defect, printed)
+cfddem_add_test(reliability_restart LABEL reliability TIMEOUT 180
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart.py)
