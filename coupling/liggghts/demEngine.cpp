@@ -306,10 +306,15 @@ void demEngine::setForces
         }
         else
         {
-            // couple/cfd/force holds the force over the coupling interval
+            // couple/cfd/force holds the force over the coupling interval.  The total force
+            // of the interval's first half-kick (computed at the end of the last step) still
+            // holds the old coupling force: replace it by the new one, so the whole interval
+            // feels the new force - as after a restart, where LIGGGHTS' setup recomputes it
             for (int d = 0; d < 3; ++d)
             {
-                drag[i][d] = B[k]*(U[3*k + d] - atom.v[i][d]) + F[3*k + d];
+                const double fNew = B[k]*(U[3*k + d] - atom.v[i][d]) + F[3*k + d];
+                atom.f[i][d] += fNew - drag[i][d];
+                drag[i][d] = fNew;
             }
         }
     }
