@@ -19,6 +19,10 @@ foreach(_hard tight dt5x outlet wet005 angle40 nangas)
 endforeach()
 
 # restart: checkpoint (<time>/ + liggghts.restart, renamed into place) written and continued;
-# a half-written one refused, the previous one still continues (equality: known defect, printed)
-cfddem_add_test(reliability_restart LABEL reliability TIMEOUT 180
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart.py)
+# a half-written one refused, the previous one still continues.  exact: position-only forces,
+# gas fields bit-identical and particles to round-off; damped (paper's contact, implicit
+# force fix): mechanics asserted, the difference printed (not equal, see README)
+foreach(_v exact damped)
+    cfddem_add_test(reliability_restart_${_v} LABEL reliability TIMEOUT 180
+        COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart.py ${_v})
+endforeach()
