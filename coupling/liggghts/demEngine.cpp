@@ -155,6 +155,8 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
                                 "and 'fix cfd2 all couple/cfd/force' (or couple/cfd/force/implicit)");
     }
     if (!Ksl_ != !uf_) lmp_->error->all(FLERR, "cfdDem coupling: per-atom Ksl without uf");
+    lmp_->input->one("fix cfdDemForce all property/atom cfdDemForce vector yes no no 0. 0. 0.");
+    fStore_ = lmp_->modify->find_fix_property("cfdDemForce", "property/atom", "vector", 0, 0, "cfdDem", false);
 }
 
 demEngine::~demEngine()
@@ -180,8 +182,27 @@ long demEngine::step() const
     return long(lmp_->update->ntimestep);
 }
 
+void demEngine::writeCheckpoint(const std::string& file)
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    double** store = fStore_->array_atom;
+    for (int i = 0; i < atom.nlocal; ++i)
+        for (int d = 0; d < 3; ++d) store[i][d] = atom.f[i][d];
+    command("write_restart " + file);
+}
+
 void demEngine::run(int nSteps)
 {
+    if (firstRun_ && resume_)
+    {
+        // set up (neighbour lists, ghosts), then the forces the uninterrupted run had
+        lmp_->input->one("run 0");
+        LAMMPS_NS::Atom& atom = *lmp_->atom;
+        double** store = fStore_->array_atom;
+        for (int i = 0; i < atom.nlocal; ++i)
+            for (int d = 0; d < 3; ++d) atom.f[i][d] = store[i][d];
+        firstRun_ = false;
+    }
     std::string cmd = "run " + std::to_string(nSteps);
     if (!firstRun_) cmd += " pre no post no";     // nothing changed but per-atom data
     firstRun_ = false;

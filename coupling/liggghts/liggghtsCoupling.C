@@ -171,6 +171,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();
+    if (restarted_) dem_->resumeFromCheckpoint();
     if (fromCheckpoint)
     {
         Info<< "    coupling forces " << (restarted_ ? "restored from the checkpoint" : "not in the checkpoint: recomputed") << nl;
@@ -541,7 +542,7 @@ void Foam::cfdDem::liggghtsCoupling::write() const
         // name renamed when complete, so a killed run leaves no half checkpoint
         const fileName file(restartFile(mesh_.time().timeName()));
         if (Pstream::master()) mkDir(file.path());
-        dem_->command("write_restart " + file + ".tmp");
+        dem_->writeCheckpoint(file + ".tmp");
         if (Pstream::master()) Foam::mv(file + ".tmp", file);
     }
     const Time& t = mesh_.time();
