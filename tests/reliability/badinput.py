@@ -114,6 +114,8 @@ TABLE = [
     ("unknown gasVelocity", False, props(gasVelocity="W"), CP, r"'gasVelocity' must be phi"),
     ("gasFeedback not a switch", False, props(gasFeedback="maybe"), CP, r"gasFeedback|[Ss]witch|maybe"),
     ("demScreen not a switch", False, props(demScreen="loud"), CP, r"demScreen|[Ss]witch|loud"),
+    ("guard: unknown key", False, sub(CP, "modelType B;", "modelType B;\nguard { maxOverlap 0.1; }"), CP, r"Unknown entry 'guard.maxOverlap'"),
+    ("guard: maxCFL 0", False, sub(CP, "modelType B;", "modelType B;\nguard { maxCFL 0; }"), CP, r"maxCFL"),
     # the DEM script
     ("demScript does not exist", False, props(demScript="nowhere.liggghts"), CP, r"demScript.*cannot open DEM script .*nowhere.liggghts"),
     ("demScript is a directory (unreadable)", False, both(remove(DEM), lambda c: os.makedirs(f"{c}/{DEM}")), DEM, r"demScript.*cannot read DEM script .*in.liggghts \(a directory"),

@@ -26,10 +26,11 @@ VARIANT = sys.argv[1] if len(sys.argv) > 1 else "exact"
 #         force held over the interval by couple/cfd/force): the continued run must give
 #         the gas fields bit-identical (U, p, eps, Ksl at writePrecision 17) and x, v to
 #         round-off (within 8 ulp; measured: x identical, v 1 ulp)
-# damped: the paper's contact (damping, friction) and couple/cfd/force/implicit: LIGGGHTS'
-#         setup after read_restart evaluates velocity-dependent forces with the full-step
-#         velocity where the uninterrupted run used the half-step one: not bit-identical;
-#         the difference is printed (see README)
+# damped: the paper's contact (damping, friction) and couple/cfd/force/implicit.  The
+#         checkpoint carries every atom's total force, so damping and the implicit drag
+#         continue exactly (measured: 0 difference, each alone); with friction (tangential
+#         history) the continued run still differs (printed, not asserted; measured 1.8e-7
+#         m/s at 0.02 s) - LIGGGHTS' setup of the first run is the suspect (README)
 work = ck.work_dir("restart-" + VARIANT)
 Lx, Ly, Lz, cell = 0.008, 0.008, 0.04, 0.004
 DT, N, T1, T2 = 1e-6, 100, 0.01, 0.02
