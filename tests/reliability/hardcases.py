@@ -194,8 +194,17 @@ elif which in ("wet005", "angle40"):
     column(case, 0.008, 0.008, 0.04, 0.004, 1e-6, 100, 0.03, 1.6,
            lattice(0.00105, (0.0005, 0.0005, 0.0005), (0.0075, 0.0075, 0.012)), wet=(phi, theta),
            writeInterval=0.01)
+    steps = round(0.03 / 1e-6)
+    with open(f"{case}/in.liggghts", "a") as f:
+        f.write(f"dump br all custom {steps} bridges.*.txt id z f_liquidBridges[1]\n")
     rc, out, sec = solve(case)
     outcome(case, rc, out, sec)
+    # liquid bridges at the end (each counted by both partners): the wet bed is held together
+    rows = [l.split() for l in open(f"{case}/bridges.{steps}.txt").read().split("ITEM: ATOMS")[1].splitlines()[1:] if l.strip()]
+    nb = [float(r[2]) for r in rows]
+    mean = sum(nb) / len(nb)
+    print(f"live particle-particle bridges per particle at 0.03 s: {mean:.2f} ({sum(1 for b in nb if b > 0)} of {len(nb)} particles bridged)")
+    chk.true("liquid bridges hold the wet bed: >= 1 live bridge per particle on average", mean >= 1.0, f"({mean:.2f})")
     log = open(f"{case}/log.liggghts").read()
     if which == "wet005":
         chk.true("V^ = 0.05 is inside the regression's range: no range warning", "outside 1e-5 ... 0.05" not in log)
