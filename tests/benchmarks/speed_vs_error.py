@@ -119,7 +119,10 @@ def run_one(name, run, env, tgas):
     if rc != 0:
         return name, None, wall
     ts = float(env["BED_TSETTLE"])
+    # the settled bed was made at dt 1e-6 s: the coupled run's steps count on from there
+    dt = SETTINGS[name][0]
     mon = [os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3"), os.path.join(ROOT, "tools/cfddem_post/monitor.py"), run,
+           "--t-start", str(ts), "--step0", str(round(ts / 1e-6)), "--dt", str(dt),
            "--t-gas", str(ts), "--t-end", str(ts + tgas), "--block", *env["BED_BLOCK"].split(),
            "--box", "0", env["BED_LX"], "0", env["BED_LY"], "0", env["BED_LZ"], "--gas-column", str(col)]
     subprocess.run(mon, stdout=subprocess.DEVNULL)

@@ -89,7 +89,9 @@ def main(argv=None):
     ap.add_argument("case")
     ap.add_argument("--dumps", default="DEM/post/dump*.liggghts", help="glob of dump files, relative to CASE")
     ap.add_argument("--dt", type=float, default=1e-6, help="DEM time step [s]")
-    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step 0 [s]")
+    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step STEP0 [s]")
+    ap.add_argument("--step0", type=int, default=0,
+                    help="DEM step at --t-start (a run restarted with another dt counts on from there)")
     ap.add_argument("--t-end", type=float, required=True, help="simulated end time [s] (for the ETA)")
     ap.add_argument("--block", type=float, nargs=3, required=True, help="Lacey sample block size [m]")
     ap.add_argument("--box", type=float, nargs=6, help="sampled box xmin xmax ymin ymax zmin zmax [m] (default: dump box)")
@@ -130,7 +132,7 @@ def main(argv=None):
                 print("monitor: WARNING: %s" % e, file=sys.stderr)
                 snaps, status = e.complete, 3
             for snap in snaps:
-                t = a.t_start + snap.step * a.dt
+                t = a.t_start + (snap.step - a.step0) * a.dt
                 xyz, r = snap.xyz(), snap.col("radius")
                 box = snap.box if a.box is None else [a.box[0:2], a.box[2:4], a.box[4:6]]
                 try:
