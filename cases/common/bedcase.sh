@@ -84,7 +84,7 @@ bed_run() {
     local pid=$!
     # shellcheck disable=SC2086
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/monitor.py" "$run" --label "$label" \
-        --t-start 0 --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
+        --t-start 0 --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
         --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --pid "$pid" --poll 5 || true
     local rc=0
     wait "$pid" || rc=$?
