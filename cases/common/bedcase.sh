@@ -7,7 +7,11 @@
 #
 # The Allrun sets, before calling these functions:
 #   BED_N BED_LX BED_LY BED_LZ   particles, bed size [m] (must match system/blockMeshDict)
-#   BED_TSETTLE BED_DT           settling time, DEM time step [s]
+#   BED_TSETTLE BED_DT           settling time, DEM time step of the coupled run [s]
+#   BED_SETTLE_DT                DEM time step of the settling (default BED_DT): a coupled run
+#                                at a larger dt can start from the bed settled at the reference dt
+#   BED_CI                       couplingInterval (optional; default: constant/couplingProperties);
+#                                the CFD step is then BED_DT x BED_CI
 #   BED_BLOCK="dx dy dz"         Lacey sample block [m]
 #   BED_DUMP BED_VTK             dump intervals [DEM steps]
 
@@ -21,7 +25,7 @@ bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 # by every case with the same bed (cases/common/settled/<parameters>/, or under
 # $BED_SETTLED_ROOT when set)
 bed_settle_dir() {
-    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt${BED_DT}"
+    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt${BED_SETTLE_DT:-$BED_DT}"
 }
 
 # bed_settle <dir>: insert and settle the bed with LIGGGHTS alone -> <dir>/settled.restart
@@ -30,7 +34,7 @@ bed_settle_dir() {
 bed_settle() {
     local dir=$1
     local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
-    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$BED_DT seed=$seed"
+    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=${BED_SETTLE_DT:-$BED_DT} seed=$seed"
     mkdir -p "$dir"
     if [ -f "$dir/settled.restart" ] && [ "$(cat "$dir/settled.key" 2>/dev/null)" = "$key" ]; then
         echo "[settle] reusing $dir/settled.restart ($key)"
@@ -40,12 +44,15 @@ bed_settle() {
     rm -f "$dir/settled.restart" "$dir/settled.key"
     (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
         -var N "$BED_N" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
-        -var tsettle "$BED_TSETTLE" -var dt "$BED_DT" -var seed "$seed" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
+        -var tsettle "$BED_TSETTLE" -var dt "${BED_SETTLE_DT:-$BED_DT}" -var seed "$seed" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
         || bed_die "settling failed, see $dir/log.settle"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
     echo "$key" > "$dir/settled.key"
 }
+
+# bed_settle_steps: the DEM step at which the coupled run starts (the end of the settling)
+bed_settle_steps() { "$BED_PY" -c "print(round($BED_TSETTLE/${BED_SETTLE_DT:-$BED_DT}))"; }
 
 # bed_prepare <case> <rundir> <contact file> <phi> <restart> [endTime]
 # Make the run folder from the OpenFOAM case, with the coupled DEM script and its parameters.
@@ -55,6 +62,12 @@ bed_prepare() {
     cp -r "$case/0" "$case/constant" "$case/system" "$run/"
     cp "$BED_COMMON"/DEM/*.liggghts "$BED_COMMON/DEM/in.fluidize" "$run/DEM/"
     local ci
+    if [ -n "${BED_CI:-}" ]; then
+        # another DEM dt / couplingInterval than the case's: the CFD step follows (dt x ci)
+        ci=$BED_CI
+        sed -i "s/^\( *couplingInterval *\)[0-9][0-9]*;/\1$ci;/" "$run/constant/couplingProperties"
+        sed -i "s/^deltaT .*/deltaT          $("$BED_PY" -c "print('%g' % ($BED_DT*$ci))");/" "$run/system/controlDict"
+    fi
     ci=$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$run/constant/couplingProperties")
     [ -n "$ci" ] || bed_die "$case/constant/couplingProperties: no couplingInterval entry"
     cat > "$run/DEM/run-parameters.liggghts" <<PAR
@@ -84,7 +97,7 @@ bed_run() {
     local pid=$!
     # shellcheck disable=SC2086
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/monitor.py" "$run" --label "$label" \
-        --t-start 0 --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
+        --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
         --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --pid "$pid" --poll 5 || true
     local rc=0
     wait "$pid" || rc=$?

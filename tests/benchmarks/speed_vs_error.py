@@ -11,8 +11,11 @@ Lacey index curve (max abs difference). A repeat of the reference from a perturb
 
     speed_vs_error.py [--case quickstart] [--tgas 0.6] [--jobs 2] [--only ref,dt2e-6,...]
 
-Writes tests/benchmarks/results/speed-vs-error.csv and speed-vs-error.png, and prints the
-fastest setting within the error budget (5 % in dP and bed height, 0.05 in M).
+Writes tests/benchmarks/results/speed-vs-error.csv (one table, a row per case and setting:
+the rows of other cases already there are kept) and speed-vs-error.png (the quickstart) or
+speed-vs-error-<case>.png, and prints the fastest setting within the error budget (5 % in dP
+and bed height, 0.05 in M).  The paper case:
+    speed_vs_error.py --case fluidized-bed-dry --tgas 0.5 --only dt5e-6
 """
 import argparse
 import csv
@@ -54,12 +57,25 @@ def sh(cmd, cwd=None, log=None):
 
 
 def case_params(case):
-    """BED_* of the case's Allrun (the assignments at the top)."""
+    """BED_* of the case (the literal assignments at the top of its Allrun, and of
+    cases/common/paperbed.sh when the Allrun sources it)."""
     text = open(os.path.join(case, "Allrun")).read()
+    if "paperbed.sh" in text:
+        text = open(os.path.join(ROOT, "cases/common/paperbed.sh")).read() + "\n" + text
     env = {}
-    for m in re.finditer(r"\b(BED_[A-Z]+|TGAS)=(\"[^\"]*\"|\S+)", text):
+    for m in re.finditer(r"\b(BED_[A-Z_]+|TGAS)=(\"[^\"]*\"|[^\s$]\S*)", text):
         env.setdefault(m.group(1), m.group(2).strip('"'))
+    env.setdefault("BED_DT", "1e-6")
+    env.setdefault("BED_SETTLE_DT", env["BED_DT"])
     return env
+
+
+def dump_times(env):
+    """Particle-dump and VTK intervals [s] of the case (the same simulated times at every dt)."""
+    dt = float(env["BED_DT"])
+    dump = float(env["BED_DUMP"]) * dt if "BED_DUMP" in env else 0.02
+    vtk = float(env["BED_VTK"]) * dt if "BED_VTK" in env else 0.1
+    return dump, vtk
 
 
 def set_entry(path, key, value):
@@ -96,8 +112,9 @@ bed_prepare {case} {run} contact.liggghts 0 "$settled/settled.restart" {tgas}
     s = re.sub(r"(?m)^variable dt .*$", "variable dt               equal %g" % dt, s)
     s = re.sub(r"(?m)^variable couplingInterval .*$", "variable couplingInterval equal %d" % ci, s)
     # dumps at the same simulated times whatever dt
-    s = re.sub(r"(?m)^variable dumpEvery .*$", "variable dumpEvery        equal %d" % round(float(env["BED_DUMP"]) * 1e-6 / dt), s)
-    s = re.sub(r"(?m)^variable vtkEvery .*$", "variable vtkEvery         equal %d" % round(float(env["BED_VTK"]) * 1e-6 / dt), s)
+    t_dump, t_vtk = dump_times(env)
+    s = re.sub(r"(?m)^variable dumpEvery .*$", "variable dumpEvery        equal %d" % round(t_dump / dt), s)
+    s = re.sub(r"(?m)^variable vtkEvery .*$", "variable vtkEvery         equal %d" % round(t_vtk / dt), s)
     open(p, "w").write(s)
     if coarsen != 1.0:
         bm = os.path.join(run, "system/blockMeshDict")
@@ -119,10 +136,10 @@ def run_one(name, run, env, tgas):
     if rc != 0:
         return name, None, wall
     ts = float(env["BED_TSETTLE"])
-    # the settled bed was made at dt 1e-6 s: the coupled run's steps count on from there
+    # the coupled run's steps count on from the end of the settling (at BED_SETTLE_DT)
     dt = SETTINGS[name][0]
     mon = [os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3"), os.path.join(ROOT, "tools/cfddem_post/monitor.py"), run,
-           "--t-start", str(ts), "--step0", str(round(ts / 1e-6)), "--dt", str(dt),
+           "--t-start", str(ts), "--step0", str(round(ts / float(env["BED_SETTLE_DT"]))), "--dt", str(dt),
            "--t-gas", str(ts), "--t-end", str(ts + tgas), "--block", *env["BED_BLOCK"].split(),
            "--box", "0", env["BED_LX"], "0", env["BED_LY"], "0", env["BED_LZ"], "--gas-column", str(col)]
     subprocess.run(mon, stdout=subprocess.DEVNULL)
@@ -192,13 +209,25 @@ def main():
                                       and dm <= BUDGET["lacey"]))
         rows.append(row)
     os.makedirs(a.out, exist_ok=True)
-    keys = ["setting", "status", "dem_dt", "coupling_interval", "cfd_dt", "cell_mm", "voidage", "perturbed_bed",
+    keys = ["case", "setting", "status", "dem_dt", "coupling_interval", "cfd_dt", "cell_mm", "voidage", "perturbed_bed",
             "cpu_s_per_sim_s", "speedup_vs_ref", "dp_mean_Pa", "dp_err", "bed_height_mm", "height_err",
             "lacey_max_abs_diff", "within_budget"]
     csv_path = os.path.join(a.out, "speed-vs-error.csv")
+    # one table for every case: the rows of the other cases are kept (a table written
+    # before the column `case` existed holds the quickstart)
+    cname = os.path.basename(os.path.normpath(case))
+    kept = []
+    if os.path.exists(csv_path):
+        with open(csv_path, newline="") as f:
+            kept = [dict(r, case=r.get("case") or "quickstart") for r in csv.DictReader(f)]
+        kept = [r for r in kept if r["case"] != cname]
+    for r in rows:
+        r["case"] = cname
     with open(csv_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
+        for r in kept:
+            w.writerow({k: r.get(k, "") for k in keys})
         for r in rows:
             w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, "")) for k in keys})
     ok = [r for r in rows if r.get("status") == "ok" and not r["perturbed_bed"] and r["setting"] != "ref"]
@@ -226,7 +255,7 @@ def main():
     fig.suptitle("speed vs error, %s (reference: dt 1e-6 s, couplingInterval 100, 4 mm cells, divided); "
                  "x = perturbed bed (noise floor)" % os.path.basename(case), fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "speed-vs-error.png"))
+    fig.savefig(os.path.join(a.out, "speed-vs-error.png" if cname == "quickstart" else "speed-vs-error-%s.png" % cname))
     print("wrote %s" % csv_path)
     if noise:
         print("noise floor (perturbed bed): dP %.1f %%, H %.1f %%, M %.3f"

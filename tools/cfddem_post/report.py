@@ -43,7 +43,9 @@ def main(argv=None):
     ap.add_argument("--out", required=True)
     ap.add_argument("--dumps", default="DEM/post/dump*.liggghts")
     ap.add_argument("--dt", type=float, default=1e-6)
-    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step 0 [s]")
+    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step STEP0 [s]")
+    ap.add_argument("--step0", type=int, default=0,
+                    help="DEM step at time T_START (the settling may run at another dt than the coupled run)")
     ap.add_argument("--t-fluidize", type=float, default=None, help="time the gas is switched on [s]")
     ap.add_argument("--snapshots", type=float, nargs="*", default=[])
     ap.add_argument("--zmax", type=float, default=None, help="height shown in snapshots [m]")
@@ -90,7 +92,7 @@ def main(argv=None):
         steps = {}
         for p in files:
             for s in read_dump(p):
-                steps[a.t_start + s.step * a.dt] = s
+                steps[a.t_start + (s.step - a.step0) * a.dt] = s
         chosen = []
         for t in a.snapshots:
             tt = min(steps, key=lambda x: abs(x - t))
