@@ -155,8 +155,14 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
                                 "and 'fix cfd2 all couple/cfd/force' (or couple/cfd/force/implicit)");
     }
     if (!Ksl_ != !uf_) lmp_->error->all(FLERR, "cfdDem coupling: per-atom Ksl without uf");
+    // each atom's total force and torque of the last step, kept in checkpoints (restart yes)
     lmp_->input->one("fix cfdDemForce all property/atom cfdDemForce vector yes no no 0. 0. 0.");
     fStore_ = lmp_->modify->find_fix_property("cfdDemForce", "property/atom", "vector", 0, 0, "cfdDem", false);
+    if (lmp_->atom->torque_flag)
+    {
+        lmp_->input->one("fix cfdDemTorque all property/atom cfdDemTorque vector yes no no 0. 0. 0.");
+        tStore_ = lmp_->modify->find_fix_property("cfdDemTorque", "property/atom", "vector", 0, 0, "cfdDem", false);
+    }
 }
 
 demEngine::~demEngine()
@@ -188,19 +194,56 @@ void demEngine::writeCheckpoint(const std::string& file)
     double** store = fStore_->array_atom;
     for (int i = 0; i < atom.nlocal; ++i)
         for (int d = 0; d < 3; ++d) store[i][d] = atom.f[i][d];
+    if (tStore_)
+    {
+        double** tq = tStore_->array_atom;
+        for (int i = 0; i < atom.nlocal; ++i)
+            for (int d = 0; d < 3; ++d) tq[i][d] = atom.torque[i][d];
+    }
     command("write_restart " + file);
+    // write_restart moved atoms between ranks and rebuilt the ghosts (the neighbour lists
+    // are stale in parallel): the next run sets up afresh, as a run continued from here
+    restore_ = true;
 }
 
 void demEngine::run(int nSteps)
 {
-    if (firstRun_ && resume_)
+    if (restore_)
     {
-        // set up (neighbour lists, ghosts), then the forces the uninterrupted run had
+        // after a checkpoint (written here, or read by the script): set up afresh
+        // (neighbour lists, ghosts, atom order), then the forces and torques of the last
+        // step, which setup re-evaluates with full-step velocities (damping, implicit drag)
+        // and angular velocities (tangential damping of friction contacts).  The run that
+        // wrote the checkpoint does the same, so both continue from one state: a continued
+        // run equals the uninterrupted one.
+        // The neighbour cutoff depends on how often LIGGGHTS was initialised: the pair style
+        // takes its cutoff from the contact distance factor registered so far, and wet walls
+        // register theirs (larger) after it, so the first init has the pair's factor and
+        // every later one the largest (Mikami: 1.3152 mm vs 1.4410 mm).  write_restart
+        // initialises, so the run that wrote the checkpoint is at its second init or later:
+        // initialise once more here, so that a run read from the checkpoint is too
+        lmp_->init();
         lmp_->input->one("run 0");
         LAMMPS_NS::Atom& atom = *lmp_->atom;
         double** store = fStore_->array_atom;
         for (int i = 0; i < atom.nlocal; ++i)
             for (int d = 0; d < 3; ++d) atom.f[i][d] = store[i][d];
+        // a checkpoint written before torques were kept holds zeros: keep setup's torques
+        int haveTorque = 0;
+        if (tStore_)
+        {
+            double** tq = tStore_->array_atom;
+            for (int i = 0; i < atom.nlocal && !haveTorque; ++i)
+                haveTorque = tq[i][0] != 0 || tq[i][1] != 0 || tq[i][2] != 0;
+        }
+        MPI_Allreduce(MPI_IN_PLACE, &haveTorque, 1, MPI_INT, MPI_MAX, comm_);
+        if (haveTorque)
+        {
+            double** tq = tStore_->array_atom;
+            for (int i = 0; i < atom.nlocal; ++i)
+                for (int d = 0; d < 3; ++d) atom.torque[i][d] = tq[i][d];
+        }
+        restore_ = false;
         firstRun_ = false;
     }
     std::string cmd = "run " + std::to_string(nSteps);

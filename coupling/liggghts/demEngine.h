@@ -35,7 +35,8 @@ class demEngine
     LAMMPS_NS::Fix* Ksl_ = nullptr;         // scalar per atom [kg/s], implicit only
     LAMMPS_NS::Fix* uf_ = nullptr;          // vector per atom [m/s], implicit only
     LAMMPS_NS::Fix* fStore_ = nullptr;      // total force per atom, kept in checkpoints
-    bool resume_ = false;
+    LAMMPS_NS::Fix* tStore_ = nullptr;      // total torque per atom, kept in checkpoints
+    bool restore_ = false;                  // next run: setup, then the stored f, torque
 
     int nMax_ = 0;                          // largest particle id
     std::vector<double> buf_;               // reduction buffer
@@ -74,14 +75,15 @@ public:
     //- Advance nSteps DEM steps
     void run(int nSteps);
 
-    //- Checkpoint: the LIGGGHTS restart, with every atom's total force of the step
-    //  (the first half-kick of the next interval uses it)
+    //- Checkpoint: the LIGGGHTS restart, with every atom's total force and torque of the step
+    //  (the first half-kick of the next interval uses them); the next run() sets up afresh
+    //  and restores them, as a run continued from the checkpoint does
     void writeCheckpoint(const std::string& file);
 
     //- Continue from a checkpoint read by the script: the first run starts with the
-    //  stored total forces instead of LIGGGHTS' setup forces (which re-evaluate damping
-    //  and the implicit drag with full-step velocities)
-    void resumeFromCheckpoint() { resume_ = true; }
+    //  stored total forces and torques instead of LIGGGHTS' setup ones (which re-evaluate
+    //  damping, the implicit drag and tangential damping with full-step velocities)
+    void resumeFromCheckpoint() { restore_ = true; }
 
     //- Every particle to every rank (as CFDEMcoupling's twoWayMPI):
     //  x, v [3 n], r [n], n = largest id; r = 0 marks an unused id.

@@ -1,11 +1,16 @@
 #!/usr/bin/python3
 """Restart: a checkpoint (OpenFOAM time folder + <time>/liggghts.restart with the particles,
-their contact and liquid-bridge history and the per-atom coupling forces) continued to the
-end must give the same result as the uninterrupted run.  A wet (Mikami) bed fluidized at
-1.6 m/s, 0.02 s, checkpoint at 0.01 s.
-Variants: exact (position-only forces: bit-identical asserted), damped (printed only).  Compared at 0.02 s: every particle's x and v
-(LIGGGHTS dump, %.17g) and the gas U, p, voidfraction, Ksl (writePrecision 17), and the
-count of live bridges.
+their contact and liquid-bridge history, the per-atom coupling forces and every atom's total
+force and torque) continued to the end must give the same result as the uninterrupted run,
+bit for bit (serial).  A wet (Mikami) bed fluidized at 1.6 m/s, 0.02 s, checkpoint at 0.01 s.
+Compared at 0.02 s: every particle's x, v, omega (LIGGGHTS dump, %.17g; and the atom order),
+the gas U, p, voidfraction, Ksl (writePrecision 17) and the count of live bridges.
+
+Variants (both bit-identical asserted):
+  exact : forces that depend on positions only (springs, Mikami bridges, gravity, the coupling
+          force held over the interval by couple/cfd/force)
+  damped: the paper's contact (normal and tangential damping, Coulomb friction 0.3: tangential
+          history and torques) and couple/cfd/force/implicit (Ksl (uf - v) every DEM step)
 
 Also: a run killed while writing the LIGGGHTS restart (left as liggghts.restart.tmp) is
 refused at that time with a message naming the previous checkpoint, and the previous
@@ -21,16 +26,30 @@ sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
 import casekit as ck
 
 chk = ck.Checks()
+
+
+def particles(path):
+    rows = [l.split() for l in open(path).read().split("ITEM: ATOMS")[1].split("\n")[1:] if l.strip()]
+    return [r[0] for r in rows], {r[0]: [float(x) for x in r[1:]] for r in rows}
+
+
+def thermo(case, step):
+    """(kinetic energy, live bridges x 2) at a step, from log.liggghts"""
+    m = re.findall(rf"^\s+{step}\s+\d+\s+(\S+)\s+(\S+)\s*$", open(f"{case}/log.liggghts").read(), re.M)
+    return m[-1] if m else None
+
+
 VARIANT = sys.argv[1] if len(sys.argv) > 1 else "exact"
-# exact : forces that depend on positions only (springs, Mikami bridges, gravity, the coupling
-#         force held over the interval by couple/cfd/force): the continued run must give
-#         the gas fields bit-identical (U, p, eps, Ksl at writePrecision 17) and x, v to
-#         round-off (within 8 ulp; measured: x identical, v 1 ulp)
-# damped: the paper's contact (damping, friction) and couple/cfd/force/implicit.  The
-#         checkpoint carries every atom's total force, so damping and the implicit drag
-#         continue exactly (measured: 0 difference, each alone); with friction (tangential
-#         history) the continued run still differs (printed, not asserted; measured 1.8e-7
-#         m/s at 0.02 s) - LIGGGHTS' setup of the first run is the suspect (README)
+# What makes the continued run bit-identical (coupling/liggghts/demEngine.cpp; each measured
+# as the largest |dv| at 0.02 s in the damped variant without it):
+#   - the checkpoint keeps every atom's total force and torque of the last step; the first
+#     step after the checkpoint uses them, not LIGGGHTS' setup ones (re-evaluated with
+#     full-step v and omega): without the forces 8.7e-3 m/s, without the torques 1.8e-7 m/s
+#   - the run that writes the checkpoint sets up afresh after it, as the continued run does
+#     (neighbour lists, atom order): without it 1.7e-17 m/s
+#   - the continued run initialises LIGGGHTS twice, as the writing run did (write_restart
+#     initialises; the neighbour cutoff of wet walls only comes in from the second init):
+#     without it 1.7e-17 m/s
 work = ck.work_dir("restart-" + VARIANT)
 Lx, Ly, Lz, cell = 0.008, 0.008, 0.04, 0.004
 DT, N, T1, T2 = 1e-6, 100, 0.01, 0.02
@@ -62,18 +81,27 @@ walls = "".join(f"fix w{i} all wall/gran model hooke/stiffness tangential histor
                 for i, p in enumerate(["xplane 0", f"xplane {Lx}", "yplane 0", f"yplane {Ly}", "zplane 0"]))
 dem = dem.replace("fix integr all nve/sphere\n", walls + "fix integr all nve/sphere\n")
 dem += f"""compute nb all reduce sum f_liquidBridges[1]
-dump d all custom {int(T2 / DT)} dump.*.particles id x y z vx vy vz
-dump_modify d format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
-thermo_style custom step atoms ke
+dump d all custom {int(T2 / DT)} dump.*.particles id x y z vx vy vz omegax omegay omegaz
+dump_modify d format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
+thermo_style custom step atoms ke c_nb
+thermo_modify format float %.17g
 thermo 1000
 """
 ck.write(f"{full}/in.liggghts", dem)
 ck.run(["blockMesh"], full, "log.blockMesh")
+# the same run without the checkpoint at 0.01 s (written at 0.02 s only)
+nockpt = os.path.join(work, "no-checkpoint")
+shutil.copytree(full, nockpt)
+cdict = open(f"{nockpt}/system/controlDict").read().replace(f"writeInterval {T1}", f"writeInterval {T2}")
+open(f"{nockpt}/system/controlDict", "w").write(cdict)
 
 rc, out = ck.run([ck.build_bin("cfdDemFoam")], full, "log.cfdDemFoam", check=False)
 chk.true("uninterrupted run 0 -> 0.02 s: exit 0", rc == 0, f"(exit {rc})")
 ok1 = os.path.isfile(f"{full}/0.01/liggghts.restart") and not os.path.exists(f"{full}/0.01/liggghts.restart.tmp")
 chk.true("checkpoint 0.01/ holds liggghts.restart (no .tmp left)", ok1)
+tc = thermo(full, int(T1 / DT))
+chk.true("live liquid bridges in the checkpoint (step 10000)", tc is not None and float(tc[1]) > 0,
+         f"({float(tc[1]) / 2 if tc else 0:.0f} bridges)")
 
 
 def continue_from(name, prepare=None):
@@ -93,37 +121,54 @@ def numbers(path):
 
 def compare(c, label):
     dump = f"dump.{int(T2 / DT)}.particles"
-    a = open(f"{full}/{dump}").read().split("ITEM: ATOMS")[1].split("\n")
-    b = open(f"{c}/{dump}").read().split("ITEM: ATOMS")[1].split("\n")
-    ra = {l.split()[0]: [float(x) for x in l.split()[1:]] for l in a[1:] if l.strip()}
-    rb = {l.split()[0]: [float(x) for x in l.split()[1:]] for l in b[1:] if l.strip()}
+    oa, ra = particles(f"{full}/{dump}")
+    ob, rb = particles(f"{c}/{dump}")
     chk.true(f"{label}: same particles at 0.02 s", ra.keys() == rb.keys(), f"({len(ra)} vs {len(rb)})")
-    dx = max((abs(p - q) for k in ra for p, q in zip(ra[k][:3], rb.get(k, ra[k])[:3])), default=0)
-    dv = max((abs(p - q) for k in ra for p, q in zip(ra[k][3:], rb.get(k, ra[k])[3:])), default=0)
-    print(f"{label}: largest particle difference at 0.02 s: |dx| {dx:.3e} m, |dv| {dv:.3e} m/s")
-    exact = VARIANT == "exact"
-    if exact:
-        # round-off: the uninterrupted run swaps the held coupling force inside the summed
-        # total force, f + (f_new - f_old), where the restart sums f_new afresh (a few ulp)
-        import math
-        xs = max(abs(p) for k in ra for p in ra[k][:3])
-        vs = max(abs(p) for k in ra for p in ra[k][3:])
-        print(f"{label}: |dx| = {dx / math.ulp(xs):.1f} ulp of |x|max {xs:.3g}, |dv| = {dv / math.ulp(vs):.1f} ulp of |v|max {vs:.3g}")
-        chk.true(f"{label}: particles equal to round-off (x, v within 8 ulp of their largest magnitude)",
-                 dx <= 8 * math.ulp(xs) and dv <= 8 * math.ulp(vs))
+    big = {}
+    for name, sl in (("x", slice(0, 3)), ("v", slice(3, 6)), ("omega", slice(6, 9))):
+        d = max((abs(p - q) for k in ra for p, q in zip(ra[k][sl], rb.get(k, ra[k])[sl])), default=0)
+        big[name] = max(abs(p) for k in ra for p in ra[k][sl])
+        chk.true(f"{label}: every particle's {name} bit-identical at 0.02 s", d == 0,
+                 f"(largest difference {d:.3e}, largest |{name}| {big[name]:.3g})")
+    # friction turns the particles (damped), frictionless contacts cannot (exact)
+    if VARIANT == "exact":
+        chk.true("frictionless contacts: no particle rotates (omega = 0)", big["omega"] == 0, f"({big['omega']:.3g} rad/s)")
     else:
-        print(f"{label}: particles bit-identical: {'yes' if dx == 0 and dv == 0 else 'no (expected: velocity-dependent forces re-evaluated at setup)'}")
+        chk.true("friction active: particles rotate (|omega| max > 1 rad/s)", big["omega"] > 1, f"({big['omega']:.3g} rad/s)")
+    chk.true(f"{label}: same atom order in LIGGGHTS (the force sums run in the same order)", oa == ob)
     for f in ("U", "p", "voidfraction", "Ksl"):
-        same = numbers(f"{full}/0.02/{f}") == numbers(f"{c}/0.02/{f}")
-        if exact:
-            chk.true(f"{label}: 0.02/{f} identical (writePrecision 17)", same)
-        else:
-            print(f"{label}: 0.02/{f} identical (writePrecision 17): {'yes' if same else 'no'}")
-    for f in ("U", "p", "voidfraction", "Ksl"):
+        chk.true(f"{label}: 0.02/{f} identical (writePrecision 17)", numbers(f"{full}/0.02/{f}") == numbers(f"{c}/0.02/{f}"))
         chk.true(f"{label}: 0.02/{f} finite", not re.search(r"\b(nan|inf)\b", open(f"{c}/0.02/{f}").read(), re.I))
-    nb = [re.findall(r"^\s+20000\s+\d+\s+(\S+)", open(f"{d}/log.liggghts").read(), re.M) for d in (full, c)]
-    print(f"{label}: kinetic energy at step 20000: {nb[0]} vs {nb[1]}")
+    ta, tb = thermo(full, int(T2 / DT)), thermo(c, int(T2 / DT))
+    print(f"{label}: kinetic energy, 2 x live bridges at step {int(T2 / DT)}: {ta} vs {tb}")
+    chk.true(f"{label}: kinetic energy and live-bridge count at 0.02 s identical", ta is not None and ta == tb)
 
+
+def compare_roundoff(c, label, tol=1e-12):
+    """largest difference / largest magnitude, per quantity, below tol (round-off)"""
+    dump = f"dump.{int(T2 / DT)}.particles"
+    _, ra = particles(f"{full}/{dump}")
+    _, rb = particles(f"{c}/{dump}")
+    chk.true(f"{label}: same particles at 0.02 s", ra.keys() == rb.keys(), f"({len(ra)} vs {len(rb)})")
+    for name, sl in (("x", slice(0, 3)), ("v", slice(3, 6)), ("omega", slice(6, 9))):
+        d = max((abs(p - q) for k in ra for p, q in zip(ra[k][sl], rb.get(k, ra[k])[sl])), default=0)
+        big = max(abs(p) for k in ra for p in ra[k][sl])
+        chk.below(f"{label}: max |d{name}| / max |{name}| at 0.02 s ({d:.3e} / {big:.3g})", d / big if big else d, tol)
+    for f in ("U", "p", "voidfraction", "Ksl"):
+        a = [float(w) for w in numbers(f"{full}/0.02/{f}")]
+        b = [float(w) for w in numbers(f"{c}/0.02/{f}")]
+        d = max(abs(p - q) for p, q in zip(a, b)) if len(a) == len(b) else float("inf")
+        big = max(abs(p) for p in a)
+        chk.below(f"{label}: 0.02/{f} max |difference| / max |value|", d / big, tol)
+
+
+# writing a checkpoint does not perturb the run beyond round-off: the first step after it
+# uses the forces and torques of the step before (LIGGGHTS' setup after write_restart
+# re-evaluates them); neighbour lists and atom order rebuilt there sum in another order
+rc, out = ck.run([ck.build_bin("cfdDemFoam")], nockpt, "log.cfdDemFoam", check=False)
+chk.true("the same run without the checkpoint at 0.01 s: exit 0", rc == 0, f"(exit {rc})")
+if rc == 0:
+    compare_roundoff(nockpt, "without the checkpoint")
 
 c, rc, out = continue_from("continued")
 chk.true("continued 0.01 -> 0.02 s: exit 0, restart read", rc == 0 and "restart from checkpoint" in out, f"(exit {rc})")
