@@ -3,8 +3,8 @@
 #   4 mm (the paper gives no cell size: 4 mm = 4 d is the usual CFD-DEM choice, cell/particle
 #   volume 122, and 2 x 2 x 2 cells = 8 mm Lacey blocks as the paper's group used);
 #   settled 0.5 s with no gas, then gas at 1.6 m/s; DEM dt 1e-6 s, couplingInterval 100.
-# The settling (LIGGGHTS alone, a packed bed: about 6e6 particle-steps/s on one core) runs
-# at dt 5e-6 s, 18 steps per collision: at 1e-6 s it would take about 35 min of one core for an
+# The settling (LIGGGHTS alone, mostly a packed bed: 4.2e6 particle-steps/s on one core) runs
+# at dt 5e-6 s, 18 steps per collision: at 1e-6 s it would take about 50 min of one core (measured: 601 s for 1e5 steps at 5e-6 s) for an
 # initial condition. Every coupled run, at whatever dt, starts from this one settled bed.
 BED_N=25000 BED_LX=0.064 BED_LY=0.008 BED_LZ=0.8
 BED_TSETTLE=0.5 BED_SETTLE_DT=5e-6  # the settling runs at dt 5e-6 s whatever the coupled dt (see below)

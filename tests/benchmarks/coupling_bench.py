@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Coupling benchmark (not a test): the paper's dry bed, 25,000 spheres, 16 x 2 x 200
+"""Coupling benchmark (not a test): the paper's dry bed (settled, then gas at 1.6 m/s), 25,000 spheres, 16 x 2 x 200
 cells (cases/templates/bed-64x8x800), a fixed number of DEM steps coupled
 (cfdDemFoam + couplingModel liggghts, couplingInterval 100) against LIGGGHTS alone
 on the same particles (the same restart) in the same invocation.
@@ -11,7 +11,7 @@ getrusage) of the stepping alone: the CPU of a run of `steps` DEM steps minus th
 of a run of one coupling interval (start-up: mesh, restart, LIGGGHTS set-up),
 for both codes alike.  Wall-clock ratios (LIGGGHTS' loop time against the coupled
 run's own timer) are reported beside it.
-usage: coupling_bench.py [steps [repeats]]   (default 3000 DEM steps, 3; env CFDDEM_BUILD)"""
+usage: coupling_bench.py [steps [repeats]]   (default 5000 DEM steps, 3; env CFDDEM_BUILD)"""
 import json
 import os
 import re
@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(root, "coupling", "tools"))
 import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
-steps = int(sys.argv[1]) if len(sys.argv) > 1 else 3000
+steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
@@ -37,7 +37,9 @@ lmp = os.path.join(build, "bin", "liggghts-mikami")
 if not os.path.exists(lmp):
     lmp = "liggghts"
 
-# --- the particles: inserted as in cases/common/DEM/in.settle, 2000 steps, a restart
+# --- the particles: the paper's settled bed (cases/common/settled/, made by the paper
+# cases' Allrun or here with the same script), so both codes step a bed in its real state
+# (a packed bed that starts to fluidize), not a falling dilute cloud
 common = """units si
 atom_style granular
 atom_modify map array
@@ -45,30 +47,13 @@ boundary f f f
 newton off
 communicate single vel yes
 processors {procs}
-region domain block 0 0.064 0 0.008 0 0.8 units box
 """
 materials = open(os.path.join(root, "cases/common/DEM/materials.liggghts")).read()
 contact = open(os.path.join(root, "cases/common/DEM/contact.liggghts")).read().replace("${Lx}", "0.064").replace("${Ly}", "0.008")
-prep = common.format(procs="* 1 *") + f"""create_box 2 domain
-neighbor 0.0002 bin
-neigh_modify delay 0
-{materials}
-{contact}
-timestep {dt}
-fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
-fix integr all nve/sphere
-region fill block 0.0005 0.0635 0.0005 0.0075 0.0005 0.35 units box
-fix pts all particletemplate/sphere 49979687 atom_type 1 density constant 2500 radius constant 0.0005
-fix pdd all particledistribution/discrete 67867967 1 pts 1.0
-fix ins all insert/pack seed 15485863 distributiontemplate pdd vel constant 0. 0. -0.3 &
-    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
-run 1
-unfix ins
-run 2000
-write_restart bed.restart
-"""
-ck.write(f"{work}/in.prep", prep)
-ck.run([lmp, "-in", "in.prep"], work, "log.prep", env=env)
+settled = subprocess.run(["bash", "-c", f". {root}/etc/cfddem.sh; . {root}/cases/common/bedcase.sh; "
+                          f". {root}/cases/common/paperbed.sh; d=$(bed_settle_dir); bed_settle \"$d\" >&2; echo $d"],
+                         stdout=subprocess.PIPE, check=True, text=True).stdout.split()[-1]
+shutil.copy(os.path.join(settled, "settled.restart"), os.path.join(work, "bed.restart"))
 
 
 def cpu_run(cmd, cwd, log):
@@ -81,7 +66,7 @@ def cpu_run(cmd, cwd, log):
 
 def dem_script(procs, coupled, nsteps=None):
     nsteps = steps if nsteps is None else nsteps
-    s = common.format(procs=procs).replace("region domain block 0 0.064 0 0.008 0 0.8 units box\n", "")
+    s = common.format(procs=procs)
     s += f"""read_restart bed.restart
 neighbor 0.0002 bin
 neigh_modify delay 0
@@ -172,7 +157,7 @@ for np_ in (1, 2):
           f"(wall) {r['coupled_over_dem_wall']:.3f}; split of the best coupled run {split}", flush=True)
 
 summary = {
-    "benchmark": "coupling: paper's dry bed, 25000 spheres, 16x2x200 cells, couplingInterval 100",
+    "benchmark": "coupling: paper's dry bed (settled 0.5 s, gas 1.6 m/s from rest), 25000 spheres, 16x2x200 cells, couplingInterval 100",
     "measure": "coupled_over_dem*: particle-steps per CPU second (user+sys, all ranks) of the stepping, "
                "best of the repeats; *_wall: the same from wall-clock loop times",
     "coupled_over_dem": results["np1"]["coupled_over_dem_cpu"],
