@@ -258,6 +258,27 @@ def difelice_bed_dpdl(U, eps, d, rho=RHO_F, mu=MU_F):
 
 # --- a small bed of the paper's particles (packed-bed and fluidization-curve cases) ---
 
+def insert_and_settle(N, Lx, Ly, seed, nsettle):
+    """LIGGGHTS lines: N of the paper's spheres inserted at random in a loose box over the
+    Lx x Ly base (solid fraction 0.15), falling at 0.3 m/s, then nsettle steps."""
+    zfill = 0.0005 + N * 5.235988e-10 / 0.15 / (Lx * Ly)
+    return f"""fix pts all particletemplate/sphere 49979687 atom_type 1 density constant {RHO_P} radius constant 0.0005
+fix pdd all particledistribution/discrete 67867967 1 pts 1.0
+region fill block 0.0005 {Lx - 0.0005} 0.0005 {Ly - 0.0005} 0.0005 {zfill} units box
+fix ins all insert/pack seed {seed} distributiontemplate pdd vel constant 0. 0. -0.3 &
+    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
+compute zp all property/atom z
+compute zmean all reduce ave c_zp
+compute zmax all reduce max c_zp
+thermo_style custom step atoms ke c_zmean c_zmax
+thermo 10000
+thermo_modify lost ignore norm no
+run 1
+unfix ins
+run {nsettle}
+"""
+
+
 def bed_case(case, N=2000, Lx=0.016, Ly=0.008, H=0.1, cell=0.004, dt=5e-6, interval=40,
              settle=0.25, frozen=False, levels=((0.3, 0.1),), modelType="B", nprocs=1,
              dem_split="2 1 1", cfd_split="(1 1 2)", seed=15485863, avg_from=0.5, lateral=None,
@@ -316,23 +337,8 @@ functions
               f"nprocs {nprocs}\n")
         return
     dem = dem_header((0, 0, 0), (Lx, Ly, H), dt, interval, pre=pre, extra=walls)
-    zfill = 0.0005 + N * 5.235988e-10 / 0.15 / (Lx * Ly)
     nsettle = round(settle / dt)
-    dem += f"""fix pts all particletemplate/sphere 49979687 atom_type 1 density constant {RHO_P} radius constant 0.0005
-fix pdd all particledistribution/discrete 67867967 1 pts 1.0
-region fill block 0.0005 {Lx - 0.0005} 0.0005 {Ly - 0.0005} 0.0005 {zfill} units box
-fix ins all insert/pack seed {seed} distributiontemplate pdd vel constant 0. 0. -0.3 &
-    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
-compute zp all property/atom z
-compute zmean all reduce ave c_zp
-compute zmax all reduce max c_zp
-thermo_style custom step atoms ke c_zmean c_zmax
-thermo 10000
-thermo_modify lost ignore norm no
-run 1
-unfix ins
-run {nsettle}
-velocity all set 0. 0. 0.
+    dem += insert_and_settle(N, Lx, Ly, seed, nsettle) + f"""velocity all set 0. 0. 0.
 write_dump all custom DEM/settled.dump id x y z radius
 """ + bed_monitor(interval, frozen, computes=False)
     write(f"{case}/DEM/in.liggghts", dem)
@@ -405,22 +411,7 @@ def bed_settle(folder, N=3000, Lx=0.016, Ly=0.008, H=0.1, dt=5e-6, settle=0.25, 
     name = os.path.basename(folder.rstrip("/"))
     dem = dem_header((0, 0, 0), (Lx, Ly, H), dt, 1, extra=bed_walls(Lx, Ly, H, periodic),
                      boundary="p p f" if periodic else "f f f").split("fix cfd all")[0]
-    zfill = 0.0005 + N * 5.235988e-10 / 0.15 / (Lx * Ly)
-    dem += f"""fix pts all particletemplate/sphere 49979687 atom_type 1 density constant {RHO_P} radius constant 0.0005
-fix pdd all particledistribution/discrete 67867967 1 pts 1.0
-region fill block 0.0005 {Lx - 0.0005} 0.0005 {Ly - 0.0005} 0.0005 {zfill} units box
-fix ins all insert/pack seed {seed} distributiontemplate pdd vel constant 0. 0. -0.3 &
-    insert_every once overlapcheck yes all_in yes particles_in_region {N} region fill
-compute zp all property/atom z
-compute zmean all reduce ave c_zp
-compute zmax all reduce max c_zp
-thermo_style custom step atoms ke c_zmean c_zmax
-thermo 10000
-thermo_modify lost ignore norm no
-run 1
-unfix ins
-run {round(settle / dt)}
-velocity all set 0. 0. 0.
+    dem += insert_and_settle(N, Lx, Ly, seed, round(settle / dt)) + f"""velocity all set 0. 0. 0.
 reset_timestep 0
 write_restart {name}/settled.restart
 write_dump all custom {name}/settled.dump id x y z radius
