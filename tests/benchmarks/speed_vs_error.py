@@ -71,9 +71,11 @@ def case_params(case):
 
 
 def dump_times(env):
-    """Particle-dump and VTK intervals [s] of the case (the same simulated times at every dt)."""
+    """Particle-dump and VTK intervals [s] of the case (the same simulated times at every dt;
+    --dump-interval overrides the case's)."""
     dt = float(env["BED_DT"])
     dump = float(env["BED_DUMP"]) * dt if "BED_DUMP" in env else 0.02
+    dump = float(env.get("SVE_DUMP_INTERVAL", dump))
     vtk = float(env["BED_VTK"]) * dt if "BED_VTK" in env else 0.1
     return dump, vtk
 
@@ -163,10 +165,14 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--only", default="", help="comma-separated subset of: " + ",".join(SETTINGS))
     ap.add_argument("--work", default=None)
+    ap.add_argument("--dump-interval", type=float, default=None,
+                    help="particle dumps (Lacey, bed height) every this many simulated s (default: the case's)")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
     a = ap.parse_args()
     case = a.case if os.path.isdir(a.case) else os.path.join(ROOT, "cases", a.case)
     env = case_params(case)
+    if a.dump_interval:
+        env["SVE_DUMP_INTERVAL"] = str(a.dump_interval)
     tgas = a.tgas or float(env.get("TGAS", 0.6))
     names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
     if "ref" not in names:
