@@ -249,9 +249,10 @@ def main():
                                  ["|dP / dP_ref - 1|", "|H / H_ref - 1|", "max |M - M_ref|"],
                                  [BUDGET["dp"], BUDGET["height"], BUDGET["lacey"]]):
         for r in rows:
-            if r.get("status") != "ok" or r["setting"] == "ref":
+            if r.get("status") != "ok":
                 continue
-            ax.scatter(r["cpu_s_per_sim_s"], r[key], marker="x" if r["perturbed_bed"] else "o")
+            ax.scatter(r["cpu_s_per_sim_s"], r[key],
+                       marker="*" if r["setting"] == "ref" else "x" if r["perturbed_bed"] else "o")
             ax.annotate(r["setting"], (r["cpu_s_per_sim_s"], r[key]), fontsize=7)
         ax.axhline(lim, color="r", ls="--", lw=0.8, label="budget")
         ax.set_xlabel("CPU s per simulated s")
@@ -259,7 +260,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle("speed vs error, %s (reference: dt 1e-6 s, couplingInterval 100, 4 mm cells, divided); "
-                 "x = perturbed bed (noise floor)" % os.path.basename(case), fontsize=8)
+                 "* = reference, x = perturbed bed (noise floor)" % os.path.basename(case), fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "speed-vs-error.png" if cname == "quickstart" else "speed-vs-error-%s.png" % cname))
     print("wrote %s" % csv_path)
