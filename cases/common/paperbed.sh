@@ -53,6 +53,6 @@ paper_report() {
     tend=$(sed -n 's/^endTime *\([0-9.eE+-]*\);.*/\1/p' "${runs[2]}/system/controlDict")
     W_A=$("$BED_PY" -c "print($BED_N*2500*3.14159265358979*1e-9/6*9.81*(1-1.205/2500)/($BED_LX*$BED_LY))")
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/report.py" "${runs[@]}" --out "$out" \
-        --dt "$BED_DT" --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --t-fluidize "$BED_TSETTLE" --weight-per-area "$W_A" --zmax 0.2 \
+        --dt "$BED_DT" --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --t-fluidize "$BED_TSETTLE" --weight-per-area "$W_A" --zmax 0.25 \
         --snapshots $("$BED_PY" -c "t0=$BED_TSETTLE;T=$tend;print(*[round(t0+f*T,3) for f in (0,0.05,0.1,0.25,0.5,1.0)])")
 }
