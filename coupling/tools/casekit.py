@@ -282,7 +282,7 @@ run {nsettle}
 def bed_case(case, N=2000, Lx=0.016, Ly=0.008, H=0.1, cell=0.004, dt=5e-6, interval=40,
              settle=0.25, frozen=False, levels=((0.3, 0.1),), modelType="B", nprocs=1,
              dem_split="2 1 1", cfd_split="(1 1 2)", seed=15485863, avg_from=0.5, lateral=None,
-             restart=None, periodic=False):
+             restart=None, periodic=False, forces=False):
     """Insert N spheres (d 1 mm, 2500 kg/m3) in an Lx x Ly base, let them settle
     (DEM only, in the script), then couple; the inlet superficial velocity steps
     through levels = ((U [m/s], duration [s][, skip [s]]), ...) (skip: the start of
@@ -292,7 +292,10 @@ def bed_case(case, N=2000, Lx=0.016, Ly=0.008, H=0.1, cell=0.004, dt=5e-6, inter
     by bed_settle with LIGGGHTS alone; its DEM/settled.dump must be in the case).
     periodic: the DEM is periodic across x and y (no side walls: no wall friction
     carrying part of the bed, no wall layering of eps); with lateral=(1, 1) the gas
-    is 1-D, so slip side walls on the CFD side are the same flow."""
+    is 1-D, so slip side walls on the CFD side are the same flow.
+    forces: the DEM also writes DEM/forces.dat, per coupling interval the averages over
+    its DEM steps of the bottom wall's (distributor's) force on the particles and of the
+    fluid force on them, z components [N] (bed_forces)."""
     n = (round(Lx / cell), round(Ly / cell), round(H / cell))
     if lateral:                         # cells across the base (1, 1: a 1-D bed)
         n = (lateral[0], lateral[1], n[2])
@@ -326,11 +329,11 @@ functions
     foam(f"{case}/system/decomposeParDict", "dictionary",
          f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n {cfd_split}; }}\n")
     pre = f"processors {dem_split}\n" if nprocs > 1 else ""
-    walls = bed_walls(Lx, Ly, H, periodic)
+    walls = bed_walls(Lx, Ly, H, periodic, store_bottom=forces)
     if restart:
         write(f"{case}/DEM/in.liggghts", restart_header(restart, dt, interval, pre=pre, extra=walls,
                                                         boundary="p p f" if periodic else "f f f")
-              + bed_monitor(interval, frozen))
+              + bed_monitor(interval, frozen) + (bed_force_monitor(interval, periodic) if forces else ""))
         write(f"{case}/reference.txt", f"N {N}\nLx {Lx}\nLy {Ly}\nH {H}\ncell {cell}\nn {n[0]} {n[1]} {n[2]}\n"
               f"dt {dt}\ninterval {interval}\nsettleSteps 0\n"
               f"levels {' '.join(':'.join(str(a) for a in lv) for lv in levels)}\navgFrom {avg_from}\nmodelType {modelType}\n"
@@ -340,21 +343,42 @@ functions
     nsettle = round(settle / dt)
     dem += insert_and_settle(N, Lx, Ly, seed, nsettle) + f"""velocity all set 0. 0. 0.
 write_dump all custom DEM/settled.dump id x y z radius
-""" + bed_monitor(interval, frozen, computes=False)
+""" + bed_monitor(interval, frozen, computes=False) + (bed_force_monitor(interval, periodic) if forces else "")
     write(f"{case}/DEM/in.liggghts", dem)
     write(f"{case}/reference.txt", f"N {N}\nLx {Lx}\nLy {Ly}\nH {H}\ncell {cell}\nn {n[0]} {n[1]} {n[2]}\ndt {dt}\n"
           f"interval {interval}\nsettleSteps {nsettle + 1}\nlevels {' '.join(':'.join(str(a) for a in lv) for lv in levels)}\n"
           f"avgFrom {avg_from}\nmodelType {modelType}\n")
 
 
-def bed_walls(Lx, Ly, H, periodic=False):
-    """Primitive walls of the bed box; periodic: bottom and top only (x, y periodic)."""
+def _bed_planes(Lx, Ly, H, periodic):
     planes = ("zplane 0.0", f"zplane {H}")
     if not periodic:
         planes = (f"xplane 0.0", f"xplane {Lx}", "yplane 0.0", f"yplane {Ly}") + planes
+    return planes
+
+
+def bed_walls(Lx, Ly, H, periodic=False, store_bottom=False):
+    """Primitive walls of the bed box; periodic: bottom and top only (x, y periodic).
+    store_bottom: the bottom wall (the distributor) keeps its per-atom force (LIGGGHTS'
+    store_force, fix property/atom force_<wall id>) for bed_force_monitor."""
+    planes = _bed_planes(Lx, Ly, H, periodic)
     return "".join(
-        f"fix w{i} all wall/gran model hooke/stiffness tangential history primitive type 1 {p}\n"
+        f"fix w{i} all wall/gran model hooke/stiffness tangential history primitive type 1 {p}"
+        + (" store_force yes" if store_bottom and p == "zplane 0.0" else "") + "\n"
         for i, p in enumerate(planes))
+
+
+def bed_force_monitor(interval, periodic=False):
+    """DEM/forces.dat: step, the bottom wall's force on the particles and the fluid force
+    on them (z, summed over the particles) [N], each averaged over every DEM step of the
+    coupling interval ending at step (fix ave/time 1 interval interval).  The fluid force
+    is LIGGGHTS' per-atom dragforce, the total force the coupling hands over (model A: drag
+    and pressure-gradient force).  Needs bed_walls(..., store_bottom=True)."""
+    w = f"w{_bed_planes(0, 0, 0, periodic).index('zplane 0.0')}"
+    return f"""compute wallz all reduce sum f_force_{w}[3]
+compute fluidz all reduce sum f_dragforce[3]
+fix frc all ave/time 1 {interval} {interval} c_wallz c_fluidz file DEM/forces.dat
+"""
 
 
 def bed_monitor(interval, frozen=False, computes=True):
@@ -443,6 +467,20 @@ def bed_series(case):
     return ts, dp, z, levels
 
 
+def bed_forces(case):
+    """{t: (F_wall, F_fluid)} from DEM/forces.dat (bed_force_monitor), t the CFD time at
+    the end of the coupling interval the averages are over; None without the file."""
+    path = f"{case}/DEM/forces.dat"
+    if not os.path.exists(path):
+        return None
+    ref = {}
+    for l in open(f"{case}/reference.txt"):
+        k, *v = l.split()
+        ref[k] = v
+    dt, s0 = float(ref["dt"][0]), int(ref["settleSteps"][0])
+    return {round((r[0] - s0) * dt, 9): (r[1], r[2]) for r in read_table(path)}
+
+
 def whole_cycles(t, z, a, b, halfwidth=0.04):
     """Sub-window [ta, tb] of [a, b] from the first to the last local minimum of the
     bed height z(t) (minimum within +-halfwidth s): an average over whole cycles of a
@@ -457,12 +495,17 @@ def whole_cycles(t, z, a, b, halfwidth=0.04):
     return (mins[0], mins[-1], len(mins) - 1) if len(mins) >= 2 else None
 
 
-def bed_levels(case, cycles=False, details=False):
+def bed_levels(case, cycles=False, details=False, forces=False):
     """Time-averaged dP (bed only: inlet - outlet - gas column) and mean z per level.
     Each level (U, duration[, skip]) is averaged from skip (default avgFrom x
     duration) to its end; cycles: over whole cycles of the bed height within that
-    window (whole_cycles) when it has some."""
+    window (whole_cycles) when it has some.  forces: each row also gets the averages of
+    the bottom wall's and the fluid's force on the particles over the same window
+    (F_wall, F_fluid) [N] (bed_forces; the case must have been written with forces=True)."""
     t, dp, z, levels = bed_series(case)
+    F = bed_forces(case) if forces else None
+    if forces and F is None:
+        raise SystemExit(f"{case}/DEM/forces.dat missing: write the case with bed_case(..., forces=True)")
     out, t0 = [], 0.0
     for U, d, skip in levels:
         a, b, n = t0 + skip, t0 + d, 0
@@ -472,7 +515,14 @@ def bed_levels(case, cycles=False, details=False):
                 a, b, n = w
         sel = [i for i, ti in enumerate(t) if a < ti <= b + 1e-12]
         row = (U, sum(dp[i] for i in sel) / len(sel), sum(z[i] for i in sel) / len(sel))
-        out.append(row + ((a, b, n),) if details else row)
+        if details:
+            row += ((a, b, n),)
+        if forces:
+            missing = [t[i] for i in sel if t[i] not in F]
+            if missing:
+                raise SystemExit(f"{case}/DEM/forces.dat: no entry for t = {missing[0]} s")
+            row += (tuple(sum(F[t[i]][k] for i in sel) / len(sel) for k in (0, 1)),)
+        out.append(row)
         t0 += d
     return out
 
