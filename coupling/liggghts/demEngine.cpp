@@ -208,6 +208,9 @@ void demEngine::writeCheckpoint(const std::string& file)
 
 void demEngine::run(int nSteps)
 {
+    // no particle left anywhere (all left the domain): no state to restore, and LIGGGHTS'
+    // set-up of an empty system stops ("Atom sorting has bin size = 0.0")
+    if (restore_ && lmp_->atom->natoms == 0) restore_ = false;
     if (restore_)
     {
         // after a checkpoint (written here, or read by the script): set up afresh
