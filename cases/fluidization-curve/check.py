@@ -2,8 +2,16 @@
 """Fluidization curve checks (run by Allrun after the cases):
   fixed bed (U <= 0.85 U_mf,ref): dP against the Di Felice sum at the measured eps (2 %)
       and Ergun at the measured layer eps (printed, reference only);
-  fluidized (U >= 1.15 U_mf,ref): time-averaged dP = buoyant bed weight / area (2 %),
-      model B and A, averaged over whole slugging cycles of the bed height;
+  fluidized (U >= 1.15 U_mf,ref), averaged over whole cycles of the bed height, with
+      the bottom wall's (distributor's) force on the particles F_wall and the fluid force
+      on them F_fluid measured in the DEM over the same window (DEM/forces.dat):
+      - DEM momentum balance: F_fluid + F_wall = the particles' weight m g (1 %: the
+        wall force measured is all the support the fluid does not give);
+      - model B, gas-particle closure: dP A = F_fluid - rho_f g V_s (0.5 %: the gas loses
+        what the particles get; model A printed, see README.md);
+      - fully fluidized (F_wall < 1 % of W): dP = W/A (2 %), model B and A; a level
+        with more wall support is reported with it, not compared with W/A; each model
+        needs at least one fully fluidized level;
   U_mf from the curve (fixed-bed fit a U + b U^2 meets the measured plateau) against the
       fixed-bed Di Felice force balance at the measured eps (10 %); Wen & Yu printed;
   --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %).
@@ -22,6 +30,7 @@ first = os.path.join(here, cases[0][0])
 
 # --- independent references at the measured eps (the settled bed, centre binning) --------
 W = ck.bed_weight_per_area(first)
+Wp = W * ck.RHO_P / (ck.RHO_P - ck.RHO_F)     # the particles' own weight m g per area
 P, eps_i, eps, n, h, A = ck.bed_cells(first)
 zs = [p[2] for p in P]
 H_bed = 2 * sum(zs) / len(zs)
@@ -48,33 +57,60 @@ series = {}
 for name, nprocs in cases:
     case = os.path.join(here, name)
     model = open(f"{case}/reference.txt").read().split("modelType")[1].split()[0]
-    levels = ck.bed_levels(case, cycles=True, details=True)
+    levels = ck.bed_levels(case, cycles=True, details=True, forces=True)
     Umax = max(l[0] for l in levels)
     seen_max, pts = False, []
-    for U, dp, zm, (a, b, ncyc) in levels:
+    for U, dp, zm, (a, b, ncyc), (Fw, Ff) in levels:
         direction = "falling" if seen_max else "rising"
         seen_max = seen_max or U == Umax
         ref = ck.difelice_bed_dp(case, U) if U < 1.5 * U_mf_ref else float("nan")
         erg = ck.ergun_bed_dp(case, U) if U < 1.5 * U_mf_ref else float("nan")
-        rows.append((name, model, int(nprocs), direction, U, dp, zm, a, b, ncyc, ref, erg, W))
-        pts.append((direction, U, dp, zm, ncyc))
+        wall, fluid = Fw / A, Ff / A                    # per base area [Pa]
+        rows.append((name, model, int(nprocs), direction, U, dp, zm, a, b, ncyc, ref, erg, W, wall, fluid))
+        pts.append((direction, U, dp, zm, ncyc, wall, fluid))
         print(f"[{name}] {direction:7s} U = {U:.3f} m/s: dP = {dp:8.3f} Pa (dP/(W/A) {dp / W:.4f}), mean z "
               f"{zm * 1e3:.3f} mm, averaged {a:.3f}-{b:.3f} s ({ncyc} whole cycles); Di Felice sum {ref:.3f} Pa, "
-              f"Ergun {erg:.3f} Pa")
+              f"Ergun {erg:.3f} Pa; per area: wall {wall:.3f} Pa ({wall / W * 100:.2f} % of W), fluid {fluid:.3f} Pa,"
+              f" dP/(fluid - rho_f g V_s/A) - 1 = {(dp / (fluid - (Wp - W)) - 1) * 100:+.2f} %")
     series[name] = (model, pts)
 
+SUPPORTED = 0.01      # wall support above this fraction of W: not fully fluidized
 if not np2:
     for name, (model, pts) in series.items():
-        for direction, U, dp, zm, ncyc in pts:
+        full = 0
+        for direction, U, dp, zm, ncyc, wall, fluid in pts:
             if direction == "rising" and U <= 0.85 * U_mf_ref:
                 chk.rel(f"[{name}] fixed bed U = {U} m/s: dP against the Di Felice sum at the measured eps",
                         dp, ck.difelice_bed_dp(os.path.join(here, name), U), 0.02)
             if U >= 1.15 * U_mf_ref:
-                chk.rel(f"[{name}] fluidized U = {U} m/s ({direction}): dP against W/A", dp, W, 0.02)
-                chk.true(f"[{name}] fluidized U = {U} m/s: averaged over whole cycles", ncyc >= 1, f"({ncyc})")
+                tag = f"[{name}] fluidized U = {U} m/s ({direction})"
+                chk.true(f"{tag}: averaged over whole cycles", ncyc >= 1, f"({ncyc})")
+                # LIGGGHTS' gravity acts with rho_p: the fluid force (model B: eq. (9); model A:
+                # drag and -V_p grad P, which holds the buoyancy) and the wall carry m g
+                chk.rel(f"{tag}: DEM momentum balance, fluid + wall force against the particles' weight",
+                        fluid + wall, Wp, 0.01)
+                # gas: dP A = F_fluid - rho_f g V_s (dP is net of the whole gas column's weight)
+                closure = fluid - (Wp - W)
+                if model == "B":
+                    chk.rel(f"{tag}: gas-particle closure, dP A against the fluid force on the particles"
+                            f" - rho_f g V_s", dp, closure, 0.005)
+                else:
+                    print(f"      {tag}: model A gas-particle closure, dP A against the fluid force - rho_f g V_s:"
+                          f" {(dp / closure - 1) * 100:+.2f} % (not checked: README, model A)")
+                if wall < SUPPORTED * W:
+                    full += 1
+                    chk.rel(f"{tag}: fully fluidized (wall {wall / W * 100:.2f} % of W): dP against W/A", dp, W, 0.02)
+                else:
+                    print(f"      {tag}: partly wall-supported, the distributor carries {wall / W * 100:.2f} % of W"
+                          f" (>= {SUPPORTED * 100:g} %): dP/(W/A) - 1 = {(dp / W - 1) * 100:+.2f} %, "
+                          f"dP/((W - F_wall)/A) - 1 = {(dp / (W - wall) - 1) * 100:+.2f} % (reported, not compared with W/A)")
+        chk.true(f"[{name}] at least one fluidized level fully fluidized (wall < {SUPPORTED * 100:g} % of W)",
+                 full >= 1, f"({full})")
         # U_mf from the curve: fixed-bed branch (rising, dP < 0.9 plateau) fitted with a U + b U^2
-        rise = [(U, dp) for dr, U, dp, _, _ in pts if dr == "rising"]
-        plateau = [dp for dr, U, dp, _, _ in pts if U >= 1.15 * U_mf_ref]
+        rise = [(U, dp) for dr, U, dp, *_ in pts if dr == "rising"]
+        plateau = [dp for dr, U, dp, _, _, wall, _ in pts if U >= 1.15 * U_mf_ref and wall < SUPPORTED * W]
+        if not plateau:
+            continue
         Pm = sum(plateau) / len(plateau)
         fix = [(U, dp) for U, dp in rise if dp < 0.9 * Pm]
         if len(fix) < 2:
@@ -92,14 +128,14 @@ if not np2:
         series[name] = (model, pts, U_mf)
 else:
     (_, p1), (_, p2) = series["B-np1"], series["B-np2"]
-    for (_, U, dp1, z1, _), (_, _, dp2, z2, _) in zip(p1, p2):
+    for (_, U, dp1, z1, *_), (_, _, dp2, z2, *_) in zip(p1, p2):
         chk.rel(f"U = {U} m/s: time-averaged dP, np 2 (DEM x-split, CFD z-split) against serial", dp2, dp1, 0.02)
         chk.rel(f"U = {U} m/s: time-averaged mean bed height, np 2 against serial", z2, z1, 0.02)
         chk.rel(f"U = {U} m/s: serial dP against W/A", dp1, W, 0.02)
 
 with open(os.path.join(here, "fluidization.csv"), "w") as f:
     f.write("case,modelType,ranks,direction,U_m_s,dP_Pa,mean_z_m,avg_from_s,avg_to_s,whole_cycles,"
-            "DiFelice_sum_Pa,Ergun_Pa,W_over_A_Pa\n")
+            "DiFelice_sum_Pa,Ergun_Pa,W_over_A_Pa,wall_force_per_A_Pa,fluid_force_per_A_Pa\n")
     for r in rows:
         f.write(",".join(f"{v:.6g}" if isinstance(v, float) else str(v) for v in r) + "\n")
 try:
@@ -115,12 +151,16 @@ try:
     ax.axvline(U_mf_ref, color="gray", ls=":", lw=1, label=f"U_mf Di Felice balance {U_mf_ref:.3f} m/s")
     ax.axvline(U_wy, color="gray", ls="-.", lw=1, label=f"U_mf Wen & Yu {U_wy:.3f} m/s")
     style = {"rising": "o", "falling": "v"}
+    series_names = list(series)
     for name, s in series.items():
         for direction in ("rising", "falling"):
-            q = [(U, dp) for dr, U, dp, _, _ in s[1] if dr == direction]
+            q = [(U, dp) for dr, U, dp, *_ in s[1] if dr == direction]
             if q:
                 ax.plot(*zip(*q), style[direction], mfc="none" if direction == "falling" else None,
                         label=f"{name} (model {s[0]}) {direction}")
+        q = [(U, W - wall) for dr, U, dp, _, _, wall, _ in s[1] if U >= 1.15 * U_mf_ref]
+        if q:
+            ax.plot(*zip(*q), "k+", ms=7, label="(W - F_wall)/A, wall force measured" if name == series_names[0] else None)
     ax.set_xlabel("superficial gas velocity U [m/s]")
     ax.set_ylabel("bed pressure drop dP [Pa]")
     ax.set_ylim(0, 1.35 * W)

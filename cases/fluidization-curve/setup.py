@@ -41,5 +41,5 @@ with open(os.path.join(here, "cases.txt"), "w") as f:
         case = os.path.join(here, name)
         ck.bed_case(case, cell=0.001, lateral=(1, 1), levels=levels, modelType=model, nprocs=nprocs,
                     dem_split="2 1 1", cfd_split="(1 1 2)", restart="../DEM/settled.restart",
-                    periodic=True, **BED)
+                    periodic=True, forces=True, **BED)
         f.write(f"{name} {nprocs}\n")
