@@ -1,5 +1,6 @@
 #include "couplingGuard.H"
 #include "fvcSurfaceIntegrate.H"
+#include "surfaceInterpolate.H"
 #include <algorithm>
 #include <cmath>
 
@@ -242,13 +243,21 @@ void Foam::cfdDem::couplingGuard::cellFields
     if (p) scan(p->primitiveField(), NAN_P);
     if (!f.finite) return;
 
-    // fluid CFL: OpenFOAM's 0.5 sum_f |phi_f| dt / V (from U when there is no phi yet)
+    // fluid CFL of the interstitial gas velocity, 0.5 sum_f |phi_f|/eps_f dt / V, as the
+    // solver's Courant number (phi = eps_f U_f.S is the gas volume flux); from U when there
+    // is no phi yet
     const scalar dt = mesh_.time().deltaTValue();
     scalarField Co;
     if (mesh_.foundObject<surfaceScalarField>("phi"))
     {
         const surfaceScalarField& phi = mesh_.lookupObject<surfaceScalarField>("phi");
-        Co = 0.5*fvc::surfaceSum(mag(phi))().primitiveField()/mesh_.V()*dt;
+        tmp<surfaceScalarField> magPhi(mag(phi));
+        if (!eps && mesh_.foundObject<volScalarField>("voidfraction"))
+        {
+            eps = &mesh_.lookupObject<volScalarField>("voidfraction");
+        }
+        if (eps) magPhi = magPhi/fvc::interpolate(*eps);
+        Co = 0.5*fvc::surfaceSum(magPhi)().primitiveField()/mesh_.V()*dt;
     }
     else
     {
@@ -357,6 +366,40 @@ Foam::cfdDem::couplingGuard::worstOverRanks(const finding& f)
         worse(best, g);
     }
     return best;
+}
+
+Foam::cfdDem::couplingGuard::finding
+Foam::cfdDem::couplingGuard::inspectParticles(const particleCloud& P) const
+{
+    // the same on every rank (every rank holds every particle): no reduction needed
+    finding f;
+    for (label i = 0; i < P.n; ++i)
+    {
+        const double r = P.r[i];
+        if (r == 0) continue;                               // unused id
+        if (!finite3(&P.x[3*i])) f.what = NAN_X;
+        else if (!finite3(&P.v[3*i])) f.what = NAN_V;
+        else if (!(r > 0) || !std::isfinite(r)) f.what = NAN_R;
+        if (f.what != NONE)
+        {
+            f.particle = i + 1;
+            f.finite = false;
+            return f;
+        }
+    }
+    return f;
+}
+
+void Foam::cfdDem::couplingGuard::checkParticles
+(
+    long demStep,
+    const particleCloud& P,
+    const std::function<std::string(bool finite)>& writeState
+) const
+{
+    const finding f = inspectParticles(P);
+    if (f.ok()) return;
+    stop(demStep, f, writeState ? writeState(f.finite) : std::string());
 }
 
 Foam::cfdDem::couplingGuard::finding

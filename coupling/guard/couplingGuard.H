@@ -11,13 +11,20 @@
             delta = r_i + r_j - |x_i - x_j| > f_max min(r_i, r_j)
         (all pairs, binned on a grid of cells >= 2 r_max: O(N))
       - particle CFL  |v| dt_CFD / cbrt(V_cell)  > maxCFL
-      - fluid CFL     0.5 sum_f |phi_f| dt / V   > maxCFL   (OpenFOAM's Courant number)
+      - fluid CFL     0.5 sum_f |phi_f|/eps_f dt / V > maxCFL (the solver's Courant
+        number of the interstitial gas velocity; phi = eps_f U_f.S)
       - particles that left the DEM domain (LIGGGHTS deletes them; an id that
         disappears) are counted and reported by id, whether active or not
       - particle kinetic energy E = sum m_p |v|^2/2 (m_p = rho_p V_p, rho_p the
         smallest density of the DEM) growing by more than maxKineticEnergyJump
         from one interval to the next (from at least the energy of all particles
         at 0.1 m/s, so a bed starting from rest does not trip it)
+
+    The particle values (NaN/Inf x, v, r) are also checked as soon as LIGGGHTS
+    hands them over, before they are located or enter the drag (checkParticles),
+    and the gas (NaN/Inf U, p; fluid CFL) before the particle forces (checkGas).
+    The NaN/Inf checks of particle data run even with active false: no NaN may
+    travel silently.
 
     On a violation the run stops (FatalError, non-zero exit) with the step,
     the particle id(s) or cell, the quantity, its value and the limit, after
@@ -112,6 +119,16 @@ public:
         const volVectorField& Us,
         const volVectorField& U
     );
+
+    //- NaN/Inf in particle x, v, r as LIGGGHTS handed them over, before they are
+    //  located or enter the drag (always on, also with active false)
+    finding inspectParticles(const particleCloud& P) const;
+    void checkParticles
+    (
+        long demStep,
+        const particleCloud& P,
+        const std::function<std::string(bool finite)>& writeState
+    ) const;
 
     //- The gas alone (NaN/Inf in U, p; fluid CFL), before it is used for the
     //  particle forces: a corrupt gas state stops here, not in a floating-point trap

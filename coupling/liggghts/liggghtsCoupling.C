@@ -171,6 +171,8 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();
+    demStep0_ = dem_->step();
+    startTimeName_ = mesh.time().timeName();
     if (restarted_) dem_->resumeFromCheckpoint();
     if (fromCheckpoint)
     {
@@ -309,6 +311,9 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     auto t0 = steadyClock::now();
     P_.n = dem_->gather(P_.x, P_.v, P_.r);
     const label n = P_.n;
+    // a NaN/Inf particle stops here, before it is located or enters the drag
+    // (the start-up exchange comes before the first DEM interval)
+    guard_.checkParticles(dem_->step(), P_, [this](bool finite){ return writeLastState(finite, started_); });
     auto t1 = steadyClock::now();
     time_.exchange += seconds(t0, t1);
 
@@ -438,7 +443,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     auto now = steadyClock::now();
     const scalar dtCfd = mesh_.time().deltaTValue();
     // a corrupt gas state stops here, before it enters the particle forces
-    guard_.checkGas(dem_->step(), U, [this](bool finite){ return writeLastState(finite); });
+    guard_.checkGas(dem_->step(), U, [this](bool finite){ return writeLastState(finite, false); });
     if (!started_)
     {
         wallStart_ = now;
@@ -448,7 +453,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         startupChecks(U);
         double rhoHi = 0;
         dem_->densityRange(rhoParticle_, rhoHi);
-        guardCheck(U, voidfraction, Ksl, Us);
+        guardCheck(U, voidfraction, Ksl, Us, false);
     }
     else
     {
@@ -466,7 +471,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     time_.dem += seconds(t0, steadyClock::now());
 
     exchange(U, p, voidfraction, Ksl, Us);
-    guardCheck(U, voidfraction, Ksl, Us);
+    guardCheck(U, voidfraction, Ksl, Us, true);
     ++nCouplings_;
     lastExit_ = steadyClock::now();
 }
@@ -476,24 +481,41 @@ void Foam::cfdDem::liggghtsCoupling::guardCheck
     const volVectorField& U,
     const volScalarField& voidfraction,
     const volScalarField& Ksl,
-    const volVectorField& Us
+    const volVectorField& Us,
+    bool demAtTime
 )
 {
     guard_.check(dem_->step(), P_, beta_, rhoParticle_, voidfraction, Ksl, Us, U,
-                 [this](bool finite){ return writeLastState(finite); });
+                 [this, demAtTime](bool finite){ return writeLastState(finite, demAtTime); });
 }
 
-std::string Foam::cfdDem::liggghtsCoupling::writeLastState(bool finite)
+std::string Foam::cfdDem::liggghtsCoupling::writeLastState(bool finite, bool demAtTime)
 {
+    // the particles' time: the DEM has run this step's interval (demAtTime), or is still at
+    // the last gas time; the guard's message and the last state carry that time.  The gas
+    // fields are those of the last gas solution (the ones the particles saw), eps, Ksl, Us
+    // those exchanged with the particles
+    Time& time = const_cast<Time&>(mesh_.time());
+    if (!demAtTime) time.setTime(time.value() - time.deltaTValue(), time.timeIndex() - 1);
     const std::string step = std::to_string(dem_->step());
-    if (!finite)
+    const std::string dump = "guard-" + step + ".dump";
+    if (!finite || dem_->step() == demStep0_)
     {
-        dem_->command("write_dump all custom guard-" + step + ".dump id type x y z vx vy vz radius");
-        return "guard-" + step + ".dump (particles; not restartable: non-finite values)";
+        dem_->command("write_dump all custom " + dump + " id type x y z vx vy vz radius");
+        if (!finite) return dump + " (particles; not restartable: non-finite values)";
+        return "none new: nothing has run, the start state (time " + std::string(startTimeName_)
+             + ") is the last one; particles in " + dump;
     }
-    const_cast<Time&>(mesh_.time()).writeNow();
-    dem_->command("write_restart guard-" + step + ".restart");
-    return "time folder " + std::string(mesh_.time().timeName()) + " and LIGGGHTS guard-" + step + ".restart";
+    if (mesh_.foundObject<volScalarField>("pPa") && mesh_.foundObject<volScalarField>("p"))
+    {
+        // the kinematic pressure in Pa, as the solver writes it at its write times
+        volScalarField& pPa = const_cast<volScalarField&>(mesh_.lookupObject<volScalarField>("pPa"));
+        pPa == dimensionedScalar("rho", dimDensity, rhoF_)*mesh_.lookupObject<volScalarField>("p");
+    }
+    time.writeNow();
+    writeCheckpoint(time.timeName());
+    return "checkpoint " + std::string(time.timeName()) + "/ (gas fields and liggghts.restart:"
+         " inspect it, or continue from it with startFrom latestTime)";
 }
 
 
@@ -532,19 +554,21 @@ Foam::fileName Foam::cfdDem::liggghtsCoupling::restartFile(const word& timeName)
     return mesh_.time().globalPath()/timeName/"liggghts.restart";
 }
 
+void Foam::cfdDem::liggghtsCoupling::writeCheckpoint(const word& timeName) const
+{
+    // the gas fields are written; the LIGGGHTS restart (particles, contact and liquid-bridge
+    // history, per-atom coupling forces, total forces and torques) goes last, under a
+    // temporary name renamed when complete, so a killed run leaves no half checkpoint
+    const fileName file(restartFile(timeName));
+    if (Pstream::master()) mkDir(file.path());
+    dem_->writeCheckpoint(file + ".tmp");
+    if (Pstream::master()) Foam::mv(file + ".tmp", file);
+}
+
 void Foam::cfdDem::liggghtsCoupling::write() const
 {
     if (!started_) return;
-    if (mesh_.time().writeTime())
-    {
-        // checkpoint: the gas fields are written; the LIGGGHTS restart (particles, contact
-        // and liquid-bridge history, per-atom coupling forces) goes last, under a temporary
-        // name renamed when complete, so a killed run leaves no half checkpoint
-        const fileName file(restartFile(mesh_.time().timeName()));
-        if (Pstream::master()) mkDir(file.path());
-        dem_->writeCheckpoint(file + ".tmp");
-        if (Pstream::master()) Foam::mv(file + ".tmp", file);
-    }
+    if (mesh_.time().writeTime()) writeCheckpoint(mesh_.time().timeName());
     const Time& t = mesh_.time();
     const scalar wall = seconds(wallStart_, steadyClock::now());
     const scalar done = t.value() - startTime_;

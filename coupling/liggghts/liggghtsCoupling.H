@@ -90,10 +90,20 @@ private:
         volVectorField& Us
     );
     void locateParticles();
+    //- the guard's checks after an exchange (demAtTime: after this step's DEM interval)
     void guardCheck(const volVectorField& U, const volScalarField& voidfraction,
-                    const volScalarField& Ksl, const volVectorField& Us);
-    //- the guard's last state: time folder + LIGGGHTS restart (finite), a dump otherwise
-    std::string writeLastState(bool finite);
+                    const volScalarField& Ksl, const volVectorField& Us, bool demAtTime);
+    long demStep0_ = 0;                    // DEM step at the start of this run
+    word startTimeName_;                   // time folder the run started from
+
+    //- A checkpoint: the gas fields are written; <time>/liggghts.restart goes last,
+    //  under a temporary name renamed when complete
+    void writeCheckpoint(const word& timeName) const;
+    //- The guard's last state.  Finite: a checkpoint at the particles' time (demAtTime:
+    //  the DEM has run this step's interval, else it is still at the last gas time), which
+    //  a run continues from as from any checkpoint; nothing if nothing ran.  Non-finite:
+    //  a particle dump only
+    std::string writeLastState(bool finite, bool demAtTime);
     scalar pressureDrop(const volScalarField& p) const;
 
 public:

@@ -14,15 +14,28 @@ cfddem_add_test(reliability_bad_input_np2 LABEL reliability TIMEOUT 180 PROCESSO
 # hard cases: each runs stably (finite fields, particles accounted for) or is stopped by the
 # guard with step, place and quantity after writing its last state; never a crash or hang
 foreach(_hard tight dt5x outlet wet005 angle40 nangas)
-    cfddem_add_test(reliability_hard_${_hard} LABEL reliability TIMEOUT 180
+    cfddem_add_test(reliability_hard_${_hard} LABEL reliability TIMEOUT 400
         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hardcases.py ${_hard})
 endforeach()
 
 # restart: checkpoint (<time>/ + liggghts.restart, renamed into place) written and continued;
-# a half-written one refused, the previous one still continues.  exact: position-only forces,
-# gas fields bit-identical and particles to round-off; damped (paper's contact, implicit
-# force fix): mechanics asserted, the difference printed (not equal, see README)
+# a half-written one refused, the previous one still continues.  Continued = uninterrupted
+# bit for bit (particles x, v, omega; gas U, p, eps, Ksl at writePrecision 17), and the run
+# without the checkpoint equal to round-off (1e-12).  exact: position-only forces, explicit
+# force fix; damped: the paper's contact (damping, friction) and the implicit force fix;
+# np2: damped under mpirun -np 2, the bed cut between the ranks
 foreach(_v exact damped)
     cfddem_add_test(reliability_restart_${_v} LABEL reliability TIMEOUT 180
         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart.py ${_v})
+endforeach()
+cfddem_add_test(reliability_restart_np2 LABEL reliability TIMEOUT 240 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart.py np2)
+
+# guard checks provoked on purpose: a legitimate kick (fix addforce) making the kinetic energy
+# jump by 1e4 within one interval; a NaN particle velocity (LIGGGHTS variable) named by id
+# before it is located or enters the drag; a fluid CFL stop whose checkpoint is continued with
+# a quarter of the CFD time step
+foreach(_g kejump nan restart)
+    cfddem_add_test(reliability_guard_${_g} LABEL reliability TIMEOUT 240
+        COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guard.py ${_g})
 endforeach()

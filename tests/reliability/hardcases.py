@@ -6,122 +6,15 @@ or a silent NaN.
 
 Usage: hardcases.py <case>     case: tight | dt5x | outlet | wet005 | angle40 | nangas
 """
-import glob
 import math
 import os
 import re
-import subprocess
 import sys
-import time
 
-sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rcase import ck, chk, TIMEOUT, column, lattice, solve, time_dirs, fields_finite, outcome, atoms_in_log
 
-chk = ck.Checks()
-TIMEOUT = 150
-
-
-def column(case, Lx, Ly, Lz, cell, dt, N, endTime, U_in, atoms, d=0.001, rho=2500,
-           kn=800.0, wet=None, force="couple/cfd/force/implicit", guard=None, extra="", writeInterval=None):
-    """A box column, DEM box = mesh, particles of diameter d from `atoms` (LIGGGHTS lines)."""
-    n = (max(1, round(Lx / cell)), max(1, round(Ly / cell)), round(Lz / cell))
-    props = dict(demScript="in.liggghts", couplingInterval=N, voidage="divided", modelType="B")
-    ck.box_case(case, (0, 0, 0), (Lx, Ly, Lz), n, U_in=(0, 0, U_in), deltaT=dt * N,
-                endTime=endTime, writeInterval=writeInterval, coupling=props)
-    if guard:
-        with open(f"{case}/constant/couplingProperties", "a") as f:
-            f.write("guard { " + " ".join(f"{k} {v};" for k, v in guard.items()) + " }\n")
-    m_eff = rho * math.pi * d ** 3 / 6 / 2
-    gn = 2 * 0.033518 * math.sqrt(kn / m_eff)          # restitution 0.9 (materials.liggghts)
-    s = ck.dem_header((0, 0, 0), (Lx, Ly, Lz), dt, N, force=force)
-    s = s.replace("kn peratomtypepair 1 800", f"kn peratomtypepair 1 {kn}")
-    s = s.replace("kt peratomtypepair 1 228.6", f"kt peratomtypepair 1 {kn * 2 / 7}")
-    s = s.replace("gamman peratomtypepair 1 2343.7", f"gamman peratomtypepair 1 {gn}")
-    s = s.replace("gammat peratomtypepair 1 2343.7", f"gammat peratomtypepair 1 {gn}")
-    coh = ""
-    if wet:
-        phi, theta = wet
-        s = s.replace("pair_style gran model hooke/stiffness tangential history\n",
-                      f"fix st all property/global surfaceTension scalar 0.073\n"
-                      f"fix ca all property/global contactAngle peratomtype {theta}\n"
-                      f"fix lc all property/global liquidContent peratomtype {phi}\n"
-                      "pair_style gran model hooke/stiffness tangential history cohesion mikami\n")
-        coh = " cohesion mikami"
-    walls = "".join(f"fix w{i} all wall/gran model hooke/stiffness tangential history{coh} primitive type 1 {p}\n"
-                    for i, p in enumerate(["xplane 0", f"xplane {Lx}", "yplane 0", f"yplane {Ly}", "zplane 0"]))
-    s = s.replace("fix integr all nve/sphere\n", walls + "fix integr all nve/sphere\n")
-    s += atoms + f"set group all diameter {d} density {rho}\n" + extra
-    s += "thermo_style custom step atoms ke\nthermo 1000\n"
-    ck.write(f"{case}/in.liggghts", s)
-    ck.run(["blockMesh"], case, "log.blockMesh")
-
-
-def lattice(spacing, lo, hi):
-    return (f"lattice sc {spacing} origin 0.5 0.5 0.5\n"
-            f"region pts block {lo[0]} {hi[0]} {lo[1]} {hi[1]} {lo[2]} {hi[2]} units box\n"
-            "create_atoms 1 region pts units box\n")
-
-
-def solve(case):
-    t0 = time.time()
-    try:
-        p = subprocess.run([ck.build_bin("cfdDemFoam")], cwd=case, stdout=subprocess.PIPE,
-                           stderr=subprocess.STDOUT, universal_newlines=True,
-                           env=dict(os.environ, PWD=case), timeout=TIMEOUT)
-        rc, out = p.returncode, p.stdout
-    except subprocess.TimeoutExpired:
-        rc, out = "timeout", ""
-    open(f"{case}/log.cfdDemFoam", "w").write(out)
-    return rc, out, time.time() - t0
-
-
-def time_dirs(case):
-    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d) and d != "0"), key=float)
-
-
-def fields_finite(case, tdir):
-    bad = []
-    for f in ("U", "p", "voidfraction", "Ksl", "Us"):
-        p = f"{case}/{tdir}/{f}"
-        if os.path.exists(p) and re.search(r"\b(nan|inf)\b", open(p).read(), re.I):
-            bad.append(f)
-    return bad
-
-
-def outcome(case, rc, out, sec, guard_rx=None, must_stop=False):
-    """Common verdict: no crash/hang/silent NaN; stable or stopped by the guard."""
-    chk.true(f"no hang: finished within {TIMEOUT} s", rc != "timeout", f"({sec:.1f} s)")
-    chk.true("no crash: exit status is 0 or 1 (not a signal, not an uncaught abort)", rc in (0, 1), f"(exit {rc})")
-    flat = re.sub(r"\s+", " ", out)
-    g = re.search(r"cfdDem guard: (.*?) at DEM step (\d+) \(t = ([0-9.e+-]+) s\):(.*?) limits:", flat)
-    if rc == 0:
-        chk.true("stable run: not expected to be stopped", not must_stop)
-        last = time_dirs(case)[-1]
-        bad = fields_finite(case, last)
-        chk.true(f"stable run: fields of the last time {last} finite", not bad, f"(non-finite: {bad})")
-        return None
-    if rc == 1:
-        chk.true("stopped by the guard with step, place and quantity", g is not None,
-                 f"('{g.group(0)[:200] if g else flat[-800:]}')")
-        if g and guard_rx:
-            chk.true(f"guard quantity matches /{guard_rx}/", re.search(guard_rx, g.group(1)) is not None, f"('{g.group(1)}')")
-        if g and "not restartable" not in flat:
-            t = g.group(3)
-            chk.true(f"last state written: time folder {t} with finite fields and the LIGGGHTS restart",
-                     os.path.isdir(f"{case}/{t}") and not fields_finite(case, t)
-                     and os.path.exists(f"{case}/guard-{g.group(2)}.restart"))
-        elif g:
-            chk.true("non-finite state: particle dump written for inspection",
-                     os.path.exists(f"{case}/guard-{g.group(2)}.dump"))
-        return g
-    return None
-
-
-def atoms_in_log(case):
-    """(first, last) atom count from LIGGGHTS' thermo output (log.liggghts)."""
-    counts = [int(m.group(1)) for m in re.finditer(r"^\s+\d+\s+(\d+)\s+\S+\s*$", open(f"{case}/log.liggghts").read(), re.M)]
-    return counts[0], counts[-1]
-
+RHO_P_MASS = 2500 * math.pi * 0.001 ** 3 / 6     # mass of a 1 mm glass sphere [kg]
 
 which = sys.argv[1]
 case = ck.work_dir("hard-" + which)
@@ -141,7 +34,7 @@ if which == "tight":
         chk.rel("overlap/R reported vs lattice geometry (2R - a)/R", float(m.group(1)), ref, 1e-6)
     else:
         chk.true("overlap value reported", False)
-    chk.true("stopped at the first check (DEM step 0), before any step", g is not None and g.group(2) == "0")
+    chk.true("stopped at the first check (DEM step 0), before any step", g is not None and g[1] == "0")
 
 elif which == "dt5x":
     # k = 800 N/m, m = 1.31e-6 kg: collision time t_c = pi sqrt(m_eff/k) = 9.0e-5 s; a usual
@@ -187,12 +80,115 @@ elif which == "outlet":
             bad.append((g.group(1), g.group(2), tally))
     chk.true("at every write: particles in the mesh + outside + counted leavers = start", not bad, f"({bad[:3]})")
 
-elif which in ("wet005", "angle40"):
+elif which == "wet005":
     # wet bed at the top of the regression's range, V^ = phi V_p/(pi R^3) = 4/3 phi = 0.05
-    # (phi = 0.0375), or a 40 degree contact angle at phi = 1e-2; gas 1.6 m/s (the paper's)
-    phi, theta = (0.0375, 0.0) if which == "wet005" else (1e-2, 40.0)
+    # (phi = 0.0375, contact angle 0), against the same bed dry: 1155 spheres of 1 mm in a
+    # 16 x 8 mm column (lattice 1.05 mm, displaced at random by up to 0.02 mm), settled
+    # without gas for 0.06 s, then the paper's 1.6 m/s (about 3 U_mf) for 0.12 s.  The dry
+    # bed fluidizes: it expands (in this narrow column as a slug) and its particles move.
+    # The wet one is defluidized: one agglomerate held by its bridges (and those to the
+    # walls) against a gas pressure drop above its weight - it does not expand, hardly moves.
+    T0, T1, TS = 0.06, 0.18, 0.02                   # gas from T0 to T1; TS: start-up left out
+    DT, N = 1e-6, 100
+    lat = lattice(0.00105, (0.0005, 0.0005, 0.0005), (0.0155, 0.0075, 0.012)) \
+        + "displace_atoms all random 2e-5 2e-5 2e-5 15485863 units box\n"
+    every = round(0.01 / DT)
+    runs = {}
+    for name, wet in (("wet", (0.0375, 0.0)), ("dry", None)):
+        c = os.path.join(case, name)
+        column(c, 0.016, 0.008, 0.048, 0.004, DT, N, T1, 1.6, lat, wet=wet, writeInterval=T0, thermo=10000)
+        u = open(f"{c}/0/U").read().replace("internalField uniform (0 0 1.6);", "internalField uniform (0 0 0);").replace(
+            "inlet  { type fixedValue; value uniform (0 0 1.6); }",
+            f"inlet  {{ type uniformFixedValue; uniformValue table ((0 (0 0 0)) ({T0} (0 0 0)) ({T0 + 1e-9} (0 0 1.6)) (1 (0 0 1.6))); value uniform (0 0 0); }}")
+        open(f"{c}/0/U", "w").write(u)
+        with open(f"{c}/system/controlDict", "a") as f:     # inlet and outlet pressure every step
+            f.write("functions\n{\n" + "".join(
+                f"    p{side.capitalize()} {{ type surfaceFieldValue; libs (\"libfieldFunctionObjects.so\"); regionType patch;"
+                f" name {side}; operation areaAverage; fields (p); writeFields false; log false; }}\n"
+                for side in ("inlet", "outlet")) + "}\n")
+        extra = f"dump st all custom {every} state.*.txt id x y z vx vy vz" + (" f_liquidBridges[1]" if wet else "") + "\n"
+        if wet:
+            # the live bridges at the end, pair by pair (touching pairs and bridged gaps)
+            extra += (f"compute pairs all pair/gran/local id\n"
+                      f"dump pl all local {round(T1 / DT)} pairs.*.txt c_pairs[1] c_pairs[2]\n")
+        with open(f"{c}/in.liggghts", "a") as f:
+            f.write(extra)
+        rc, out, sec = solve(c, timeout=360)
+        print(f"-- {name} bed")
+        outcome(c, rc, out, sec, must_run=True, timeout=360)
+        runs[name] = c
+
+    def state(c, step):
+        rows = [l.split() for l in open(f"{c}/state.{step}.txt").read().split("ITEM: ATOMS")[1].splitlines()[1:] if l.strip()]
+        return {int(r[0]): [float(w) for w in r[1:]] for r in rows}
+
+    def dp(c):
+        """(time, inlet - outlet pressure [Pa]) every CFD step"""
+        pin = {round(r[0], 9): r[1] for r in ck.read_table(f"{c}/postProcessing/pInlet/0/surfaceFieldValue.dat")}
+        pout = {round(r[0], 9): r[1] for r in ck.read_table(f"{c}/postProcessing/pOutlet/0/surfaceFieldValue.dat")}
+        return [(t, ck.RHO_F * (pin[t] - pout[t])) for t in sorted(pin) if t in pout]
+
+    # the bed's buoyant weight per base area, W/A
+    fig = {}
+    for name, c in runs.items():
+        s0 = state(c, round(T0 / DT))
+        n = len(s0)
+        WA = n * RHO_P_MASS * 9.81 * (1 - ck.RHO_F / 2500) / (0.016 * 0.008)
+        z0 = sum(p[2] for p in s0.values()) / n
+        zs, vs = [], []
+        for k in range(round((T0 + TS) / DT), round(T1 / DT) + 1, every):
+            st = state(c, k)
+            zs.append(sum(p[2] for p in st.values()) / len(st))
+            vs.append(math.sqrt(sum(p[3] ** 2 + p[4] ** 2 + p[5] ** 2 for p in st.values()) / len(st)))
+        d = [v for t, v in dp(c) if t > T0 + TS + 1e-9]
+        fig[name] = dict(n=n, z0=z0, zmax=max(zs) / z0, zmin=min(zs) / z0, v=sum(vs) / len(vs),
+                         dp=sum(d) / len(d) / WA, dpmin=min(d) / WA, dpmax=max(d) / WA)
+        f = fig[name]
+        print(f"{name}: {n} particles, mean height {z0 * 1e3:.3f} mm at gas onset; from {T0 + TS:g} to {T1:g} s: mean height "
+              f"{f['zmin']:.4f} ... {f['zmax']:.4f} x that, rms particle speed {f['v']:.2e} m/s, "
+              f"pressure drop {f['dp']:.3f} W/A (range {f['dpmin']:.3f} ... {f['dpmax']:.3f}; W/A = {WA:.1f} Pa)")
+    wet, dry = fig["wet"], fig["dry"]
+    chk.true("dry bed fluidizes: its mean height rises by more than 20 % (the bed expands)", dry["zmax"] > 1.2, f"({dry['zmax']:.3f})")
+    chk.true("wet bed does not expand: its mean height stays within 1 % (0.05 mm)",
+             0.99 < wet["zmin"] and wet["zmax"] < 1.01, f"({wet['zmin']:.4f} ... {wet['zmax']:.4f})")
+    chk.true("wet bed hardly moves: rms particle speed below 5 % of the dry bed's", wet["v"] < 0.05 * dry["v"],
+             f"({wet['v']:.2e} vs {dry['v']:.2e} m/s)")
+    chk.true("wet bed held against a gas pressure drop above its weight (dP > W/A at every step)", wet["dpmin"] > 1.0,
+             f"({wet['dpmin']:.3f} W/A)")
+    # agglomerates: connected groups of the live-bridge network (union-find over the pairs)
+    end = state(runs["wet"], round(T1 / DT))
+    nb = [p[6] for p in end.values()]
+    mean = sum(nb) / len(nb)
+    pl = open(f"{runs['wet']}/pairs.{round(T1 / DT)}.txt").read().split("ITEM: ENTRIES")[1].splitlines()[1:]
+    pairs = [(int(float(l.split()[0])), int(float(l.split()[1]))) for l in pl if l.strip()]
+    root = {i: i for i in end}
+
+    def find(i):
+        while root[i] != i:
+            root[i] = root[root[i]]
+            i = root[i]
+        return i
+    for i, j in pairs:
+        root[find(i)] = find(j)
+    sizes = {}
+    for i in end:
+        sizes[find(i)] = sizes.get(find(i), 0) + 1
+    big = sorted(sizes.values(), reverse=True)
+    print(f"wet bed at {T1:g} s: {mean:.2f} live particle-particle bridges per particle (f_liquidBridges), "
+          f"{len(pairs)} bridged pairs (pair/gran/local: 2 x pairs / particles = {2 * len(pairs) / len(end):.2f}); "
+          f"agglomerates {len(big)}, the largest {big[:3]} particles")
+    chk.true("the two counts of live bridges agree (per-particle counter = 2 x bridged pairs)",
+             abs(sum(nb) - 2 * len(pairs)) < 0.5, f"({sum(nb):.0f} vs {2 * len(pairs)})")
+    chk.true("wet bed bridged: >= 3 live bridges per particle", mean >= 3, f"({mean:.2f})")
+    chk.true("wet bed is one agglomerate: the largest bridged group holds >= 99 % of the particles",
+             big[0] >= 0.99 * len(end), f"({big[0]} of {len(end)})")
+    log = open(f"{runs['wet']}/log.liggghts").read()
+    chk.true("V^ = 0.05 is inside the regression's range: no range warning", "outside 1e-5 ... 0.05" not in log)
+
+elif which == "angle40":
+    # wet bed with a 40 degree contact angle at phi = 1e-2; gas 1.6 m/s (the paper's), 0.03 s
     column(case, 0.008, 0.008, 0.04, 0.004, 1e-6, 100, 0.03, 1.6,
-           lattice(0.00105, (0.0005, 0.0005, 0.0005), (0.0075, 0.0075, 0.012)), wet=(phi, theta),
+           lattice(0.00105, (0.0005, 0.0005, 0.0005), (0.0075, 0.0075, 0.012)), wet=(1e-2, 40.0),
            writeInterval=0.01)
     steps = round(0.03 / 1e-6)
     with open(f"{case}/in.liggghts", "a") as f:
@@ -206,11 +202,8 @@ elif which in ("wet005", "angle40"):
     print(f"live particle-particle bridges per particle at 0.03 s: {mean:.2f} ({sum(1 for b in nb if b > 0)} of {len(nb)} particles bridged)")
     chk.true("liquid bridges hold the wet bed: >= 1 live bridge per particle on average", mean >= 1.0, f"({mean:.2f})")
     log = open(f"{case}/log.liggghts").read()
-    if which == "wet005":
-        chk.true("V^ = 0.05 is inside the regression's range: no range warning", "outside 1e-5 ... 0.05" not in log)
-    else:
-        chk.true("contact angle 40 degrees accepted with the plugin's theta > 0 warning",
-                 re.search(r"WARNING: .*contactAngle > 0 \(up to 40 deg\)", log) is not None)
+    chk.true("contact angle 40 degrees accepted with the plugin's theta > 0 warning",
+             re.search(r"WARNING: .*contactAngle > 0 \(up to 40 deg\)", log) is not None)
 
 elif which == "nangas":
     # a corrupt gas state (U = 1e300 m/s in 0/U) must be stopped before a NaN travels
