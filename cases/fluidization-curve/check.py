@@ -14,7 +14,8 @@
         needs at least one fully fluidized level;
   U_mf from the curve (fixed-bed fit a U + b U^2 meets the measured plateau) against the
       fixed-bed Di Felice force balance at the measured eps (10 %); Wen & Yu printed;
-  --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %).
+  --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %); the
+      serial level's closure (0.5 %) and, if fully fluidized, dP = W/A (2 %).
 Writes fluidization.csv and fluidization.png."""
 import math
 import os
@@ -128,10 +129,17 @@ if not np2:
         series[name] = (model, pts, U_mf)
 else:
     (_, p1), (_, p2) = series["B-np1"], series["B-np2"]
-    for (_, U, dp1, z1, *_), (_, _, dp2, z2, *_) in zip(p1, p2):
+    for (_, U, dp1, z1, _, wall1, fluid1), (_, _, dp2, z2, *_) in zip(p1, p2):
         chk.rel(f"U = {U} m/s: time-averaged dP, np 2 (DEM x-split, CFD z-split) against serial", dp2, dp1, 0.02)
         chk.rel(f"U = {U} m/s: time-averaged mean bed height, np 2 against serial", z2, z1, 0.02)
-        chk.rel(f"U = {U} m/s: serial dP against W/A", dp1, W, 0.02)
+        chk.rel(f"U = {U} m/s: serial gas-particle closure, dP A against the fluid force - rho_f g V_s",
+                dp1, fluid1 - (Wp - W), 0.005)
+        if wall1 < SUPPORTED * W:
+            chk.rel(f"U = {U} m/s: serial, fully fluidized (wall {wall1 / W * 100:.2f} % of W): dP against W/A",
+                    dp1, W, 0.02)
+        else:
+            print(f"      U = {U} m/s: serial partly wall-supported, the distributor carries {wall1 / W * 100:.2f} %"
+                  f" of W: dP/(W/A) - 1 = {(dp1 / W - 1) * 100:+.2f} % (reported, not compared with W/A)")
 
 with open(os.path.join(here, "fluidization.csv"), "w") as f:
     f.write("case,modelType,ranks,direction,U_m_s,dP_Pa,mean_z_m,avg_from_s,avg_to_s,whole_cycles,"
