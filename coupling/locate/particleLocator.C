@@ -133,3 +133,18 @@ Foam::label Foam::cfdDem::particleLocator::findGeneral(const point& p, label see
     if (!mesh_.nCells() || !bounds_.contains(p)) return -1;
     return mesh_.cellTree().findInside(p);
 }
+
+bool Foam::cfdDem::particleLocator::insideOneBox(const point& c, scalar r) const
+{
+    if (!structured()) return false;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const auto& x = coord_[d];
+        const scalar lo = c[d] - r, hi = c[d] + r;
+        if (!(lo >= x.front() && hi < x.back())) return false;      // also NaN
+        // the same interval [x[k], x[k+1]) as findInLattice for both ends
+        const auto k = std::upper_bound(x.begin(), x.end(), lo);
+        if (hi >= *k) return false;
+    }
+    return true;
+}

@@ -56,6 +56,11 @@ public:
     //- True when the mesh is a lattice of box cells (the fast path)
     bool structured() const { return !cellAt_.empty(); }
 
+    // structured meshes: true when every point within r of c (each coordinate
+    // c_d - r ... c_d + r) lies in the lattice box holding c; false otherwise
+    // and always on general meshes
+    bool insideOneBox(const point& c, scalar r) const;
+
     //- False when no point within R of c can be on this processor
     bool mayHold(const point& c, scalar R) const
     {

@@ -53,7 +53,7 @@ boundary
 application {application};
 startFrom startTime; startTime 0; stopAt endTime; endTime {endTime};
 deltaT {deltaT}; writeControl runTime; writeInterval {wi};
-writeFormat ascii; writePrecision 12; timeFormat general; timePrecision 10;
+writeFormat ascii; writePrecision 16; timeFormat general; timePrecision 10;
 runTimeModifiable false; adjustTimeStep no;
 """)
     foam(f"{case}/system/fvSchemes", "dictionary", """
@@ -525,6 +525,19 @@ def bed_levels(case, cycles=False, details=False, forces=False):
         out.append(row)
         t0 += d
     return out
+
+
+def read_internal_field(path):
+    """The cell values of an ASCII OpenFOAM volScalarField (nonuniform list or uniform:
+    then None, the cell count being unknown here)."""
+    txt = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(([^)]*)\)", txt)
+    if not m:
+        return None
+    v = [float(w) for w in m.group(2).split()]
+    if len(v) != int(m.group(1)):
+        raise SystemExit(f"{path}: internalField has {len(v)} values, header says {m.group(1)}")
+    return v
 
 
 def read_dump(path):

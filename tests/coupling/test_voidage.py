@@ -1,7 +1,10 @@
 """Voidage: the solid volume on the mesh equals the particles' volume (1e-12),
 for `centre` and `divided`, with particles cut by walls and cell faces, one
 particle outside the mesh (reported, not counted), serial and on 2 ranks with
-the DEM split along z and the CFD along x."""
+the DEM split along z and the CFD along x.  Divided: every cell's eps against the
+29 sub-points of equal volume evaluated here (centre; 6 axis and 8 diagonal
+directions at the radii halving the two shells; parts beyond a wall to the
+centre's cell), 1e-12: particles wholly inside one cell and cut ones alike."""
 import math
 import os
 import re
@@ -14,6 +17,33 @@ chk = ck.Checks()
 lo, hi, n = (0, 0, 0), (0.02, 0.02, 0.02), (5, 5, 5)
 R = 0.0015
 dt, N = 1e-5, 5
+
+def divided_reference(P, lo, hi, n):
+    """eps per cell (OpenFOAM's order, x fastest) of the 29 equal-volume sub-points."""
+    dirs = [tuple(float(d == k) * s for k in range(3)) for d in range(3) for s in (1, -1)]
+    dirs += [(a / math.sqrt(3), b / math.sqrt(3), c / math.sqrt(3)) for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)]
+    r1, r2 = ((1 / 29 + 15 / 29) / 2) ** (1 / 3), ((15 / 29 + 1) / 2) ** (1 / 3)
+    pts = [(0.0, 0.0, 0.0)] + [tuple(r1 * e for e in d) for d in dirs] + [tuple(r2 * e for e in d) for d in dirs]
+    h = [(hi[k] - lo[k]) / n[k] for k in range(3)]
+    Vc = h[0] * h[1] * h[2]
+    Vs = [0.0] * (n[0] * n[1] * n[2])
+
+    def cell(x):
+        if not all(lo[k] <= x[k] <= hi[k] for k in range(3)):
+            return None
+        i = [min(int((x[k] - lo[k]) / h[k]), n[k] - 1) for k in range(3)]
+        return i[0] + n[0] * (i[1] + n[1] * i[2])
+    whole = 0
+    for x, y, z, r in P:
+        c0 = cell((x, y, z))
+        if c0 is None:
+            continue
+        cells = [cell((x + r * o[0], y + r * o[1], z + r * o[2])) for o in pts]
+        whole += all(c == c0 for c in cells)
+        for c in cells:
+            Vs[c0 if c is None else c] += 4 / 3 * math.pi * r ** 3 / 29
+    return [1 - v / Vc for v in Vs], whole
+
 
 for voidage in ("centre", "divided"):
     case = ck.work_dir(f"voidage-{voidage}-np{nprocs}")
@@ -28,6 +58,7 @@ region pts block 0.0004 0.0196 0.0004 0.0196 0.0004 0.0196 units box
 create_atoms 1 region pts units box
 create_atoms 1 single 0.025 0.01 0.01 units box
 set group all diameter {2 * R} density 2500
+dump pos all custom 1000 atoms.dump id x y z radius
 """
     ck.write(f"{case}/in.liggghts", dem)
     ck.foam(f"{case}/system/decomposeParDict", "dictionary",
@@ -49,4 +80,12 @@ set group all diameter {2 * R} density 2500
     chk.true(f"{voidage} np{nprocs}: particle outside the mesh reported", int(last[10]) == 1,
              f"(lost = {int(last[10])}, expected 1)")
     chk.true(f"{voidage} np{nprocs}: warning printed", "outside the CFD mesh" in log)
+    if voidage == "divided" and nprocs == 1:
+        eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
+        if chk.true("divided np1: the written voidfraction has a value per cell", eps is not None):
+            ref, whole = divided_reference(ck.read_dump(f"{case}/atoms.dump"), lo, hi, n)
+            err = max(abs(a - b) for a, b in zip(eps, ref))
+            print(f"[divided] {whole} particles wholly inside one cell, the others cut by faces or walls")
+            chk.below("divided np1: largest |eps - eps from the 29 sub-points evaluated here| over the cells",
+                      err, 1e-12)
 chk.done()

@@ -14,7 +14,8 @@ Foam::cfdDem::dividedVoidage::dividedVoidage(const dictionary& dict, const fvMes
 :
     voidageModel(dict, mesh),
     offsets_(),
-    weight_(1.0/29.0)
+    weight_(1.0/29.0),
+    reach_(0)
 {
     List<vector> dirs;
     for (direction d = 0; d < 3; ++d)
@@ -37,6 +38,10 @@ Foam::cfdDem::dividedVoidage::dividedVoidage(const dictionary& dict, const fvMes
     offsets_.append(Zero);
     for (const vector& e : dirs) offsets_.append(r1*e);
     for (const vector& e : dirs) offsets_.append(r2*e);
+
+    // the farthest a sub-point lies from the centre along an axis, in radii
+    reach_ = 0;
+    for (const vector& o : offsets_) reach_ = max(reach_, cmptMax(cmptMag(o)));
 }
 
 void Foam::cfdDem::dividedVoidage::distribute
@@ -53,6 +58,15 @@ void Foam::cfdDem::dividedVoidage::distribute
         if (R <= 0) continue;
         const point c = P.position(i);
         if (P.cell[i] < 0 && !locate.mayHold(c, R)) continue;
+
+        // wholly inside its cell's lattice box (the usual case where cells are
+        // a few diameters): all 29 parts land there, no look-ups
+        if (P.cell[i] >= 0 && locate.insideOneBox(c, reach_*R))
+        {
+            Vs[P.cell[i]] += P.volume(i);
+            found[i] = 1;
+            continue;
+        }
 
         const scalar dV = weight_*P.volume(i);
         scalar placed = 0;

@@ -22,6 +22,7 @@ class dividedVoidage : public voidageModel
 {
     List<vector> offsets_;          // sub-points for a unit radius
     scalar weight_;                 // volume fraction of each part
+    scalar reach_;                  // largest sub-point coordinate offset, in radii
 
 public:
     TypeName("divided");
