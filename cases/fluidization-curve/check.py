@@ -57,6 +57,11 @@ rows = []
 series = {}
 for name, nprocs in cases:
     case = os.path.join(here, name)
+    # the DEM is periodic across the mesh's width: every particle is in the mesh at every
+    # coupling (LIGGGHTS' unwrapped positions between re-neighbourings are mapped back)
+    outside = [int(l.split()[0]) for l in open(f"{case}/log.cfdDemFoam") if "outside the CFD mesh" in l]
+    chk.true(f"[{name}] no particle outside the CFD mesh (periodic DEM)", max(outside, default=0) == 0,
+             f"(largest count reported {max(outside, default=0)})")
     model = open(f"{case}/reference.txt").read().split("modelType")[1].split()[0]
     levels = ck.bed_levels(case, cycles=True, details=True, forces=True)
     Umax = max(l[0] for l in levels)

@@ -319,12 +319,20 @@ int demEngine::gather(std::vector<double>& x, std::vector<double>& v, std::vecto
     double* bx = buf_.data();
     double* bv = bx + 3*std::size_t(n);
     double* br = bv + 3*std::size_t(n);
+    // across a periodic boundary LIGGGHTS wraps a position only when it rebuilds
+    // its neighbour lists: in between an atom may sit up to half the skin outside
+    // the box.  The mesh sees it at its image inside (else it would get no fluid
+    // force and no volume for those steps).
+    LAMMPS_NS::Domain& domain = *lmp_->domain;
+    const bool periodic = domain.xperiodic || domain.yperiodic || domain.zperiodic;
     for (int i = 0; i < nlocal; ++i)
     {
         const int k = atom.tag[i] - 1;
+        double xi[3] = {atom.x[i][0], atom.x[i][1], atom.x[i][2]};
+        if (periodic) domain.remap(xi);
         for (int d = 0; d < 3; ++d)
         {
-            bx[3*k + d] = atom.x[i][d];
+            bx[3*k + d] = xi[d];
             bv[3*k + d] = atom.v[i][d];
         }
         br[k] = atom.radius[i];
