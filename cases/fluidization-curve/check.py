@@ -7,15 +7,17 @@
       on them F_fluid measured in the DEM over the same window (DEM/forces.dat):
       - DEM momentum balance: F_fluid + F_wall = the particles' weight m g (1 %: the
         wall force measured is all the support the fluid does not give);
-      - model B, gas-particle closure: dP A = F_fluid - rho_f g V_s (0.5 %: the gas loses
-        what the particles get; model A printed, see README.md);
+      - gas-particle closure, model B and A: dP A = F_fluid - rho_f g V_s (0.5 %: the gas
+        loses what the particles get);
       - fully fluidized (F_wall < 1 % of W): dP = W/A (2 %), model B and A; a level
         with more wall support is reported with it, not compared with W/A; each model
         needs at least one fully fluidized level;
   U_mf from the curve (fixed-bed fit a U + b U^2 meets the measured plateau) against the
       fixed-bed Di Felice force balance at the measured eps (10 %); Wen & Yu printed;
-  --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %); the
-      serial level's closure (0.5 %) and, if fully fluidized, dP = W/A (2 %).
+  --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %) over the
+      bed's statistically steady state, and the window resolves 2 % (3 standard errors of
+      the difference, batch means); the serial level's closure (0.5 %) and, if fully
+      fluidized, dP = W/A (2 %).
 Writes fluidization.csv and fluidization.png."""
 import math
 import os
@@ -88,6 +90,8 @@ if not np2:
             if direction == "rising" and U <= 0.85 * U_mf_ref:
                 chk.rel(f"[{name}] fixed bed U = {U} m/s: dP against the Di Felice sum at the measured eps",
                         dp, ck.difelice_bed_dp(os.path.join(here, name), U), 0.02)
+                chk.rel(f"[{name}] fixed bed U = {U} m/s: gas-particle closure, dP A against the fluid force"
+                        f" on the particles - rho_f g V_s", dp, fluid - (Wp - W), 0.005)
             if U >= 1.15 * U_mf_ref:
                 tag = f"[{name}] fluidized U = {U} m/s ({direction})"
                 chk.true(f"{tag}: averaged over whole cycles", ncyc >= 1, f"({ncyc})")
@@ -96,13 +100,11 @@ if not np2:
                 chk.rel(f"{tag}: DEM momentum balance, fluid + wall force against the particles' weight",
                         fluid + wall, Wp, 0.01)
                 # gas: dP A = F_fluid - rho_f g V_s (dP is net of the whole gas column's weight)
+                # (model A: the particles' -V_p grad P from the face pressures of the gas's balance,
+                # coupling/pressureGradient)
                 closure = fluid - (Wp - W)
-                if model == "B":
-                    chk.rel(f"{tag}: gas-particle closure, dP A against the fluid force on the particles"
-                            f" - rho_f g V_s", dp, closure, 0.005)
-                else:
-                    print(f"      {tag}: model A gas-particle closure, dP A against the fluid force - rho_f g V_s:"
-                          f" {(dp / closure - 1) * 100:+.2f} % (not checked: README, model A)")
+                chk.rel(f"{tag}: gas-particle closure, dP A against the fluid force on the particles"
+                        f" - rho_f g V_s", dp, closure, 0.005)
                 if wall < SUPPORTED * W:
                     full += 1
                     chk.rel(f"{tag}: fully fluidized (wall {wall / W * 100:.2f} % of W): dP against W/A", dp, W, 0.02)

@@ -3,6 +3,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "interpolationCellPoint.H"
 #include "fvcGrad.H"
+#include "particlePressureGradient.H"
+#include "uniformDimensionedFields.H"
 #include "fvcReconstruct.H"
 #include "FlatOutput.H"
 #include <stdexcept>
@@ -348,8 +350,15 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     {
         UI.reset(new interpolationCellPoint<vector>(Ugas));
     }
+    // model A: grad p at the particles from the face pressures of the gas's
+    // half-cell balance (Ksl and eps as the solver used them for p)
     tmp<volVectorField> tgradp;
-    if (modelType_ == form::A) tgradp = fvc::grad(p);
+    if (modelType_ == form::A)
+    {
+        const vector g = mesh_.foundObject<uniformDimensionedVectorField>("g")
+          ? mesh_.lookupObject<uniformDimensionedVectorField>("g").value() : vector::zero;
+        tgradp = particlePressureGradient(p, Ksl, voidfraction, g);
+    }
 
     beta_.assign(n, 0.0);
     uf_.assign(3*std::size_t(n), 0.0);
