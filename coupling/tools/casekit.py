@@ -488,11 +488,31 @@ def whole_cycles(t, z, a, b, halfwidth=0.04):
     fewer than two minima (no cycle)."""
     idx = [i for i, ti in enumerate(t) if a < ti <= b + 1e-12]
     mins = []
-    for i in idx:
-        near = [z[j] for j in idx if abs(t[j] - t[i]) <= halfwidth]
-        if z[i] == min(near) and t[i] - a >= halfwidth and b - t[i] >= halfwidth:
+    lo = hi = 0                        # the samples within +-halfwidth of t[idx[k]]: idx[lo:hi]
+    for k, i in enumerate(idx):
+        while t[idx[lo]] < t[i] - halfwidth:
+            lo += 1
+        while hi < len(idx) and t[idx[hi]] <= t[i] + halfwidth:
+            hi += 1
+        near = min(z[j] for j in idx[lo:hi])
+        if z[i] == near and t[i] - a >= halfwidth and b - t[i] >= halfwidth:
             mins.append(t[i])
     return (mins[0], mins[-1], len(mins) - 1) if len(mins) >= 2 else None
+
+
+def batch_means(t, x, a, b, nbatch=8):
+    """Mean of x over a < t <= b and its standard error from nbatch contiguous batches
+    of equal length (batch means: valid while a batch is long against the correlation
+    time of x).  Returns (mean, standard error, nbatch)."""
+    v = [xi for ti, xi in zip(t, x) if a < ti <= b + 1e-12]
+    if len(v) < 2 * nbatch:
+        raise SystemExit(f"batch_means: {len(v)} samples in {a}-{b} s, fewer than 2 per batch ({nbatch})")
+    edges = [round(k * len(v) / nbatch) for k in range(nbatch + 1)]
+    means = [sum(v[i:j]) / (j - i) for i, j in zip(edges[:-1], edges[1:])]
+    m = sum(v) / len(v)
+    mb = sum(means) / nbatch
+    var = sum((q - mb) ** 2 for q in means) / (nbatch - 1)
+    return m, math.sqrt(var / nbatch), nbatch
 
 
 def bed_levels(case, cycles=False, details=False, forces=False):
