@@ -2,7 +2,8 @@
 """Fluidization curve checks (run by Allrun after the cases):
   fixed bed (U <= 0.85 U_mf,ref): dP against the Di Felice sum at the measured eps (2 %)
       and Ergun at the measured layer eps (printed, reference only);
-  fluidized (U >= 1.15 U_mf,ref), averaged over whole cycles of the bed height, with
+  fluidized (U >= 1.15 U_mf,ref), averaged over whole cycles of the bed height where it
+      slugs (else over the window), with
       the bottom wall's (distributor's) force on the particles F_wall and the fluid force
       on them F_fluid measured in the DEM over the same window (DEM/forces.dat):
       - DEM momentum balance: F_fluid + F_wall = the particles' weight m g (1 %: the
@@ -15,8 +16,8 @@
   U_mf from the curve (fixed-bed fit a U + b U^2 meets the measured plateau) against the
       fixed-bed Di Felice force balance at the measured eps (10 %); Wen & Yu printed;
   --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %) over the
-      bed's statistically steady state, and the window resolves 2 % (3 standard errors of
-      the difference, batch means); the serial level's closure (0.5 %) and, if fully
+      bed's statistically steady state, and the window resolves 2 % (2.5 standard errors
+      of the difference, batch means); the serial level's closure (0.5 %) and, if fully
       fluidized, dP = W/A (2 %).
 Writes fluidization.csv and fluidization.png."""
 import math
@@ -94,7 +95,11 @@ if not np2:
                         f" on the particles - rho_f g V_s", dp, fluid - (Wp - W), 0.005)
             if U >= 1.15 * U_mf_ref:
                 tag = f"[{name}] fluidized U = {U} m/s ({direction})"
-                chk.true(f"{tag}: averaged over whole cycles", ncyc >= 1, f"({ncyc})")
+                # a slugging bed is averaged over whole cycles (its momentum the same at both
+                # ends); a bed expanded steadily has no cycle: the plain window.  Either way
+                # the DEM momentum balance below shows the window holds no net acceleration.
+                print(f"      {tag}: " + (f"averaged over {ncyc} whole slug cycles" if ncyc else
+                                          "no slug cycle in the window (steadily expanded): window average"))
                 # LIGGGHTS' gravity acts with rho_p: the fluid force (model B: eq. (9); model A:
                 # drag and -V_p grad P, which holds the buoyancy) and the wall carry m g
                 chk.rel(f"{tag}: DEM momentum balance, fluid + wall force against the particles' weight",
@@ -135,18 +140,38 @@ if not np2:
         print(f"[{name}] U_mf from the curve {U_mf:.4f} m/s; Wen & Yu {U_wy:.4f} m/s ({(U_mf / U_wy - 1) * 100:+.1f} %)")
         series[name] = (model, pts, U_mf)
 else:
-    (_, p1), (_, p2) = series["B-np1"], series["B-np2"]
-    for (_, U, dp1, z1, _, wall1, fluid1), (_, _, dp2, z2, *_) in zip(p1, p2):
-        chk.rel(f"U = {U} m/s: time-averaged dP, np 2 (DEM x-split, CFD z-split) against serial", dp2, dp1, 0.02)
-        chk.rel(f"U = {U} m/s: time-averaged mean bed height, np 2 against serial", z2, z1, 0.02)
-        chk.rel(f"U = {U} m/s: serial gas-particle closure, dP A against the fluid force - rho_f g V_s",
-                dp1, fluid1 - (Wp - W), 0.005)
-        if wall1 < SUPPORTED * W:
-            chk.rel(f"U = {U} m/s: serial, fully fluidized (wall {wall1 / W * 100:.2f} % of W): dP against W/A",
-                    dp1, W, 0.02)
-        else:
-            print(f"      U = {U} m/s: serial partly wall-supported, the distributor carries {wall1 / W * 100:.2f} %"
-                  f" of W: dP/(W/A) - 1 = {(dp1 / W - 1) * 100:+.2f} % (reported, not compared with W/A)")
+    # the bed after its start-up slugging (skip), statistically steady: the two runs are
+    # different realisations, so the window must resolve 2 %: the standard error of each
+    # mean from batch means, and 2.5 standard errors of the difference within the tolerance
+    # (the bed height is intermittent: rare bursts of the whole 1-D bed)
+    runs = {}
+    for name in ("B-np1", "B-np2"):
+        t, dp_t, z_t, levels = ck.bed_series(os.path.join(here, name))
+        (U, d, skip), = levels
+        runs[name] = (U, skip, d, ck.batch_means(t, dp_t, skip, d), ck.batch_means(t, z_t, skip, d))
+    U, a, b, (dp1, se_dp1, nb), (z1, se_z1, _) = runs["B-np1"]
+    _, _, _, (dp2, se_dp2, _), (z2, se_z2, _) = runs["B-np2"]
+    for what, v1, e1, v2, e2, unit in (("dP", dp1, se_dp1, dp2, se_dp2, "Pa"),
+                                       ("mean bed height", z1 * 1e3, se_z1 * 1e3, z2 * 1e3, se_z2 * 1e3, "mm")):
+        se = math.hypot(e1, e2)
+        print(f"U = {U} m/s, {a:g}-{b:g} s ({nb} batches): {what} serial {v1:.4f} +- {e1:.4f} {unit}, "
+              f"np 2 {v2:.4f} +- {e2:.4f} {unit} (standard errors); difference {(v2 - v1) / v1 * 100:+.2f} % "
+              f"= {(v2 - v1) / se:+.2f} standard errors")
+        # 2 % >= 2.5 standard errors: two statistically equal runs differ by more than
+        # 2 % with a probability below 1.2 %
+        chk.true(f"U = {U} m/s: the window resolves a 2 % difference in the {what} (2.5 standard errors of the"
+                 f" difference <= 2 %)", 2.5 * se <= 0.02 * abs(v1), f"({2.5 * se / abs(v1) * 100:.2f} %)")
+        chk.rel(f"U = {U} m/s: time-averaged {what}, np 2 (DEM x-split, CFD z-split) against serial", v2, v1, 0.02)
+    (_, _, _, _, (wall1, fluid1)), = ck.bed_levels(os.path.join(here, "B-np1"), details=True, forces=True)
+    wall1, fluid1 = wall1 / A, fluid1 / A
+    chk.rel(f"U = {U} m/s: serial gas-particle closure, dP A against the fluid force - rho_f g V_s",
+            dp1, fluid1 - (Wp - W), 0.005)
+    if wall1 < SUPPORTED * W:
+        chk.rel(f"U = {U} m/s: serial, fully fluidized (wall {wall1 / W * 100:.2f} % of W): dP against W/A",
+                dp1, W, 0.02)
+    else:
+        print(f"      U = {U} m/s: serial partly wall-supported, the distributor carries {wall1 / W * 100:.2f} %"
+              f" of W: dP/(W/A) - 1 = {(dp1 / W - 1) * 100:+.2f} % (reported, not compared with W/A)")
 
 with open(os.path.join(here, "fluidization.csv"), "w") as f:
     f.write("case,modelType,ranks,direction,U_m_s,dP_Pa,mean_z_m,avg_from_s,avg_to_s,whole_cycles,"

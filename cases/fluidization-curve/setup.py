@@ -23,7 +23,7 @@ short, np2 = "--short" in sys.argv, "--np2" in sys.argv
 fixed = 0.03                    # s per fixed-bed level (the gas settles in a few steps)
 fluid = (0.8, 0.15)             # s per fluidized level, the first 0.15 s left out
 if np2:
-    fluid = (0.6, 0.1)
+    fluid = (9.5, 1.5)         # 1.5 s of start-up slugging left out, then 8 s: resolves 2 % (check.py)
 rising = [(u, fixed) for u in (0.1, 0.2, 0.3, 0.4, 0.5, 0.55)] + [(u,) + fluid for u in (0.7, 0.9, 1.1)]
 falling = [(0.9, 0.4, 0.1), (0.7, 0.4, 0.1), (0.6, 0.2, 0.15), (0.5, 0.05), (0.4, fixed), (0.3, fixed),
            (0.2, fixed)]

@@ -30,9 +30,10 @@ cfddem_add_test(coupling_bad_input LABEL coupling TIMEOUT 120
 cfddem_add_test(coupling_fluidization_curve LABEL coupling TIMEOUT 420 PROCESSORS 2
     COMMAND ${_dir}/run_case.sh fluidization-curve --short)
 # the fluidized bed serial vs mpirun -np 2 (DEM split in x, CFD in z): time-averaged dP and bed height (2 %)
-# Statistical, not deterministic: serial and np 2 follow different (chaotic) slug histories,
-# and two slug cycles of mean bed height scatter by up to 8 % (measured: 0.9 % and 7.9 % in
-# two runs), so the 2 % criterion needs many more cycles than a test affords. Label `long`:
-# outside the default suite (./cfddem test), run it with `ctest -L long`.
-cfddem_add_test(coupling_fluidization_np2 LABEL coupling long TIMEOUT 420 PROCESSORS 2
+# Statistical: serial and np 2 follow different (chaotic) histories.  The 1-D bed slugs for
+# about 1.5 s after the gas is switched on, then expands steadily with rare bursts; the
+# means are taken over the 8 s after that, with standard errors from batch means, and the
+# window must resolve 2 % (2.5 standard errors of the difference).  About 9 min on 2 cores:
+# label `long`, outside the default suite (./cfddem test); `ctest -L coupling` runs it.
+cfddem_add_test(coupling_fluidization_np2 LABEL coupling long TIMEOUT 1800 PROCESSORS 2
     COMMAND ${_dir}/run_case.sh fluidization-curve --np2)
