@@ -21,11 +21,14 @@ BED_PY=${CFDDEM_PYTHON:-/usr/bin/python3}
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
+# the DEM time step of the settling: BED_SETTLE_DT, else the run's BED_DT
+bed_settle_dt() { echo "${BED_SETTLE_DT:-$BED_DT}"; }
+
 # bed_settle_dir: the folder of the settled bed for the current BED_* parameters, shared
 # by every case with the same bed (cases/common/settled/<parameters>/, or under
 # $BED_SETTLED_ROOT when set)
 bed_settle_dir() {
-    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt${BED_SETTLE_DT:-$BED_DT}"
+    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt$(bed_settle_dt)"
 }
 
 # bed_settle <dir>: insert and settle the bed with LIGGGHTS alone -> <dir>/settled.restart
@@ -34,7 +37,7 @@ bed_settle_dir() {
 bed_settle() {
     local dir=$1
     local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
-    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=${BED_SETTLE_DT:-$BED_DT} seed=$seed"
+    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed"
     mkdir -p "$dir"
     if [ -f "$dir/settled.restart" ] && [ "$(cat "$dir/settled.key" 2>/dev/null)" = "$key" ]; then
         echo "[settle] reusing $dir/settled.restart ($key)"
@@ -44,7 +47,7 @@ bed_settle() {
     rm -f "$dir/settled.restart" "$dir/settled.key"
     (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
         -var N "$BED_N" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
-        -var tsettle "$BED_TSETTLE" -var dt "${BED_SETTLE_DT:-$BED_DT}" -var seed "$seed" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
+        -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
         || bed_die "settling failed, see $dir/log.settle"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
@@ -52,7 +55,7 @@ bed_settle() {
 }
 
 # bed_settle_steps: the DEM step at which the coupled run starts (the end of the settling)
-bed_settle_steps() { "$BED_PY" -c "print(round($BED_TSETTLE/${BED_SETTLE_DT:-$BED_DT}))"; }
+bed_settle_steps() { "$BED_PY" -c "print(round($BED_TSETTLE/$(bed_settle_dt)))"; }
 
 # bed_prepare <case> <rundir> <contact file> <phi> <restart> [endTime]
 # Make the run folder from the OpenFOAM case, with the coupled DEM script and its parameters.
