@@ -68,8 +68,8 @@ bed_prepare() {
     if [ -n "${BED_CI:-}" ]; then
         # another DEM dt / couplingInterval than the case's: the CFD step follows (dt x ci)
         ci=$BED_CI
-        sed -i "s/^\( *couplingInterval *\)[0-9][0-9]*;/\1$ci;/" "$run/constant/couplingProperties"
-        sed -i "s/^deltaT .*/deltaT          $("$BED_PY" -c "print('%g' % ($BED_DT*$ci))");/" "$run/system/controlDict"
+        sed -i "s|^\( *couplingInterval *\)[0-9][0-9]*;.*|\1$ci;    // set by Allrun: BED_CI|" "$run/constant/couplingProperties"
+        sed -i "s|^deltaT .*|deltaT          $("$BED_PY" -c "print('%g' % ($BED_DT*$ci))");    // set by Allrun: BED_DT x BED_CI|" "$run/system/controlDict"
     fi
     ci=$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$run/constant/couplingProperties")
     [ -n "$ci" ] || bed_die "$case/constant/couplingProperties: no couplingInterval entry"

@@ -89,9 +89,17 @@ def set_entry(path, key, value):
 
 
 def prepare(name, setting, case, work, env, tgas):
+    """The run folder of one setting: bed_prepare (cases/common/bedcase.sh) writes the
+    DEM dt, couplingInterval, CFD step and dump intervals from BED_DT, BED_CI, BED_DUMP,
+    BED_VTK; here only the voidage method and the mesh are set."""
     dt, ci, coarsen, voidage, seed = setting
     run = os.path.join(work, name)
     e = dict(env)
+    t_dump, t_vtk = dump_times(env)
+    # this setting's DEM step and interval; the bed settles once, at BED_SETTLE_DT;
+    # dumps at the same simulated times whatever dt
+    e.update(BED_DT="%g" % dt, BED_CI=str(ci),
+             BED_DUMP=str(round(t_dump / dt)), BED_VTK=str(round(t_vtk / dt)))
     if seed:
         e["BED_SETTLED_ROOT"] = os.path.join(work, "settled-seed%d" % seed)
     exports = " ".join("%s=%r" % kv for kv in e.items())
@@ -106,18 +114,7 @@ bed_prepare {case} {run} contact.liggghts 0 "$settled/settled.restart" {tgas}
                                 'BED_SETTLE_SEED=%d bed_settle "$settled"' % seed)
     if sh(script, log=os.path.join(work, name + ".prepare.log")) != 0:
         raise SystemExit("%s: preparing failed, see %s/%s.prepare.log" % (name, work, name))
-    set_entry(os.path.join(run, "constant/couplingProperties"), "couplingInterval", ci)
     set_entry(os.path.join(run, "constant/couplingProperties"), "voidage", voidage)
-    set_entry(os.path.join(run, "system/controlDict"), "deltaT", "%g" % (dt * ci))
-    p = os.path.join(run, "DEM/run-parameters.liggghts")
-    s = open(p).read()
-    s = re.sub(r"(?m)^variable dt .*$", "variable dt               equal %g" % dt, s)
-    s = re.sub(r"(?m)^variable couplingInterval .*$", "variable couplingInterval equal %d" % ci, s)
-    # dumps at the same simulated times whatever dt
-    t_dump, t_vtk = dump_times(env)
-    s = re.sub(r"(?m)^variable dumpEvery .*$", "variable dumpEvery        equal %d" % round(t_dump / dt), s)
-    s = re.sub(r"(?m)^variable vtkEvery .*$", "variable vtkEvery         equal %d" % round(t_vtk / dt), s)
-    open(p, "w").write(s)
     if coarsen != 1.0:
         bm = os.path.join(run, "system/blockMeshDict")
         s = open(bm).read()
