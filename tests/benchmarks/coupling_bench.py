@@ -88,7 +88,7 @@ results = {}
 timer = re.compile(r"cfdDem timing \[s\]: total (\S+) dem (\S+) exchange (\S+) locate (\S+) voidage (\S+) "
                    r"force (\S+) cfd (\S+) couplings (\d+) particles (\d+) demSteps (\d+)")
 for np_ in (1, 2):
-    procs = "* 1 *" if np_ == 1 else "1 1 2"
+    procs = "* 1 *" if np_ == 1 else "2 1 1"   # np 2: the DEM split across the 64 mm width (z would leave the bed on one rank)
     mpi = [] if np_ == 1 else ["mpirun", "-np", "2", "--oversubscribe"]
     # coupled case (the template, run for `steps` or for one interval)
     case = f"{work}/coupled-np{np_}"
