@@ -7,7 +7,8 @@ case starts from that restart and steps U up (and down).
 
 usage: setup.py [--short] [--np2]
   (full)   B: rising 0.1 ... 1.1 m/s and falling back to 0.2; A: rising
-  --short  B: 0.2, 0.4, 0.5 (fixed bed), 0.9 (fluidized); A: 0.3, 0.9
+  --short  B: 0.2, 0.4, 0.5 (fixed bed), 0.9 (fluidized, 3 s: the last 1.5 s averaged);
+           A: 0.3, 0.9
   --np2    the fluidized level of B serial and under mpirun -np 2 (LIGGGHTS
            processors 2 1 1 = split in x, OpenFOAM simple (1 1 2) = split in z)
 Writes cases.txt: one line per case, "<folder> <ranks>"."""
@@ -30,8 +31,12 @@ falling = [(0.9, 0.4, 0.1), (0.7, 0.4, 0.1), (0.6, 0.2, 0.15), (0.5, 0.05), (0.4
 if np2:
     cases = {"B-np1": ("B", [(0.9,) + fluid], 1), "B-np2": ("B", [(0.9,) + fluid], 2)}
 elif short:
-    cases = {"B": ("B", [(0.2, fixed), (0.4, fixed), (0.5, fixed), (0.9,) + fluid], 1),
-             "A": ("A", [(0.3, fixed), (0.9,) + fluid], 1)}
+    # straight from the fixed bed to 0.9 m/s the 1-D bed slugs for about 1.5 s (the
+    # distributor's share of W then scatters around 1 %); the level is averaged after that,
+    # over 1.5 s (windows of 0.5 s of the steady bed scatter up to 0.97 %, of 1.5 s 0.72 %)
+    settled = (3.0, 1.5)
+    cases = {"B": ("B", [(0.2, fixed), (0.4, fixed), (0.5, fixed), (0.9,) + settled], 1),
+             "A": ("A", [(0.3, fixed), (0.9,) + settled], 1)}
 else:
     cases = {"B": ("B", rising + falling, 1), "A": ("A", rising, 1)}
 
