@@ -75,7 +75,11 @@ full = os.path.join(work, "full")
 ck.box_case(full, (0, 0, 0), (Lx, Ly, Lz), (2, 2, 10), U_in=(0, 0, 1.6), deltaT=DT * N,
             endTime=T2, writeInterval=T1,
             coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="divided", modelType="B"))
-cd = open(f"{full}/system/controlDict").read().replace("writePrecision 12", "writePrecision 17")
+# every digit of the gas state in the checkpoint (a silent no-op here once made the
+# continued run differ at round-off)
+cd, nset = re.subn(r"writePrecision\s+\d+", "writePrecision 17", open(f"{full}/system/controlDict").read())
+if nset != 1:
+    raise SystemExit(f"{full}/system/controlDict: no writePrecision entry to set to 17")
 open(f"{full}/system/controlDict", "w").write(cd)
 
 dem = ck.dem_header((0, 0, 0), (Lx, Ly, Lz), DT, N,
