@@ -34,9 +34,10 @@ namespace
     // so the user sees why the run stopped and which file to read.
     std::string exitLog, exitScript;
     bool exitReport = false;
+    bool errorShown = false;        // the screen stream below has passed an ERROR on
     void reportLiggghtsExit()
     {
-        if (!exitReport) return;
+        if (!exitReport || errorShown) return;
         std::ifstream in(exitLog);
         std::string line, last;
         while (std::getline(in, line))
@@ -45,6 +46,45 @@ namespace
         if (!last.empty())
             std::fprintf(stderr, "\ncfdDem: LIGGGHTS stopped in DEM script %s:\n    %s\n    (full LIGGGHTS output in %s)\n",
                          exitScript.c_str(), last.c_str(), exitLog.c_str());
+    }
+
+    // LIGGGHTS' screen without demScreen: only its ERROR lines, to stderr at once.
+    // error->one() (an error found on one rank) writes "ERROR on proc N: ..." to that
+    // rank's screen alone, not to the log, and calls MPI_Abort without flushing: the
+    // stream is line-buffered and passes each ERROR line on as it is completed.
+    ssize_t errorLinesToStderr(void* cookie, const char* buf, size_t size)
+    {
+        std::string& pending = *static_cast<std::string*>(cookie);
+        pending.append(buf, size);
+        std::size_t eol;
+        bool inError = false;       // the lines after an ERROR line in the same write: its text
+        while ((eol = pending.find('\n')) != std::string::npos)
+        {
+            if (pending.compare(0, 5, "ERROR") == 0)
+            {
+                std::fprintf(stderr, "\ncfdDem: LIGGGHTS stopped in DEM script %s (output in %s):\n",
+                             exitScript.c_str(), exitLog.c_str());
+                inError = errorShown = true;
+            }
+            if (inError) std::fprintf(stderr, "    %.*s\n", int(eol), pending.c_str());
+            pending.erase(0, eol + 1);
+        }
+        std::fflush(stderr);
+        return ssize_t(size);
+    }
+
+    int closeErrorLines(void* cookie)
+    {
+        delete static_cast<std::string*>(cookie);
+        return 0;
+    }
+
+    FILE* errorLinesStream()
+    {
+        cookie_io_functions_t io{nullptr, errorLinesToStderr, nullptr, closeErrorLines};
+        FILE* f = fopencookie(new std::string, "w", io);
+        if (f) setvbuf(f, nullptr, _IOLBF, 0);
+        return f;
     }
 }
 
@@ -136,6 +176,12 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     if (!exitReport) std::atexit(reportLiggghtsExit);
     exitReport = true;
     lmp_ = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), comm_);
+    if (!screen)
+    {
+        // every rank (LIGGGHTS opens a screen on rank 0 only): ERROR lines to stderr
+        // (rank 0's /dev/null stays open: LIGGGHTS' universe keeps it as well)
+        if (FILE* errors = errorLinesStream()) lmp_->screen = errors;
+    }
 
     mikamiPluginVersion();
     for (const std::string& line : preamble) lmp_->input->one(line.c_str());

@@ -8,7 +8,8 @@ The two base cases (dry and wet) must run first: a row can only fail for its own
 Usage: badinput.py [serial|np2]
   serial: the table (ctest reliability_bad_input)
   np2:    an error seen on one rank only (a particle of rank 1 has an invalid radius...)
-          must end `mpirun -np 2` within seconds with that rank's message.
+          must end `mpirun -np 2` within seconds with that rank's message; a LIGGGHTS
+          error->one (MPI_Abort) shows its message too.
 """
 import os
 import re
@@ -120,6 +121,10 @@ TABLE = [
     ("demScript does not exist", False, props(demScript="nowhere.liggghts"), CP, r"demScript.*cannot open DEM script .*nowhere.liggghts"),
     ("demScript is a directory (unreadable)", False, both(remove(DEM), lambda c: os.makedirs(f"{c}/{DEM}")), DEM, r"demScript.*cannot read DEM script .*in.liggghts \(a directory"),
     ("LIGGGHTS command error in the script", False, sub(DEM, "fix integr all nve/sphere", "fix integr all nve/sphre"), DEM, r"ERROR.*(nve/sphre|[Ii]nvalid fix style)"),
+    # error->one: LIGGGHTS writes it to that rank's screen only and calls MPI_Abort
+    ("LIGGGHTS error on one rank (error->one: seed not a prime)", False,
+     sub(DEM, "fix integr all nve/sphere", "displace_atoms all random 2e-5 2e-5 2e-5 1234 units box\nfix integr all nve/sphere"),
+     DEM, r"ERROR on proc 0: Random number generation.*prime.*seed used was 1234"),
     ("script lacks atom_modify map array", False, sub(DEM, "atom_modify map array\n", ""), DEM, r"atom_modify map array"),
     ("script lacks the couple/cfd/force fix", False, sub(DEM, "fix cfd2 all couple/cfd/force\n", ""), DEM, r"couple/cfd/force"),
     ("couple_every differs from couplingInterval", False, sub(DEM, f"couple_every {N} mpi", "couple_every 5 mpi"), CP, r"'couplingInterval' 10 differs from couple_every 5"),
@@ -249,6 +254,11 @@ def np2():
         ("one particle at 500 m/s (guard)", sub(DEM, "set group all diameter 0.001 density 2500\n",
                                                  "set group all diameter 0.001 density 2500\nset atom 8 vz 500.0\n"),
          r"cfdDem guard: particle CFL = 10 above the limit 1 at DEM step 0 .*particle 8"),
+        # a LIGGGHTS error->one (each rank checks the seed): the message of the rank that
+        # aborts first reaches the terminal (it went to a screen of /dev/null or none before)
+        ("LIGGGHTS error->one under MPI (seed not a prime)",
+         sub(DEM, "fix integr all nve/sphere", "displace_atoms all random 2e-5 2e-5 2e-5 1234 units box\nfix integr all nve/sphere"),
+         r"LIGGGHTS stopped in DEM script .*in.liggghts.*ERROR on proc [01]: Random number generation.*prime"),
         # the same with the guard off: the particle leaves the DEM box in the first interval
         ("particle leaves the DEM domain (guard off): counted, run goes on",
          both(sub(DEM, "set group all diameter 0.001 density 2500\n", "set group all diameter 0.001 density 2500\nset atom 8 vz 500.0\n"),
