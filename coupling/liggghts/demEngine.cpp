@@ -10,6 +10,7 @@
 #include "update.h"
 #include "error.h"
 #include "domain.h"
+#include "universe.h"
 
 #include <algorithm>
 #include <fstream>
@@ -179,8 +180,15 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     if (!screen)
     {
         // every rank (LIGGGHTS opens a screen on rank 0 only): ERROR lines to stderr
-        // (rank 0's /dev/null stays open: LIGGGHTS' universe keeps it as well)
-        if (FILE* errors = errorLinesStream()) lmp_->screen = errors;
+        // (rank 0's /dev/null is LIGGGHTS' universe screen too: both are replaced and it
+        // is closed here, else each set-up afresh after a checkpoint would leak a file)
+        if (FILE* errors = errorLinesStream())
+        {
+            FILE* old = lmp_->screen;
+            if (lmp_->universe->uscreen == old) lmp_->universe->uscreen = errors;
+            lmp_->screen = errors;
+            if (old && old != stdout && old != stderr) std::fclose(old);
+        }
     }
 
     mikamiPluginVersion();
