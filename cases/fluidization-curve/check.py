@@ -19,7 +19,7 @@
       bed's statistically steady state, and the window resolves 2 % (2.5 standard errors
       of the difference, batch means); the serial level's closure (0.5 %) and, if fully
       fluidized, dP = W/A (2 %).
-Writes fluidization.csv and fluidization.png."""
+Writes fluidization.csv and fluidization.png (--np2 also np2.png: both runs against time)."""
 import math
 import os
 import sys
@@ -28,6 +28,40 @@ sys.path.insert(0, os.path.join(here, "..", "..", "coupling", "tools"))
 import casekit as ck
 
 np2 = "--np2" in sys.argv
+
+
+def np2_plot(U, a, b, nb):
+    """np2.png: bed height and dP of both runs against time, the compared window and the
+    batch means that give the standard errors."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        print("no np2 plot:", e)
+        return
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    for name, colour in (("B-np1", "tab:blue"), ("B-np2", "tab:orange")):
+        t, dp_t, z_t, _ = ck.bed_series(os.path.join(here, name))
+        label = "serial" if name == "B-np1" else "np 2"
+        for ax, x, scale in ((axes[0], z_t, 1e3), (axes[1], dp_t, 1.0)):
+            ax.plot(t, [v * scale for v in x], color=colour, lw=0.4, alpha=0.6, label=label)
+            edges = [a + k * (b - a) / nb for k in range(nb + 1)]
+            for lo, hi in zip(edges[:-1], edges[1:]):
+                v = [xi for ti, xi in zip(t, x) if lo < ti <= hi]
+                ax.plot([lo, hi], [sum(v) / len(v) * scale] * 2, color=colour, lw=2)
+    for ax in axes:
+        ax.axvspan(a, b, color="0.92", zorder=0)
+    axes[0].set_ylabel("mean particle height [mm]")
+    axes[1].set_ylabel("bed dP [Pa]")
+    axes[1].axhline(W, color="k", lw=0.8, ls="--", label=f"W/A {W:.1f} Pa")
+    axes[1].set_xlabel("time of gas [s]")
+    axes[0].legend(fontsize=8, loc="upper right")
+    axes[1].legend(fontsize=8, loc="lower right")
+    axes[0].set_title(f"U = {U} m/s: serial vs np 2; grey: the compared window, bars: its {nb} batch means")
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, "np2.png"), dpi=110)
+    print("wrote np2.png")
 chk = ck.Checks()
 cases = [l.split() for l in open(os.path.join(here, "cases.txt"))]
 first = os.path.join(here, cases[0][0])
@@ -162,6 +196,7 @@ else:
         chk.true(f"U = {U} m/s: the window resolves a 2 % difference in the {what} (2.5 standard errors of the"
                  f" difference <= 2 %)", 2.5 * se <= 0.02 * abs(v1), f"({2.5 * se / abs(v1) * 100:.2f} %)")
         chk.rel(f"U = {U} m/s: time-averaged {what}, np 2 (DEM x-split, CFD z-split) against serial", v2, v1, 0.02)
+    np2_plot(U, a, b, nb)
     (_, _, _, _, (wall1, fluid1)), = ck.bed_levels(os.path.join(here, "B-np1"), details=True, forces=True)
     wall1, fluid1 = wall1 / A, fluid1 / A
     chk.rel(f"U = {U} m/s: serial gas-particle closure, dP A against the fluid force - rho_f g V_s",
