@@ -397,9 +397,7 @@ void Foam::cfdDem::couplingGuard::checkParticles
     const std::function<std::string(bool finite)>& writeState
 ) const
 {
-    const finding f = inspectParticles(P);
-    if (f.ok()) return;
-    stop(demStep, f, writeState ? writeState(f.finite) : std::string());
+    stopOn(demStep, inspectParticles(P), writeState);
 }
 
 Foam::cfdDem::couplingGuard::finding
@@ -421,9 +419,7 @@ void Foam::cfdDem::couplingGuard::checkGas
     const std::function<std::string(bool finite)>& writeState
 ) const
 {
-    const finding f = inspectGas(U);
-    if (f.ok()) return;
-    stop(demStep, f, writeState ? writeState(f.finite) : std::string());
+    stopOn(demStep, inspectGas(U), writeState);
 }
 
 
@@ -440,14 +436,18 @@ void Foam::cfdDem::couplingGuard::check
     const std::function<std::string(bool finite)>& writeState
 )
 {
-    const finding f = inspect(P, beta, rhoParticle, eps, Ksl, Us, U);
-    if (f.ok()) return;
-
-    stop(demStep, f, writeState ? writeState(f.finite) : std::string());
+    stopOn(demStep, inspect(P, beta, rhoParticle, eps, Ksl, Us, U), writeState);
 }
 
-void Foam::cfdDem::couplingGuard::stop(long demStep, const finding& f, const std::string& written) const
+void Foam::cfdDem::couplingGuard::stopOn
+(
+    long demStep,
+    const finding& f,
+    const std::function<std::string(bool finite)>& writeState
+) const
 {
+    if (f.ok()) return;
+    const std::string written = writeState ? writeState(f.finite) : std::string();
 
     OStringStream where;
     if (f.particle > 0) where << " particle " << f.particle;

@@ -96,7 +96,14 @@ private:
     ) const;
     //- the worst finding over the ranks, known to all
     static finding worstOverRanks(const finding& f);
-    void stop(long demStep, const finding& f, const std::string& written) const;
+    //- on a finding: writeState(finite), then FatalError with the DEM step,
+    //  particle/cell, quantity, value, limit and what was written
+    void stopOn
+    (
+        long demStep,
+        const finding& f,
+        const std::function<std::string(bool finite)>& writeState
+    ) const;
 
 public:
     couplingGuard(const dictionary& couplingDict, const fvMesh& mesh);
