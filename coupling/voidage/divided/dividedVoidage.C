@@ -40,7 +40,6 @@ Foam::cfdDem::dividedVoidage::dividedVoidage(const dictionary& dict, const fvMes
     for (const vector& e : dirs) offsets_.append(r2*e);
 
     // the farthest a sub-point lies from the centre along an axis, in radii
-    reach_ = 0;
     for (const vector& o : offsets_) reach_ = max(reach_, cmptMax(cmptMag(o)));
 }
 
