@@ -30,9 +30,9 @@ import casekit as ck
 np2 = "--np2" in sys.argv
 
 
-def np2_plot(U, a, b, nb):
+def np2_plot(U, a, b, nb, series):
     """np2.png: bed height and dP of both runs against time, the compared window and the
-    batch means that give the standard errors."""
+    batch means that give the standard errors.  series: {name: (t, dP, z)}."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -42,14 +42,12 @@ def np2_plot(U, a, b, nb):
         return
     fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
     for name, colour in (("B-np1", "tab:blue"), ("B-np2", "tab:orange")):
-        t, dp_t, z_t, _ = ck.bed_series(os.path.join(here, name))
+        t, dp_t, z_t = series[name]
         label = "serial" if name == "B-np1" else "np 2"
         for ax, x, scale in ((axes[0], z_t, 1e3), (axes[1], dp_t, 1.0)):
             ax.plot(t, [v * scale for v in x], color=colour, lw=0.4, alpha=0.6, label=label)
-            edges = [a + k * (b - a) / nb for k in range(nb + 1)]
-            for lo, hi in zip(edges[:-1], edges[1:]):
-                v = [xi for ti, xi in zip(t, x) if lo < ti <= hi]
-                ax.plot([lo, hi], [sum(v) / len(v) * scale] * 2, color=colour, lw=2)
+            for lo, hi, m in ck.batches(t, x, a, b, nb):
+                ax.plot([lo, hi], [m * scale] * 2, color=colour, lw=2)
     for ax in axes:
         ax.axvspan(a, b, color="0.92", zorder=0)
     axes[0].set_ylabel("mean particle height [mm]")
@@ -178,11 +176,12 @@ else:
     # different realisations, so the window must resolve 2 %: the standard error of each
     # mean from batch means, and 2.5 standard errors of the difference within the tolerance
     # (the bed height is intermittent: rare bursts of the whole 1-D bed)
-    runs = {}
+    runs, series_np2 = {}, {}
     for name in ("B-np1", "B-np2"):
         t, dp_t, z_t, levels = ck.bed_series(os.path.join(here, name))
         (U, d, skip), = levels
         runs[name] = (U, skip, d, ck.batch_means(t, dp_t, skip, d), ck.batch_means(t, z_t, skip, d))
+        series_np2[name] = (t, dp_t, z_t)
     U, a, b, (dp1, se_dp1, nb), (z1, se_z1, _) = runs["B-np1"]
     _, _, _, (dp2, se_dp2, _), (z2, se_z2, _) = runs["B-np2"]
     for what, v1, e1, v2, e2, unit in (("dP", dp1, se_dp1, dp2, se_dp2, "Pa"),
@@ -196,7 +195,7 @@ else:
         chk.true(f"U = {U} m/s: the window resolves a 2 % difference in the {what} (2.5 standard errors of the"
                  f" difference <= 2 %)", 2.5 * se <= 0.02 * abs(v1), f"({2.5 * se / abs(v1) * 100:.2f} %)")
         chk.rel(f"U = {U} m/s: time-averaged {what}, np 2 (DEM x-split, CFD z-split) against serial", v2, v1, 0.02)
-    np2_plot(U, a, b, nb)
+    np2_plot(U, a, b, nb, series_np2)
     (_, _, _, _, (wall1, fluid1)), = ck.bed_levels(os.path.join(here, "B-np1"), details=True, forces=True)
     wall1, fluid1 = wall1 / A, fluid1 / A
     chk.rel(f"U = {U} m/s: serial gas-particle closure, dP A against the fluid force - rho_f g V_s",

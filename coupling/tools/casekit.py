@@ -500,15 +500,23 @@ def whole_cycles(t, z, a, b, halfwidth=0.04):
     return (mins[0], mins[-1], len(mins) - 1) if len(mins) >= 2 else None
 
 
+def batches(t, x, a, b, nbatch=8):
+    """The samples of x over a < t <= b in nbatch contiguous batches of equal sample
+    count: [(first t, last t, batch mean), ...]."""
+    sel = [(ti, xi) for ti, xi in zip(t, x) if a < ti <= b + 1e-12]
+    if len(sel) < 2 * nbatch:
+        raise SystemExit(f"batch_means: {len(sel)} samples in {a}-{b} s, fewer than 2 per batch ({nbatch})")
+    edges = [round(k * len(sel) / nbatch) for k in range(nbatch + 1)]
+    return [(sel[i][0], sel[j - 1][0], sum(xi for _, xi in sel[i:j]) / (j - i))
+            for i, j in zip(edges[:-1], edges[1:])]
+
+
 def batch_means(t, x, a, b, nbatch=8):
     """Mean of x over a < t <= b and its standard error from nbatch contiguous batches
-    of equal length (batch means: valid while a batch is long against the correlation
-    time of x).  Returns (mean, standard error, nbatch)."""
+    (batches: valid while a batch is long against the correlation time of x).
+    Returns (mean, standard error, nbatch)."""
     v = [xi for ti, xi in zip(t, x) if a < ti <= b + 1e-12]
-    if len(v) < 2 * nbatch:
-        raise SystemExit(f"batch_means: {len(v)} samples in {a}-{b} s, fewer than 2 per batch ({nbatch})")
-    edges = [round(k * len(v) / nbatch) for k in range(nbatch + 1)]
-    means = [sum(v[i:j]) / (j - i) for i, j in zip(edges[:-1], edges[1:])]
+    means = [m for *_, m in batches(t, x, a, b, nbatch)]
     m = sum(v) / len(v)
     mb = sum(means) / nbatch
     var = sum((q - mb) ** 2 for q in means) / (nbatch - 1)
