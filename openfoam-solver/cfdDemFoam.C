@@ -78,11 +78,20 @@ int main(int argc, char *argv[])
             }
         }
 
-        if (runTime.writeTime())
+        // no particle left (all left the domain): write this time and end here
+        const bool ended = coupling->ended();
+        if (runTime.writeTime() || ended)
         {
             pPa = rho*p;
         }
-        runTime.write();
+        if (ended)
+        {
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
         if (runTime.writeTime())
         {
             coupling->write();

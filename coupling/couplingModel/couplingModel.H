@@ -76,6 +76,10 @@ public:
 
     //- True when the particle phase actually moves (not a fixed bed)
     virtual bool moving() const { return false; }
+
+    //- True when the run has nothing left to do (every particle has left the
+    //  domain): the solver writes this time and ends
+    virtual bool ended() const { return false; }
 };
 
 } // End namespace cfdDem

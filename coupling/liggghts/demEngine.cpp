@@ -242,6 +242,18 @@ long demEngine::step() const
     return long(lmp_->update->ntimestep);
 }
 
+bool demEngine::readsCheckpoint(const std::string& script)
+{
+    std::ifstream in(script);
+    std::string line;
+    while (std::getline(in, line))
+    {
+        const std::string code = line.substr(0, line.find('#'));
+        if (code.find("cfdDemRestartFile") != std::string::npos) return true;
+    }
+    return false;
+}
+
 void demEngine::writeCheckpoint(const std::string& file)
 {
     LAMMPS_NS::Atom& atom = *lmp_->atom;

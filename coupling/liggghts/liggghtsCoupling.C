@@ -7,6 +7,8 @@
 #include "uniformDimensionedFields.H"
 #include "fvcReconstruct.H"
 #include "FlatOutput.H"
+#include "OFstream.H"
+#include "IFstream.H"
 #include <stdexcept>
 #include <algorithm>
 
@@ -135,17 +137,18 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
 
     const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
     Info<< "    LIGGGHTS output and errors: " << demLog << nl;
-    // restart: a checkpoint is <time>/ with the gas fields and liggghts.restart (written
-    // last, renamed into place): the script gets cfdDemRestart 1 and cfdDemRestartFile
+    // restart: a checkpoint is <time>/ with the gas fields, cfdDemState and liggghts.restart
+    // (written last, renamed into place): the script gets cfdDemRestart 1 and cfdDemRestartFile
     const fileName restart(restartFile(mesh.time().timeName()));
-    const bool fromCheckpoint = mesh.time().value() > 0 && isFile(restart);
-    if (mesh.time().value() > 0 && !fromCheckpoint && isFile(restart + ".tmp"))
+    dictionary state;
+    if (!checkStartTime(dict, script, state))
     {
-        FatalIOErrorInFunction(dict)
-            << "start time " << mesh.time().timeName() << " has an incomplete LIGGGHTS restart "
-            << fileName(restart + ".tmp").c_str() << " (run killed while writing it): start from the previous time folder"
-            << exit(FatalIOError);
+        // the checkpoint has no particle left: the run ended there, nothing to continue
+        ended_ = true;
+        const_cast<Time&>(mesh.time()).setEndTime(mesh.time().value());
+        return;
     }
+    const bool fromCheckpoint = mesh.time().value() > 0;
     if (fromCheckpoint) Info<< "    restart from checkpoint " << restart << nl;
     const std::vector<std::string> preamble
     {
@@ -170,6 +173,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
         FatalIOErrorInFunction(dict)
             << "Entry 'demScript': " << e.what() << exit(FatalIOError);
     }
+    if (fromCheckpoint) checkRestartStep(dict, script, state);
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();
@@ -240,6 +244,116 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
             << "adjustTimeStep must be off: the CFD step is DEM dt x couplingInterval"
             << exit(FatalIOError);
     }
+}
+
+bool Foam::cfdDem::liggghtsCoupling::checkStartTime
+(
+    const dictionary& dict,
+    const fileName& script,
+    dictionary& state
+) const
+{
+    const Time& time = mesh_.time();
+    const word t(time.timeName());
+    const fileName restart(restartFile(t));
+    const fileName stateName(stateFile(t));
+    if (time.value() <= 0)
+    {
+        // a fresh start: say now if this script's checkpoints cannot be continued
+        if (!::cfdDemLiggghts::demEngine::readsCheckpoint(script))
+        {
+            WarningInFunction
+                << "the DEM script " << script << " does not read the checkpoint the coupling"
+                << " gives it (no cfdDemRestartFile in it): this run's checkpoints can be"
+                << " inspected but not continued (a continued run is refused). To make them"
+                << " continuable, read the state as"
+                << nl << "    if \"${cfdDemRestart} == 1\" then \"read_restart ${cfdDemRestartFile}\""
+                << " else \"<the initial state: read_restart or create_box ...>\"" << endl;
+        }
+        return true;
+    }
+    if (isFile(restart + ".tmp"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "start time " << t << " has an incomplete LIGGGHTS restart "
+            << fileName(restart + ".tmp").c_str() << " (run killed while writing it): start from the previous time folder"
+            << " (the cases' Allrun --continue does this)"
+            << exit(FatalIOError);
+    }
+    if (isFile(stateName))
+    {
+        IFstream is(stateName);
+        state = dictionary(is);
+    }
+    if (!isFile(restart))
+    {
+        if (state.getOrDefault<label>("particles", -1) == 0)
+        {
+            Info<< "cfdDem: all particles left the domain at t = "
+                << state.getOrDefault<scalar>("bedEmptiedAt", time.value())
+                << " s: checkpoint " << t << "/ holds the gas only; nothing to continue, stopping" << nl;
+            return false;
+        }
+        // the gas would go on from t while the particles started again from the script's
+        // initial state (a killed run's half-written time folder, or a copied one)
+        instantList complete;
+        for (const instant& i : Time::findTimes(time.globalPath()))
+        {
+            if (i.value() > 0 && i.value() < time.value() && isFile(restartFile(i.name()))) complete.append(i);
+        }
+        FatalIOErrorInFunction(time.controlDict())
+            << "start time " << t << " (startFrom in system/controlDict) is no checkpoint: "
+            << restart << " is missing (a run killed while writing time " << t << ", or gas fields"
+            << " without particles). Starting there would restart the particles from the DEM script's"
+            << " initial state under the gas of time " << t << ". Continue from the last complete"
+            << " checkpoint (" << (complete.size() ? word(complete.last().name()) : word("none: start from 0"))
+            << ") after moving " << t << "/ aside, or start from 0"
+            << " (the cases' Allrun --continue does this)"
+            << exit(FatalIOError);
+    }
+    return true;
+}
+
+void Foam::cfdDem::liggghtsCoupling::checkRestartStep
+(
+    const dictionary& dict,
+    const fileName& script,
+    const dictionary& state
+) const
+{
+    const word t(mesh_.time().timeName());
+    if (!state.found("demStep"))
+    {
+        WarningInFunction
+            << "checkpoint " << t << "/ has no " << stateFile(t).name() << " (written by an older"
+            << " build): cannot check that the DEM script continued the checkpoint's particles" << endl;
+        return;
+    }
+    const long expected = long(state.get<label>("demStep"));
+    if (dem_->step() != expected)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'demScript': the DEM script " << script << " is at DEM step " << dem_->step()
+            << " after it ran, but the checkpoint " << restartFile(t) << " was written at DEM step "
+            << expected << ": the script did not read the checkpoint, so the particles would not"
+            << " continue with the gas of time " << t << "." << nl
+            << "    Read it when the coupling gives one (cfdDemRestart 1, cfdDemRestartFile), as the"
+            << " cases' DEM/in.fluidize does:" << nl
+            << "    if \"${cfdDemRestart} == 1\" then \"read_restart ${cfdDemRestartFile}\""
+            << " else \"read_restart <initial state>\""
+            << exit(FatalIOError);
+    }
+    Info<< "    DEM step " << expected << " of the checkpoint continued" << nl;
+}
+
+Foam::fileName Foam::cfdDem::liggghtsCoupling::stateFile(const word& timeName) const
+{
+    return mesh_.time().globalPath()/timeName/"cfdDemState";
+}
+
+Foam::label Foam::cfdDem::liggghtsCoupling::nParticles() const
+{
+    return std::count_if(P_.r.begin(), P_.r.begin() + P_.n, [](double r){ return r > 0; });
 }
 
 Foam::cfdDem::liggghtsCoupling::~liggghtsCoupling()
@@ -313,6 +427,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     auto t0 = steadyClock::now();
     P_.n = dem_->gather(P_.x, P_.v, P_.r);
     const label n = P_.n;
+    hadParticles_ = hadParticles_ || nParticles() > 0;
     // a NaN/Inf particle stops here, before it is located or enters the drag
     // (the start-up exchange comes before the first DEM interval)
     guard_.checkParticles(dem_->step(), P_, [this](bool finite){ return writeLastState(finite, started_); });
@@ -482,6 +597,16 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     exchange(U, p, voidfraction, Ksl, Us);
     guardCheck(U, voidfraction, Ksl, Us, true);
     ++nCouplings_;
+    if (nParticles() == 0 && hadParticles_)
+    {
+        // nothing left to couple: the solver writes this time (gas fields and cfdDemState)
+        // and ends, exit 0
+        ended_ = true;
+        emptiedAt_ = mesh_.time().value();
+        Info<< "cfdDem: all particles left the domain at t = " << mesh_.time().timeName()
+            << " s (DEM step " << dem_->step() << "); stopping: the gas of this time is the last"
+            << " checkpoint" << nl;
+    }
     lastExit_ = steadyClock::now();
 }
 
@@ -565,13 +690,31 @@ Foam::fileName Foam::cfdDem::liggghtsCoupling::restartFile(const word& timeName)
 
 void Foam::cfdDem::liggghtsCoupling::writeCheckpoint(const word& timeName) const
 {
-    // the gas fields are written; the LIGGGHTS restart (particles, contact and liquid-bridge
-    // history, per-atom coupling forces, total forces and torques) goes last, under a
-    // temporary name renamed when complete, so a killed run leaves no half checkpoint
+    // the gas fields are written; then cfdDemState (the DEM step and particle count the
+    // checkpoint holds, checked when a run continues from it); the LIGGGHTS restart
+    // (particles, contact and liquid-bridge history, per-atom coupling forces, total forces
+    // and torques) goes last, under a temporary name renamed when complete, so a killed run
+    // leaves no half checkpoint.  With no particle left LIGGGHTS cannot write a restart:
+    // the checkpoint is the gas and cfdDemState (particles 0), and a run started from it ends
     const fileName file(restartFile(timeName));
+    const label n = nParticles();
     if (Pstream::master()) mkDir(file.path());
-    dem_->writeCheckpoint(file + ".tmp");
-    if (Pstream::master()) Foam::mv(file + ".tmp", file);
+    if (n > 0) dem_->writeCheckpoint(file + ".tmp");
+    if (Pstream::master())
+    {
+        OFstream os(stateFile(timeName));
+        IOobject::writeBanner(os);
+        os  << "// written by cfdDemFoam (couplingModel liggghts) with each checkpoint" << nl
+            << "demStep     " << label(dem_->step()) << ";" << nl
+            << "particles   " << n << ";" << nl;
+        if (emptiedAt_ >= 0) os << "bedEmptiedAt " << emptiedAt_ << ";" << nl;
+        os.flush();
+        if (!os.good())
+        {
+            FatalErrorInFunction << "cannot write " << os.name() << exit(FatalError);
+        }
+        if (n > 0) Foam::mv(file + ".tmp", file);
+    }
 }
 
 void Foam::cfdDem::liggghtsCoupling::write() const
@@ -581,10 +724,12 @@ void Foam::cfdDem::liggghtsCoupling::write() const
     const Time& t = mesh_.time();
     const scalar wall = seconds(wallStart_, steadyClock::now());
     const scalar done = t.value() - startTime_;
-    const scalar eta = done > 0 ? wall*(t.endTime().value() - t.value())/done : 0;
+    // 0 at the end (not -5e-15 from the time sum's round-off)
+    const scalar left = t.endTime().value() - t.value();
+    const scalar eta = done > 0 && left > 0.5*t.deltaTValue() ? wall*left/done : 0;
     Info<< "cfdDem: t = " << t.timeName() << " s, wall " << wall << " s, ETA " << eta
         << " s, DEM step " << dem_->step() << ", particles "
-        << std::count_if(P_.r.begin(), P_.r.begin() + P_.n, [](double r){ return r > 0; }) - nLost_
+        << nParticles() - nLost_
         << " (" << nLost_ << " outside the mesh)";
     if (mesh_.foundObject<volScalarField>("p"))
     {

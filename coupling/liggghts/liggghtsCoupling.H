@@ -95,6 +95,22 @@ private:
                     const volScalarField& Ksl, const volVectorField& Us, bool demAtTime);
     long demStep0_ = 0;                    // DEM step at the start of this run
     word startTimeName_;                   // time folder the run started from
+    bool ended_ = false;                   // every particle has left the domain
+    bool hadParticles_ = false;            // this run has had particles (a gas-only start
+                                           // may insert them later)
+    scalar emptiedAt_ = -1;                // gas time at which the last one left [s]
+
+    //- Number of particles in the DEM (the last gathered state)
+    label nParticles() const;
+    //- The coupling's record of a checkpoint, <case>/<time>/cfdDemState (an OpenFOAM
+    //  dictionary: demStep, particles, bedEmptiedAt), written before liggghts.restart
+    //  is renamed into place
+    fileName stateFile(const word& timeName) const;
+    //- Start-up: refuse a start time that the particles cannot continue from (false:
+    //  the start checkpoint has no particles left, nothing to run)
+    bool checkStartTime(const dictionary& dict, const fileName& script, dictionary& state) const;
+    //- Start-up from a checkpoint: the DEM script must have read its restart
+    void checkRestartStep(const dictionary& dict, const fileName& script, const dictionary& state) const;
 
     //- A checkpoint: the gas fields are written; <time>/liggghts.restart goes last,
     //  under a temporary name renamed when complete
@@ -122,6 +138,8 @@ public:
     ) override;
 
     void write() const override;
+
+    bool ended() const override { return ended_; }
 
     //- The LIGGGHTS restart of a checkpoint: <case>/<time>/liggghts.restart
     fileName restartFile(const word& timeName) const;
