@@ -89,19 +89,88 @@ PAR
     (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
 }
 
-# bed_run <rundir> <label> <t_end>: cfdDemFoam in <rundir> with the monitor printing progress
-# (t_end: simulated end time including settling, for the ETA); returns the solver's status
+# bed_checkpoint <rundir>: the latest complete checkpoint of a run folder, as "time step"
+# (time folder with liggghts.restart and cfdDemState, or with cfdDemState of an emptied bed);
+# "0 <settled step>" when there is none
+bed_checkpoint() {
+    local run=$1 t best="" step
+    for t in $(cd "$run" && ls -d [0-9]* 2>/dev/null | sort -g); do
+        [ "$t" = 0 ] && continue
+        [ -f "$run/$t/cfdDemState" ] || continue
+        if [ -f "$run/$t/liggghts.restart" ] || grep -q "^particles *0;" "$run/$t/cfdDemState"; then best=$t; fi
+    done
+    if [ -z "$best" ]; then echo "0 $(bed_settle_steps)"; return; fi
+    step=$(sed -n 's/^demStep *\([0-9]*\);.*/\1/p' "$run/$best/cfdDemState")
+    echo "$best $step"
+}
+
+# bed_continue <rundir>: make a killed (or finished) run folder continue from its latest
+# complete checkpoint: what the killed run wrote after it (a half-written time folder,
+# particle dumps and VTK files of later steps) is moved to <rundir>/incomplete/, the DEM log
+# is kept as log.liggghts.<n>.  Prints the checkpoint's "time step".
+bed_continue() {
+    local run=$1 t step f s n
+    [ -f "$run/system/controlDict" ] || bed_die "no run to continue in $run (run ./Allrun first)"
+    read -r t step <<<"$(bed_checkpoint "$run")"
+    mkdir -p "$run/incomplete"
+    # time folders, and the function objects' folders of runs started after the checkpoint
+    for f in $(cd "$run" && ls -d [0-9]* processor*/[0-9]* postProcessing/*/[0-9]* 2>/dev/null); do
+        s=${f##*/}
+        if "$BED_PY" -c "import sys; sys.exit(0 if float('$s') > float('$t') else 1)"; then
+            mkdir -p "$run/incomplete/$(dirname "$f")"
+            mv "$run/$f" "$run/incomplete/$f"
+            echo "[continue] $run/$f: written after the checkpoint $t (incomplete), moved to incomplete/" >&2
+        fi
+    done
+    for f in "$run"/DEM/post/dump*.liggghts "$run"/DEM/post/particles_*.vtk; do
+        [ -e "$f" ] || continue
+        s=$(basename "$f" | sed 's/[^0-9]*\([0-9]*\).*/\1/')
+        if [ -n "$s" ] && [ "$((10#$s))" -gt "$step" ]; then mv "$f" "$run/incomplete/"; fi
+    done
+    n=1; while [ -e "$run/log.liggghts.$n" ]; do n=$((n + 1)); done
+    [ -f "$run/log.liggghts" ] && mv "$run/log.liggghts" "$run/log.liggghts.$n"
+    sed -i "s/^startFrom .*/startFrom       latestTime;/" "$run/system/controlDict"
+    echo "$t $step"
+}
+
+# bed_start <case> <rundir> <contact file> <phi> <restart> [endTime]: the run folder for
+# bed_run: a new one (bed_prepare), or with BED_CONTINUE=1 and an existing folder the
+# killed run continued (bed_continue; a given endTime replaces the run's).  Sets
+# BED_RESUME to the checkpoint's DEM step (empty for a new run): bed_run ... "$BED_RESUME"
+bed_start() {
+    local case=$1 run=$2 t step
+    BED_RESUME=""
+    if [ "${BED_CONTINUE:-0}" = 1 ] && [ -d "$run" ]; then
+        read -r t step <<<"$(bed_continue "$run")"
+        echo "[continue] $run: from its checkpoint at t = $t s of gas (DEM step $step)"
+        [ -z "${6:-}" ] || sed -i "s/^endTime .*/endTime         $6;/" "$run/system/controlDict"
+        BED_RESUME=$step
+    else
+        bed_prepare "$@"
+    fi
+}
+
+# bed_run <rundir> <label> <t_end> [resume step]: cfdDemFoam in <rundir> with the monitor
+# printing progress (t_end: simulated end time including settling, for the ETA); with a
+# resume step (bed_continue) the run continues its checkpoint and the monitor its
+# particles.csv (rows up to that step kept, later ones made anew); returns the solver's status
 bed_run() {
-    local run=$1 label=$2 tend=$3
+    local run=$1 label=$2 tend=$3 resume=${4:-}
     local col
     # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
     col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*1e-9/6/($BED_LX*$BED_LY))")
-    (cd "$run" && exec cfdDemFoam > log.cfdDemFoam 2>&1) &
+    if [ -n "$resume" ]; then
+        { echo; echo "// ---- continued from its latest checkpoint (DEM step $resume), $(date)"; } >> "$run/log.cfdDemFoam"
+        (cd "$run" && exec cfdDemFoam >> log.cfdDemFoam 2>&1) &
+    else
+        (cd "$run" && exec cfdDemFoam > log.cfdDemFoam 2>&1) &
+    fi
     local pid=$!
     # shellcheck disable=SC2086
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/monitor.py" "$run" --label "$label" \
         --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
-        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --pid "$pid" --poll 5 || true
+        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --pid "$pid" --poll 5 \
+        ${resume:+--resume-step "$resume"} || true
     local rc=0
     wait "$pid" || rc=$?
     if [ $rc -ne 0 ]; then

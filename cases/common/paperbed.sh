@@ -22,7 +22,8 @@ paper_set_dt() {
 paper_set_dt 1e-6 100
 
 # paper_options "$@": the options every paper Allrun takes; sets PAPER_END (fluidization
-# time, empty: the case's endTime) and PAPER_REST (the arguments it did not know)
+# time, empty: the case's endTime) and PAPER_REST (the arguments it did not know);
+# --continue: continue the runs in run/ from their latest checkpoints (BED_CONTINUE=1)
 paper_options() {
     PAPER_END="" PAPER_REST=()
     local dt="" ci=""
@@ -31,6 +32,7 @@ paper_options() {
             --end) [ $# -ge 2 ] || bed_die "--end needs a time [s]"; PAPER_END=$2; shift 2 ;;
             --dt)  [ $# -ge 2 ] || bed_die "--dt needs a DEM time step [s]"; dt=$2; shift 2 ;;
             --ci)  [ $# -ge 2 ] || bed_die "--ci needs a couplingInterval"; ci=$2; shift 2 ;;
+            --continue) BED_CONTINUE=1; shift ;;
             *) PAPER_REST+=("$1"); shift ;;
         esac
     done
