@@ -12,6 +12,7 @@ import csv
 import glob
 import math
 import os
+import re
 import sys
 import time
 import numpy as np
@@ -39,10 +40,22 @@ def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
     areaAverage of the kinematic p on the inlet; the outlet is at p = 0):
         dp_bed = rho_gas * p_inlet - rho_gas * g * gas_column
     i.e. the pressure drop less the weight of the gas column (gas_column = domain height
-    minus the solid volume per base area)."""
-    out = []
-    for path in sorted(glob.glob(os.path.join(case, "postProcessing", "inletPressure", "*",
-                                              "surfaceFieldValue.dat"))):
+    minus the solid volume per base area).  A continued run writes its own file, in
+    postProcessing/inletPressure/<start time>/ (surfaceFieldValue_<start>.dat when that
+    folder exists already): taken in the order they were started, each file supersedes
+    what earlier ones hold after its start time - the samples a killed run wrote after
+    the checkpoint its successor started from."""
+    files = []
+    for path in glob.glob(os.path.join(case, "postProcessing", "inletPressure", "*",
+                                       "surfaceFieldValue*.dat")):
+        try:
+            start = float(os.path.basename(os.path.dirname(path)))
+        except ValueError:
+            continue
+        files.append((start, os.path.getmtime(path), path))
+    samples = {}
+    for start, _, path in sorted(files):
+        samples = {t: p for t, p in samples.items() if t <= start + 1e-12}
         with open(path) as f:
             for line in f:
                 if line.startswith("#") or not line.strip():
@@ -51,8 +64,8 @@ def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
                     t, p = (float(v) for v in line.split()[:2])
                 except ValueError:
                     continue
-                out.append((t + t_offset, rho_gas * p - rho_gas * 9.81 * gas_column))
-    return out
+                samples[t] = p
+    return [(t + t_offset, rho_gas * p - rho_gas * 9.81 * gas_column) for t, p in sorted(samples.items())]
 
 
 def interval_mean(series, t0, t1):
@@ -64,6 +77,27 @@ def interval_mean(series, t0, t1):
         return sum(vals) / len(vals)
     t_near, v_near = min(series, key=lambda p: abs(p[0] - t1))
     return v_near if abs(t_near - t1) <= (t1 - t0 if t1 > t0 else 0.0) + 1e-12 else float("nan")
+
+
+def read_rows(path):
+    """The rows of an existing particles.csv (numbers as written: ints stay ints)"""
+    def number(v):
+        try:
+            return int(v)
+        except ValueError:
+            return float(v)
+    with open(path, newline="") as f:
+        r = csv.reader(f)
+        header = next(r, None)
+        if header != COLUMNS:
+            raise SystemExit("monitor: %s has columns %s, expected %s: cannot continue it" % (path, header, COLUMNS))
+        return [[number(v) for v in row] for row in r if row]
+
+
+def dump_step(path):
+    """The DEM step in a dump file's name (DEM/post/dump<step>.liggghts)"""
+    m = re.findall(r"(\d+)", os.path.basename(path))
+    return int(m[-1]) if m else -1
 
 
 def write_rows(path, rows):
@@ -106,6 +140,9 @@ def main(argv=None):
     ap.add_argument("--pid", type=int, help="process to follow")
     ap.add_argument("--poll", type=float, default=2.0)
     ap.add_argument("--label", default="")
+    ap.add_argument("--resume-step", type=int, default=None,
+                    help="the run continues a checkpoint at this DEM step: keep the rows of "
+                         "particles.csv up to it, process the dumps after it")
     a = ap.parse_args(argv)
 
     out_dir = os.path.join(a.case, "postProcessing")
@@ -113,7 +150,20 @@ def main(argv=None):
     out_path = os.path.join(out_dir, "particles.csv")
     done = set()
     rows = []
+    if a.resume_step is not None and os.path.exists(out_path):
+        t_resume = a.t_start + (a.resume_step - a.step0) * a.dt
+        rows = [r for r in read_rows(out_path) if r[0] <= t_resume + 0.5 * a.dt]
+        # the dumps up to the checkpoint that made a kept row (a killed monitor may not
+        # have read the newest ones: they are read now, in order)
+        kept = {round(r[0] / a.dt) for r in rows}
+        done = {p for p in dump_files(os.path.join(a.case, a.dumps))
+                if dump_step(p) <= a.resume_step
+                and round((a.t_start + (dump_step(p) - a.step0) * a.dt) / a.dt) in kept}
+        print("[%s] continuing from DEM step %d (t = %.4f s): %d rows of %s kept"
+              % (a.label or os.path.basename(os.path.abspath(a.case)), a.resume_step, t_resume,
+                 len(rows), out_path), flush=True)
     write_rows(out_path, rows)
+    lacey_why = None
     wall0 = time.time()
     t_first = None
     status = 0
@@ -139,26 +189,39 @@ def main(argv=None):
                     M, ns, nps = lacey_index(xyz, snap.col("type") == 1,
                                              [b[0] for b in box], [b[1] for b in box], a.block,
                                              a.min_particles, a.min_samples)
-                except LaceyError:
+                except LaceyError as e:
                     M, ns, nps = float("nan"), 0, float("nan")
+                    if len(snap) and str(e) != lacey_why:
+                        lacey_why = str(e)
+                        print("monitor: the Lacey index is undefined from t = %.4f s: %s" % (t, e), flush=True)
                 t_prev = rows[-1][0] if rows else t
                 row = [t, M, ns, nps, bed_height(xyz[:, 2], r),
                        mean_kinetic_energy(snap.vel(), r, a.density), len(snap),
                        interval_mean(read_pressure_drop(a.case, a.rho_gas, a.gas_column, a.t_gas), t_prev, t),
                        live_bridges(snap)]
                 rows.append(row)
-                with open(out_path, "a", newline="") as f:
-                    csv.writer(f).writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
+                if len(rows) > 1 and rows[-2][0] > t:
+                    # an earlier dump than the kept rows' last (continued run): in time order
+                    rows.sort(key=lambda r: r[0])
+                    write_rows(out_path, rows)
+                else:
+                    with open(out_path, "a", newline="") as f:
+                        csv.writer(f).writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
                 if t_first is None:
                     t_first = t
                 wall = time.time() - wall0
                 frac = (t - t_first) / max(1e-30, a.t_end - t_first)
                 eta = wall * (1 - frac) / frac if frac > 0 else float("nan")
-                print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %.3f  dP = %.1f Pa  H = %.1f mm  N = %d%s"
-                      % (a.label or os.path.basename(os.path.abspath(a.case)), t, wall,
-                         "%6.0f s" % eta if math.isfinite(eta) else "   ?  ", M, row[7],
-                         row[4] * 1e3, len(snap),
-                         "" if math.isnan(row[8]) else "  bridges %d" % row[8]), flush=True)
+                label = a.label or os.path.basename(os.path.abspath(a.case))
+                eta_s = "%6.0f s" % eta if math.isfinite(eta) else "   ?  "
+                if len(snap) == 0:
+                    print("[%s] t = %.4f s  wall %6.0f s  ETA %s  no particles in the bed  dP = %.1f Pa"
+                          % (label, t, wall, eta_s, row[7]), flush=True)
+                else:
+                    print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %s  dP = %.1f Pa  H = %.1f mm  N = %d%s"
+                          % (label, t, wall, eta_s, "%.3f" % M if math.isfinite(M) else "undefined",
+                             row[7], row[4] * 1e3, len(snap),
+                             "" if math.isnan(row[8]) else "  bridges %d" % row[8]), flush=True)
             done.add(path)
         if not running:
             # the solver's pressure output is complete now: join it again, as the mean over
