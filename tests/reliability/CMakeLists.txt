@@ -39,3 +39,26 @@ foreach(_g kejump nan restart)
     cfddem_add_test(reliability_guard_${_g} LABEL reliability TIMEOUT 240
         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guard.py ${_g})
 endforeach()
+
+# continuing a killed run of a shipped case (cases/quickstart's dry bed): SIGKILLed at random
+# moments after checkpoints (one kill while a checkpoint is written), continued with
+# ./Allrun --continue, end state bit-identical to the uninterrupted run (gas fields at
+# writePrecision 17, particle dump, LIGGGHTS restart, particles.csv); np2: the same with
+# mpirun -np 2 after bed_continue; refuse: a DEM script that does not read the checkpoint is
+# warned about at start-up and refused when continued, a start time without
+# liggghts.restart is refused
+cfddem_add_test(reliability_continue_serial LABEL reliability TIMEOUT 400
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/continue_case.py serial)
+cfddem_add_test(reliability_continue_np2 LABEL reliability TIMEOUT 400 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/continue_case.py np2)
+cfddem_add_test(reliability_continue_refuse LABEL reliability TIMEOUT 300
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/continue_case.py refuse)
+
+# every particle leaves the column (carried out at 5 m/s) before a write time: the run ends
+# at once with exit 0 and the gas of that time as its last checkpoint (cfdDemState
+# particles 0); continued from the last checkpoint with particles it empties at the same
+# time, bit for bit; continued from the emptied one it ends at once.  Serial and np 2
+cfddem_add_test(reliability_emptied_serial LABEL reliability TIMEOUT 240
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/emptied.py serial)
+cfddem_add_test(reliability_emptied_np2 LABEL reliability TIMEOUT 240 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/emptied.py np2)
