@@ -9,7 +9,7 @@
         B    = (b_1 ln V^ + b_2) theta^2 + b_3 ln V^ + b_4             (17),(21)
         C    = c_1 ln V^ + c_2                                         (18),(22)
 
-    with h^ = h/R, f^ = f/(pi R gamma) and
+    with h^ = h/R (or h/(2R), the half gap: scaledGap), f^ = f/(pi R gamma) and
         V^ = V/(pi R^3)   (seed scaling, as printed; the default)
         V^ = V/R^3        (Mikami's original scaling).
     theta is the contact angle in radians; h the surface-to-surface gap.
@@ -42,7 +42,31 @@ static const Coefficients particleParticle =
 static const Coefficients particleWall =
     { 0.22, 0.95, 0.32,   -1.9, -0.51,   -0.016, -0.76, -0.12, 1.2,    0.013, 0.18 };
 
+// eqs. (19)-(22) with -0.012 ln V^ instead of -0.12 ln V^ in eq. (21): the
+// decimal-slip reading (`mikami_wall bounded`).  Its force at contact stays
+// below the sphere-plate limit 4 pi R gamma cos(theta) (about 0.92 of it at
+// V^ = 1e-3, theta = 0), as the pair regression does with its limit 2 pi R gamma.
+static const Coefficients particleWallBounded =
+    { 0.22, 0.95, 0.32,   -1.9, -0.51,   -0.016, -0.76, -0.012, 1.2,   0.013, 0.18 };
+
 enum VolumeScaling { SEED = 0, ORIGINAL = 1 };
+
+// Dimensionless gap: h^ = h/R (FULL, the surface-to-surface gap, the default)
+// or h^ = h/(2R) (HALF, the half gap), in eq. (14) and in the rupture test.
+enum GapConvention { FULL_GAP = 0, HALF_GAP = 1 };
+
+// h^ from the surface-to-surface gap h and the (effective) radius R
+inline double scaledGap(double h, double R, GapConvention gap)
+{
+    const double hh = h/R;
+    return gap == HALF_GAP ? 0.5*hh : hh;     // 0.5*(h/R) == h/(2R) exactly
+}
+
+// the rupture distance in metres of a bridge with h^_c, radius R
+inline double ruptureGap(double hc, double R, GapConvention gap)
+{
+    return gap == HALF_GAP ? 2.0*hc*R : hc*R;
+}
 
 // V^ from the bridge volume V and the (effective) radius R
 inline double scaledVolume(double V, double R, VolumeScaling scaling)
@@ -100,6 +124,19 @@ inline double pairVolume(double phi_i, double Ri, double phi_j, double Rj)
 inline double wallVolume(double phi_i, double Ri)
 {
     return (4.0/3.0)*M_PI*phi_i*Ri*Ri*Ri;
+}
+
+// Bridge volumes from the liquid weight fraction w = liquid mass / particle
+// mass and the liquid density rho_l: pair (m_i w_i + m_j w_j)/(2 rho_l) (equal
+// spheres: m w/rho_l, like pairVolume), wall m_i w_i/rho_l
+inline double pairVolumeFromWeight(double m_i, double w_i, double m_j, double w_j, double rho_l)
+{
+    return (m_i*w_i + m_j*w_j)/(2.0*rho_l);
+}
+
+inline double wallVolumeFromWeight(double m_i, double w_i, double rho_l)
+{
+    return m_i*w_i/rho_l;
 }
 
 // Dimensional bridge: F(h) = Fb exp(k h) + Fc  [N], live for 0 <= h < hc [m]

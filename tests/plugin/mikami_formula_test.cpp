@@ -88,6 +88,55 @@ int main()
     check("pair volume wet-dry = phi Vp / 2", pairVolume(1e-2, R, 0.0, R), 0.5e-2*Vp, 1e-14);
     check("wall volume = phi Vp", wallVolume(1e-2, R), 1e-2*Vp, 1e-14);
 
+    // mikami_wall bounded: eq. (21) with -0.012 ln V^; hand values exp(-0.012 ln V^ + 1.2) + C
+    const double boundedV[] = { 1e-6, 1e-3, 1e-2, 0.1 };
+    for (int kv = 0; kv < 4; ++kv)
+    {
+        const double Vh = boundedV[kv];
+        const double lnV = std::log(Vh);
+        char s[100];
+        std::snprintf(s, sizeof(s), "pw bounded V^=%g: f^(0) = exp(-0.012 lnV + 1.2) + C", Vh);
+        check(s, bridge(particleWallBounded, Vh, 0.0).force(0.0), std::exp(-0.012*lnV + 1.2) + 0.013*lnV + 0.18, 1e-14);
+        std::snprintf(s, sizeof(s), "pw bounded V^=%g: h^_c as seed (eq. 19)", Vh);
+        check(s, bridge(particleWallBounded, Vh, 0.0).hc, bridge(particleWall, Vh, 0.0).hc, 0.0);
+    }
+    check("pw bounded V^=1e-3 f^(0.02) (mikami_reference.py)", bridge(particleWallBounded, 1e-3, 0.0).force(0.02),
+          std::exp(-1.9*std::pow(1e-3, -0.51)*0.02 - 0.012*std::log(1e-3) + 1.2) + 0.013*std::log(1e-3) + 0.18, 1e-14);
+    // bounded stays below the sphere-plate limit 4 pi R gamma cos(theta) (f^ = 4) for V^ in 1e-6 ... 0.1, theta = 0
+    {
+        double worst = 0.0, worstV = 0.0;
+        std::printf("  bounded pw force at contact / (4 pi R gamma), theta = 0:\n");
+        for (int k = 0; k <= 500; ++k)
+        {
+            const double Vh = std::pow(10.0, -6.0 + 5.0*k/500.0);
+            const double ratio = bridge(particleWallBounded, Vh, 0.0).force(0.0)/4.0;
+            if (ratio > worst) { worst = ratio; worstV = Vh; }
+            if (k % 100 == 0)
+                std::printf("    V^ = %-7g  f^(0) = %.4f  ratio %.4f   (seed: %.4f, ratio %.3f)\n", Vh, 4.0*ratio, ratio,
+                            bridge(particleWall, Vh, 0.0).force(0.0), bridge(particleWall, Vh, 0.0).force(0.0)/4.0);
+        }
+        std::printf("  largest ratio %.4f at V^ = %g\n", worst, worstV);
+        const bool ok = worst < 1.0;
+        std::printf("%-58s %s\n", "pw bounded f^(0) < 4 for V^ in [1e-6, 0.1]", ok ? "ok" : "FAIL");
+        if (!ok) ++failures;
+        check("pw bounded V^=1e-3: f^(0)/4 (about 0.92)", bridge(particleWallBounded, 1e-3, 0.0).force(0.0)/4.0, 0.9243, 1e-4);
+    }
+
+    // mikami_gap: h^ = h/R (full) or h/(2R) (half), rupture distance h^_c R or 2 h^_c R
+    check("scaledGap full = h/R", scaledGap(1e-5, R, FULL_GAP), 1e-5/R, 0.0);
+    check("scaledGap half = h/(2R), bitwise", scaledGap(1e-5, R, HALF_GAP), 1e-5/(2.0*R), 0.0);
+    check("ruptureGap half = 2 h^_c R", ruptureGap(0.1043, R, HALF_GAP), 2.0*0.1043*R, 1e-15);
+
+    // liquid weight fraction: V = (m_i w_i + m_j w_j)/(2 rho_l); equal spheres m w/rho_l = phi V_p with phi = w rho_p/rho_l
+    {
+        const double rho_p = 2500.0, rho_l = 1000.0, w = 1e-3, m = rho_p*Vp;
+        check("weight pair volume, equal spheres = m w/rho_l", pairVolumeFromWeight(m, w, m, w, rho_l), m*w/rho_l, 1e-15);
+        check("  = pairVolume with phi = w rho_p/rho_l", pairVolumeFromWeight(m, w, m, w, rho_l),
+              pairVolume(w*rho_p/rho_l, R, w*rho_p/rho_l, R), 1e-14);
+        check("weight pair volume wet-dry = m w/(2 rho_l)", pairVolumeFromWeight(m, w, m, 0.0, rho_l), 0.5*m*w/rho_l, 1e-15);
+        check("weight wall volume = m w/rho_l", wallVolumeFromWeight(m, w, rho_l), m*w/rho_l, 1e-15);
+    }
+
     std::printf("%s: %d failure(s)\n", failures ? "FAILED" : "PASSED", failures);
     return failures ? 1 : 0;
 }
