@@ -9,6 +9,7 @@
 #include "pair_gran.h"
 #include "error.h"
 #include "update.h"
+#include "fix_template_sphere.h"
 
 #include <cstdio>
 #include <algorithm>
@@ -69,6 +70,42 @@ namespace
         }
         return vec;
     }
+
+    // liquidWeightFraction peratomtype: liquid mass per particle mass
+    VectorProperty *createWeightFraction(PropertyRegistry &registry, const char *caller, bool sanity_checks)
+    {
+        LAMMPS *lmp = registry.getLAMMPS();
+        const int max_type = registry.max_type();
+        VectorProperty *vec = new VectorProperty(max_type + 1);
+        FixPropertyGlobal *w = registry.getGlobalProperty("liquidWeightFraction", "property/global", "peratomtype", max_type, 0, caller);
+        for (int i = 1; i <= max_type; ++i)
+        {
+            const double v = w->compute_vector(i - 1);
+            if (sanity_checks && !(v >= 0.0 && v < 1.0))
+            {
+                char msg[256];
+                snprintf(msg, sizeof(msg), "%s: fix property/global liquidWeightFraction, atom type %d: value %g, "
+                         "need 0 <= liquidWeightFraction < 1 (liquid mass per particle mass)", caller, i, v);
+                lmp->error->all(FLERR, msg);
+            }
+            vec->data[i] = v;
+        }
+        return vec;
+    }
+
+    // liquidDensity scalar [kg/m3]
+    ScalarProperty *createLiquidDensity(PropertyRegistry &registry, const char *caller, bool sanity_checks)
+    {
+        LAMMPS *lmp = registry.getLAMMPS();
+        ScalarProperty *rho = MODEL_PARAMS::createScalarProperty(registry, "liquidDensity", caller);
+        if (sanity_checks && !(rho->data > 0.0))
+        {
+            char msg[200];
+            snprintf(msg, sizeof(msg), "%s: fix property/global liquidDensity is %g, need > 0 [kg/m3]", caller, rho->data);
+            lmp->error->all(FLERR, msg);
+        }
+        return rho;
+    }
 }
 
 namespace LIGGGHTS {
@@ -80,14 +117,30 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     history_offset_(0),
     scaling_(Mikami::SEED),
     hysteresis_(true),
+    overlap_(OVERLAP_HOLD),
+    gap_(Mikami::FULL_GAP),
+    wallForm_(WALL_SEED),
+    wantPartners_(false),
+    hsetup_(hsetup),
     surfaceTension_(0.0),
     piGamma_(0.0),
     contactAngle_(0),
     liquidContent_(0),
+    weightFraction_(false),
+    weight_(0),
+    liquidDensity_(0.0),
+    maxDensity_(0.0),
+    reach_(0.0),
+    lastVhat_(-1.0),
+    lastTheta_(-1.0),
     ntypes1_(0),
     bridges_(0),
     count_(0),
-    nlocal_(0)
+    nlocal_(0),
+    partnerFix_(0),
+    partners_(0),
+    wallFlags_(0),
+    wallColumn_(0)
 {
     // the bridge state, symmetric in i and j: newtonflag "0"
     history_offset_ = hsetup->add_history_value("mikami_bridge", "0");
@@ -98,16 +151,67 @@ void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
     static const char *scalings[] = { "seed", "original" };   // order of Mikami::VolumeScaling
     registerEnum(settings, "mikami_volume_scaling", scaling_, scalings, 2, "seed");
     settings.registerOnOff("mikami_hysteresis", hysteresis_, true);
+    static const char *overlaps[] = { "hold", "none" };       // order of OVERLAP_*
+    registerEnum(settings, "mikami_overlap", overlap_, overlaps, 2, "hold");
+    static const char *gaps[] = { "full", "half" };           // order of Mikami::GapConvention
+    registerEnum(settings, "mikami_gap", gap_, gaps, 2, "full");
+    static const char *walls[] = { "seed", "bounded" };       // order of WALL_*
+    registerEnum(settings, "mikami_wall", wallForm_, walls, 2, "seed");
+    // the pair style records the partners (and resets the walls' flags)
+    if (!is_wall_) settings.registerOnOff("mikami_partners", wantPartners_, false);
+}
+
+// liquidContent, or liquidWeightFraction with liquidDensity: one or the other
+void CohesionModel<COHESION_MIKAMI>::connectLiquid(PropertyRegistry &registry)
+{
+    const int ntypes = registry.max_type();
+    const bool content = modify->find_fix_property("liquidContent", "property/global", "peratomtype", ntypes, 0, CALLER, false) != 0;
+    const bool weight = modify->find_fix_property("liquidWeightFraction", "property/global", "peratomtype", ntypes, 0, CALLER, false) != 0;
+    if (content && weight)
+    {
+        char msg[300];
+        snprintf(msg, sizeof(msg), "%s: both fix property/global liquidContent (liquid volume per particle volume) "
+                 "and liquidWeightFraction (liquid mass per particle mass) are defined: give one or the other", CALLER);
+        error->all(FLERR, msg);
+    }
+    weightFraction_ = weight;
+    if (!weightFraction_)
+    {
+        // without either, the registry stops naming liquidContent
+        registry.registerProperty("liquidContent", &createLiquidContent);
+        registry.connect("liquidContent", liquidContent_, CALLER);
+        return;
+    }
+    registry.registerProperty("liquidWeightFraction", &createWeightFraction);
+    registry.registerProperty("liquidDensity", &createLiquidDensity);
+    registry.connect("liquidWeightFraction", weight_, CALLER);
+    registry.connect("liquidDensity", liquidDensity_, CALLER);
+
+    // the largest particle density (atoms present and insertion templates) bounds
+    // the bridge volume, hence the neighbour range: phi <= w rho_max/rho_l
+    double rhoMax = 0.0;
+    const double *m = atom->rmass, *r = atom->radius;
+    for (int i = 0; m && r && i < atom->nlocal; ++i)
+        if (r[i] > 0.0) rhoMax = std::max(rhoMax, m[i]/(4.0/3.0*M_PI*r[i]*r[i]*r[i]));
+    for (int k = 0; k < modify->nfix; ++k)
+        if (strncmp(modify->fix[k]->style, "particletemplate/", 17) == 0)
+        {
+            FixTemplateSphere *t = static_cast<FixTemplateSphere*>(modify->fix[k]);
+            if (t->volexpect() > 0.0) rhoMax = std::max(rhoMax, t->massexpect()/t->volexpect());
+        }
+    MPI_Allreduce(&rhoMax, &maxDensity_, 1, MPI_DOUBLE, MPI_MAX, world);
+    phiBound_.assign(ntypes + 1, 0.0);
+    for (int t = 1; t <= ntypes; ++t) phiBound_[t] = weight_[t]*maxDensity_/liquidDensity_;
+    liquidContent_ = &phiBound_[0];
 }
 
 void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &registry)
 {
     registry.registerProperty("surfaceTension", &MODEL_PARAMS::createSurfaceTension);
     registry.registerProperty("contactAngle", &MODEL_PARAMS::createContactAngle);
-    registry.registerProperty("liquidContent", &createLiquidContent);
     registry.connect("surfaceTension", surfaceTension_, CALLER);
     registry.connect("contactAngle", contactAngle_, CALLER);
-    registry.connect("liquidContent", liquidContent_, CALLER);
+    connectLiquid(registry);
 
     if (!(surfaceTension_ >= 0.0))
     {
@@ -141,9 +245,14 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
         if (Vhat < 1e-5*(1.0 - 1e-9) || Vhat > 0.05*(1.0 + 1e-9))   // V^ = 0.05 itself is inside
         {
             char msg[300];
-            snprintf(msg, sizeof(msg), "%s: atom type %d: liquidContent %g gives bridge volume V^ = %g, outside "
-                     "1e-5 ... 0.05 where the Mikami regression is sensible (extrapolated)", CALLER, t,
-                     liquidContent_[t], Vhat);
+            if (weightFraction_)
+                snprintf(msg, sizeof(msg), "%s: atom type %d: liquidWeightFraction %g gives bridge volume V^ = %g "
+                         "(particle density %g), outside 1e-5 ... 0.05 where the Mikami regression is sensible "
+                         "(extrapolated)", CALLER, t, weight_[t], Vhat, maxDensity_);
+            else
+                snprintf(msg, sizeof(msg), "%s: atom type %d: liquidContent %g gives bridge volume V^ = %g, outside "
+                         "1e-5 ... 0.05 where the Mikami regression is sensible (extrapolated)", CALLER, t,
+                         liquidContent_[t], Vhat);
             error->warning(FLERR, msg);
         }
     }
@@ -178,6 +287,8 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
     // neighbour range: surfacesClose() must see every pair up to its rupture distance
     const double factor = contactDistanceFactor(registry, is_wall_);
     neighbor->register_contact_dist_factor(factor);
+    reach_ = factor - 1.0;
+    lastVhat_ = lastTheta_ = -1.0;          // properties may have changed since the last run
 
     // primitive walls only see particles within the neighbour skin of their surface
     if (is_wall_)
@@ -214,6 +325,57 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
                                "only together with pair_style gran ... cohesion mikami");
         }
     }
+
+    // bridge partners (pair style, mikami_partners on) and the walls' flags: the
+    // pair style made both fixes; each wet wall writes its column
+    partnerFix_ = wantPartners_ && !is_wall_ ? perAtomFix("bridgePartners", PARTNER_SLOTS, false) : 0;
+    wallFlags_ = bridges_ ? perAtomFix("wallBridges", WALL_COLUMNS, false) : 0;
+    if (is_wall_ && wallFlags_)
+    {
+        wallColumn_ = wallIndex();
+        if (wallColumn_ >= WALL_COLUMNS)
+        {
+            char msg[200];
+            snprintf(msg, sizeof(msg), "%s: fix property/atom wallBridges has %d columns, one per wall with cohesion "
+                     "mikami: this is wall %d", CALLER, WALL_COLUMNS, wallColumn_ + 1);
+            error->all(FLERR, msg);
+        }
+    }
+}
+
+// fix property/atom <name> with the given number of columns (0 if absent and not created)
+FixPropertyAtom *CohesionModel<COHESION_MIKAMI>::perAtomFix(const char *name, int columns, bool create)
+{
+    FixPropertyAtom *fix = static_cast<FixPropertyAtom*>(
+        modify->find_fix_property(name, "property/atom", "vector", columns, 0, CALLER, false));
+    if (!fix && create)
+    {
+        std::vector<std::string> words;
+        words.push_back(name); words.push_back("all"); words.push_back("property/atom");
+        words.push_back(name); words.push_back("vector");
+        words.push_back("no"); words.push_back("no"); words.push_back("no");
+        for (int k = 0; k < columns; ++k) words.push_back("0.");
+        std::vector<char*> arg;
+        for (size_t k = 0; k < words.size(); ++k) arg.push_back(const_cast<char*>(words[k].c_str()));
+        fix = modify->add_fix_property_atom(int(arg.size()), &arg[0], CALLER);
+        fix->just_created = 0;              // see liquidBridges()
+        fix->set_all(0.0, false);
+    }
+    return fix;
+}
+
+// this wall's place among the fix wall/gran with cohesion mikami, in the order of definition
+int CohesionModel<COHESION_MIKAMI>::wallIndex() const
+{
+    int k = 0;
+    for (int i = 0; i < modify->nfix; ++i)
+    {
+        if (strcmp(modify->fix[i]->style, "wall/gran") != 0) continue;
+        FixWallGran *w = static_cast<FixWallGran*>(modify->fix[i]);
+        if (static_cast<IContactHistorySetup*>(w) == hsetup_) return k;
+        if (w->contact_match("cohesion", "mikami")) ++k;
+    }
+    return k;
 }
 
 // fix property/atom liquidBridges: made when the pair style or wall is defined,
@@ -238,6 +400,12 @@ FixPropertyAtom *CohesionModel<COHESION_MIKAMI>::liquidBridges()
 void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, ContactModelBase *)
 {
     liquidBridges();
+    // at pair_style, before the walls and dumps: a wall cannot add a fix while it is being made
+    if (wantPartners_ && !is_wall_)
+    {
+        perAtomFix("bridgePartners", PARTNER_SLOTS, true);
+        perAtomFix("wallBridges", WALL_COLUMNS, true);
+    }
 }
 
 // the pair style's pass over all contacts: reset the live-bridge counts (the
@@ -245,10 +413,21 @@ void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, Contac
 void CohesionModel<COHESION_MIKAMI>::beginPass(SurfacesIntersectData &sidata, ForceData &, ForceData &)
 {
     count_ = 0;
+    partners_ = 0;
     if (!bridges_ || !sidata.computeflag || !bridges_->array_atom) return;
     count_ = bridges_->array_atom[0];      // LAMMPS' 2-d arrays are one contiguous block
     nlocal_ = atom->nlocal;
     for (int i = 0; i < 2*nlocal_; ++i) count_[i] = 0.0;
+    if (partnerFix_ && partnerFix_->array_atom)
+    {
+        partners_ = partnerFix_->array_atom[0];
+        for (int i = 0; i < PARTNER_SLOTS*nlocal_; ++i) partners_[i] = 0.0;
+    }
+    if (wallFlags_ && wallFlags_->array_atom)
+    {
+        double *flags = wallFlags_->array_atom[0];
+        for (int i = 0; i < WALL_COLUMNS*nlocal_; ++i) flags[i] = 0.0;
+    }
 }
 
 CohesionModel<COHESION_MIKAMI>::Bridge
@@ -268,6 +447,38 @@ CohesionModel<COHESION_MIKAMI>::pairBridge(int itype, double Ri, int jtype, doub
     return b;
 }
 
+// the bridge of this model's geometry (pp, or pw with mikami_wall) at V^, theta
+CohesionModel<COHESION_MIKAMI>::Bridge
+CohesionModel<COHESION_MIKAMI>::makeBridge(double Vhat, double theta) const
+{
+    Bridge b;
+    const Mikami::Coefficients &k = !is_wall_ ? Mikami::particleParticle
+        : (wallForm_ == WALL_BOUNDED ? Mikami::particleWallBounded : Mikami::particleWall);
+    static_cast<Mikami::Bridge&>(b) = Mikami::bridge(k, Vhat, theta);
+    b.expB = std::exp(b.B);
+    b.wet = true;
+    return b;
+}
+
+// liquidWeightFraction: a contact whose V^ or theta differs from the last one
+void CohesionModel<COHESION_MIKAMI>::newWeightBridge(const SurfacesCloseData &d, double R, double Vhat, double theta)
+{
+    last_ = makeBridge(Vhat, theta);
+    lastVhat_ = Vhat;
+    lastTheta_ = theta;
+    // the neighbour range was sized with the largest particle density seen at the start
+    const double need = Mikami::ruptureGap(last_.hc, R, Mikami::GapConvention(gap_))/(d.is_wall ? d.radi : d.radsum);
+    if (need > reach_)
+    {
+        char msg[400];
+        snprintf(msg, sizeof(msg), "%s: liquidWeightFraction: a bridge of V^ = %g (atom types %d-%d) reaches %g x the "
+                 "particles' size, beyond the neighbour range %g sized for particle density %g at the start of the "
+                 "run: define the particles (or their template) before the run", CALLER, Vhat, d.itype, d.jtype,
+                 need, reach_, maxDensity_);
+        error->one(FLERR, msg);
+    }
+}
+
 // particle-wall bridge: R = R_i, V^ = phi_i V_i/(pi R_i^3) (or /R_i^3) does not depend on R_i
 CohesionModel<COHESION_MIKAMI>::Bridge
 CohesionModel<COHESION_MIKAMI>::wallBridge(int itype, int wtype) const
@@ -279,7 +490,8 @@ CohesionModel<COHESION_MIKAMI>::wallBridge(int itype, int wtype) const
     if (!(V > 0.0)) return b;
     const double Vhat = Mikami::scaledVolume(V, 1.0, Mikami::VolumeScaling(scaling_));
     const double theta = 0.5*(contactAngle_[itype] + contactAngle_[wtype]);
-    static_cast<Mikami::Bridge&>(b) = Mikami::bridge(Mikami::particleWall, Vhat, theta);
+    const Mikami::Coefficients &k = wallForm_ == WALL_BOUNDED ? Mikami::particleWallBounded : Mikami::particleWall;
+    static_cast<Mikami::Bridge&>(b) = Mikami::bridge(k, Vhat, theta);
     b.expB = std::exp(b.B);
     b.wet = true;
     return b;
@@ -300,12 +512,13 @@ double CohesionModel<COHESION_MIKAMI>::contactDistanceFactor(PropertyRegistry &r
         for (int jt = 1; jt <= ntypes; ++jt)
         {
             const Bridge w = wallBridge(it, jt);
-            if (walls && w.wet) reach = std::max(reach, w.hc);
+            if (walls && w.wet) reach = std::max(reach, Mikami::ruptureGap(w.hc, 1.0, Mikami::GapConvention(gap_)));
             for (int k = 0; !walls && k < nratio; ++k)
             {
                 const double rho = nratio > 1 ? std::pow(spread, 2.0*k/(nratio - 1) - 1.0) : 1.0;
                 const Bridge p = pairBridge(it, 1.0, jt, rho);
-                if (p.wet) reach = std::max(reach, p.hc*Mikami::effectiveRadius(1.0, rho)/(1.0 + rho));
+                if (p.wet) reach = std::max(reach, Mikami::ruptureGap(p.hc, Mikami::effectiveRadius(1.0, rho),
+                                                                      Mikami::GapConvention(gap_))/(1.0 + rho));
             }
         }
     return 1.0 + 1.01*reach;       // 1 % margin against round-off

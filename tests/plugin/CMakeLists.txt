@@ -18,6 +18,9 @@ foreach(_geometry pp pw)
         COMMAND ${_py} ${_dir}/test_rupture.py ${_geometry})
     cfddem_add_test(plugin_collision_${_geometry} LABEL plugin TIMEOUT 120
         COMMAND ${_py} ${_dir}/test_collision.py ${_geometry})
+    # mikami_gap, mikami_overlap, mikami_wall, liquidWeightFraction
+    cfddem_add_test(plugin_conventions_${_geometry} LABEL plugin TIMEOUT 120
+        COMMAND ${_py} ${_dir}/test_conventions.py ${_geometry})
 endforeach()
 cfddem_add_test(plugin_mpi_restart LABEL plugin TIMEOUT 180 PROCESSORS 2
     COMMAND ${_py} ${_dir}/test_mpi_restart.py)
