@@ -24,5 +24,8 @@ foreach(_geometry pp pw)
 endforeach()
 cfddem_add_test(plugin_mpi_restart LABEL plugin TIMEOUT 180 PROCESSORS 2
     COMMAND ${_py} ${_dir}/test_mpi_restart.py)
+# mikami_partners: bridgePartners and wallBridges, serial and np 2
+cfddem_add_test(plugin_partners LABEL plugin TIMEOUT 120 PROCESSORS 2
+    COMMAND ${_py} ${_dir}/test_partners.py)
 cfddem_add_test(plugin_interface LABEL plugin TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_interface.py)

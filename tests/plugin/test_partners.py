@@ -1,0 +1,125 @@
+"""mikami_partners on: the live particle-particle bridge pairs per atom
+(fix property/atom bridgePartners, 16 columns of partner ids, 0 = empty) and the
+live wall bridges per wet wall (fix property/atom wallBridges, column k = k-th
+fix wall/gran with cohesion mikami, 1 = bridged this step).
+
+Static scene, no gravity, 2 steps (box split at x = 0 by `processors 2 1 1`):
+  atoms 1-2-3   a chain of touching spheres across x = 0 (pair 1-2 across the ranks)
+  atoms 4-5     a separate touching pair
+  atom 6        alone
+  atom 7        on the wet floor (wall 1, zplane 0)
+  atom 8        in the corner of the floor and the wet wall x = +3.5 mm (walls 1 and 2)
+  atom 9        touching the dry wall x = -3.5 mm (no cohesion mikami: no column)
+Checks, serial and mpirun -np 2: the dumped partner columns give exactly the
+expected pairs, the empty slots are 0, the pp counts agree; the wall columns; with
+mikami_partners off (the default) no bridgePartners fix and the same trajectory
+bit for bit; the keyword on a wall is refused.
+"""
+import os
+
+import liggghts_run as L
+import mikami_reference as M
+
+R = M.R
+D = 2 * R - 1e-7              # touching with an overlap of 0.1 um
+MODELS = "model hooke/stiffness tangential history cohesion mikami"
+
+POSITIONS = [(-0.5 * D, 0.0, 2e-3), (0.5 * D, 0.0, 2e-3), (1.5 * D, 0.0, 2e-3),      # 1-2-3
+             (-2.5 * D, -2e-3, 2e-3), (-1.5 * D, -2e-3, 2e-3),                      # 4-5
+             (0.0, 2e-3, 2e-3),                                                     # 6
+             (-2e-3, 2.5e-3, R - 1e-7),                                             # 7
+             (3.5e-3 - (R - 1e-7), -2.5e-3, R - 1e-7),                              # 8
+             (-3.5e-3 + (R - 1e-7), 2.5e-3, 2e-3)]                                  # 9
+PAIRS = {(1, 2), (2, 3), (4, 5)}
+WALLS = {7: (1, 0), 8: (1, 1)}          # atom: (wall 1, wall 2) flags; others 0
+
+
+def script(partners="on", procs=None, name="partners", extra_dump=True):
+    kw = "mikami_partners %s" % partners if partners else ""
+    lines = L.header(keywords=kw, dt=1e-9, procs=procs)
+    lines += ["fix wall1 all wall/gran %s primitive type 1 zplane 0.0" % MODELS,
+              "fix wall0 all wall/gran model hooke/stiffness tangential history primitive type 1 xplane -0.0035",
+              "fix wall2 all wall/gran %s primitive type 1 xplane 0.0035" % MODELS]
+    lines += L.atoms(POSITIONS) + ["fix integr all nve/sphere"]
+    cols = "id x y z vx vy vz f_liquidBridges[1] f_liquidBridges[2]"
+    if extra_dump:
+        cols += " " + " ".join("f_bridgePartners[%d]" % k for k in range(1, 17))
+        cols += " f_wallBridges[1] f_wallBridges[2]"
+    dump = os.path.join(L.WORK, "dump.%s" % name)
+    lines += ["dump d all custom 2 %s %s" % (dump, cols),
+              "dump_modify d sort id format \"%s\"" % " ".join(["%d"] + ["%.17g"] * (len(cols.split()) - 1)),
+              "thermo 1", "run 2"]
+    return lines, dump
+
+
+def last_snapshot(path):
+    """{id: {column: value}} of the last snapshot of a dump file"""
+    lines = open(path).read().splitlines()
+    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[start].split()[2:]
+    out = {}
+    for l in lines[start + 1:]:
+        w = l.split()
+        if len(w) == len(cols):
+            row = dict(zip(cols, (float(v) for v in w)))
+            out[int(row["id"])] = row
+    return out
+
+
+def check_partners(c, label, snap):
+    pairs, ok_empty, ok_count = set(), True, True
+    for i, row in snap.items():
+        slots = [row["f_bridgePartners[%d]" % k] for k in range(1, 17)]
+        ids = [int(s) for s in slots if s != 0]
+        ok_empty &= all(s == 0 for s in slots[len(ids):])          # filled from slot 1 on
+        ok_count &= len(ids) == row["f_liquidBridges[1]"]
+        for j in ids:
+            pairs.add((min(i, j), max(i, j)))
+    listed_by_both = all(
+        any(snap[a]["f_bridgePartners[%d]" % k] == b for k in range(1, 17)) and
+        any(snap[b]["f_bridgePartners[%d]" % k] == a for k in range(1, 17)) for a, b in PAIRS)
+    c.true("%s: the partner columns give exactly the pairs %s" % (label, sorted(PAIRS)), pairs == PAIRS,
+           str(sorted(pairs)))
+    c.true("%s: each pair listed by both atoms" % label, listed_by_both)
+    c.true("%s: slots filled from 1, the rest 0; as many as f_liquidBridges[1]" % label, ok_empty and ok_count)
+    walls = {i: (row["f_wallBridges[1]"], row["f_wallBridges[2]"]) for i, row in snap.items()}
+    expected = {i: WALLS.get(i, (0, 0)) for i in snap}
+    c.true("%s: wallBridges columns (wet floor, wet wall x = +3.5 mm; dry wall none)" % label, walls == expected,
+           str({i: w for i, w in walls.items() if w != (0, 0)}))
+    c.true("%s: f_liquidBridges[2] = number of wet walls touched" % label,
+           all(snap[i]["f_liquidBridges[2]"] == sum(expected[i]) for i in snap))
+
+
+def main():
+    c = L.Checks()
+    lines, dump = script(name="serial")
+    L.run(lines, "serial")
+    serial = last_snapshot(dump)
+    c.true("serial: 9 atoms dumped", len(serial) == 9)
+    check_partners(c, "serial", serial)
+
+    lines, dump = script(procs="2 1 1", name="np2")
+    _, log = L.run(lines, "np2", np=2)
+    c.true("np 2: 2 by 1 by 1 processor grid", "2 by 1 by 1 MPI processor grid" in log)
+    np2 = last_snapshot(dump)
+    check_partners(c, "np 2", np2)
+    c.true("np 2: atom 1 and its partner 2 on different ranks (x1 < 0 < x2)", np2[1]["x"] < 0 < np2[2]["x"])
+
+    # off (the default): no partner fix, the same trajectory bit for bit
+    lines, dump = script(partners=None, name="default", extra_dump=False)
+    L.run(lines, "default")
+    off = last_snapshot(dump)
+    same = all(off[i][q] == serial[i][q] for i in off for q in ("x", "y", "z", "vx", "vy", "vz"))
+    c.true("default (mikami_partners off): same positions and velocities, bitwise", same)
+    lines, _ = script(partners="off", name="offdump")
+    _, log = L.run(lines, "offdump", expect_error=True)
+    c.true("mikami_partners off: no fix bridgePartners to dump", "ERROR" in log and "Could not find dump custom fix ID" in log)
+    lines, _ = script(name="wallkw")
+    lines = [l + " mikami_partners on" if l.startswith("fix wall1") else l for l in lines]
+    _, log = L.run(lines, "wallkw", expect_error=True)
+    c.true("mikami_partners on a wall: refused (a pair-style keyword)", "ERROR" in log)
+    c.finish()
+
+
+if __name__ == "__main__":
+    main()
