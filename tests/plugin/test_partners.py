@@ -13,7 +13,8 @@ Static scene, no gravity, 2 steps (box split at x = 0 by `processors 2 1 1`):
 Checks, serial and mpirun -np 2: the dumped partner columns give exactly the
 expected pairs, the empty slots are 0, the pp counts agree; the wall columns; with
 mikami_partners off (the default) no bridgePartners fix and the same trajectory
-bit for bit; the keyword on a wall is refused.
+bit for bit; the keyword on a wall is refused.  Overflow: a large sphere touched by
+18 small ones counts 18 bridges and lists 16 of them.
 """
 import os
 
@@ -90,8 +91,37 @@ def check_partners(c, label, snap):
            all(snap[i]["f_liquidBridges[2]"] == sum(expected[i]) for i in snap))
 
 
+def overflow(c):
+    """a sphere of 1.5 mm radius touched by 18 of 0.5 mm: 18 live bridges, 16 slots"""
+    import math
+    n, Rc, Rs = 18, 1.5e-3, 0.5e-3
+    pos = [(0.0, 0.0, 0.0)]
+    for k in range(n):                              # Fibonacci points on the sphere
+        z = 1 - (2 * k + 1) / n
+        phi = k * math.pi * (3 - math.sqrt(5))
+        rho = math.sqrt(1 - z * z)
+        d = Rc + Rs - 1e-7
+        pos.append((d * rho * math.cos(phi), d * rho * math.sin(phi), d * z))
+    lines = L.header(keywords="mikami_partners on", dt=1e-9)
+    lines += L.atoms(pos, radii=[Rc] + [Rs] * n) + ["fix integr all nve/sphere"]
+    cols = "id f_liquidBridges[1] " + " ".join("f_bridgePartners[%d]" % k for k in range(1, 17))
+    dump = os.path.join(L.WORK, "dump.overflow")
+    lines += ["dump d all custom 2 %s %s" % (dump, cols), "dump_modify d sort id", "run 2"]
+    L.run(lines, "overflow")
+    snap = last_snapshot(dump)
+    centre = [int(snap[1]["f_bridgePartners[%d]" % k]) for k in range(1, 17)]
+    c.true("overflow: the centre counts 18 live bridges", snap[1]["f_liquidBridges[1]"] == n,
+           "%g" % snap[1]["f_liquidBridges[1]"])
+    c.true("overflow: its 16 slots hold 16 distinct ids of its partners", len(set(centre)) == 16 and
+           set(centre) <= set(range(2, n + 2)), str(sorted(centre)))
+    c.true("overflow: every small sphere lists the centre", all(snap[i]["f_bridgePartners[1]"] == 1 and
+                                                                  snap[i]["f_liquidBridges[1]"] == 1
+                                                                  for i in range(2, n + 2)))
+
+
 def main():
     c = L.Checks()
+    overflow(c)
     lines, dump = script(name="serial")
     L.run(lines, "serial")
     serial = last_snapshot(dump)
