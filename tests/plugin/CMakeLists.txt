@@ -18,8 +18,14 @@ foreach(_geometry pp pw)
         COMMAND ${_py} ${_dir}/test_rupture.py ${_geometry})
     cfddem_add_test(plugin_collision_${_geometry} LABEL plugin TIMEOUT 120
         COMMAND ${_py} ${_dir}/test_collision.py ${_geometry})
+    # mikami_gap, mikami_overlap, mikami_wall, liquidWeightFraction
+    cfddem_add_test(plugin_conventions_${_geometry} LABEL plugin TIMEOUT 120
+        COMMAND ${_py} ${_dir}/test_conventions.py ${_geometry})
 endforeach()
 cfddem_add_test(plugin_mpi_restart LABEL plugin TIMEOUT 180 PROCESSORS 2
     COMMAND ${_py} ${_dir}/test_mpi_restart.py)
+# mikami_partners: bridgePartners and wallBridges, serial and np 2
+cfddem_add_test(plugin_partners LABEL plugin TIMEOUT 120 PROCESSORS 2
+    COMMAND ${_py} ${_dir}/test_partners.py)
 cfddem_add_test(plugin_interface LABEL plugin TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_interface.py)
