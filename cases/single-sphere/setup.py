@@ -32,10 +32,10 @@ case = os.path.join(here, "hover")
 ck.box_case(case, (0, 0, 0), (h, h, 10 * h), (1, 1, 10), U_in=(0, 0, U_in), deltaT=dt * N,
             endTime=T_hover, writeInterval=T_hover / 2,
             coupling=dict(demScript="DEM/in.liggghts", couplingInterval=N, voidage="centre", modelType="B"))
-dem = ck.dem_header((0, 0, 0), (h, h, 10 * h), dt, N)
-dem += f"""create_atoms 1 single {h / 2} {h / 2} {4.5 * h} units box
-set atom 1 diameter {d} density {ck.RHO_P}
-variable st equal step
+dem = ck.restartable(ck.dem_header((0, 0, 0), (h, h, 10 * h), dt, N),
+                     f"""create_atoms 1 single {h / 2} {h / 2} {4.5 * h} units box
+set atom 1 diameter {d} density {ck.RHO_P}""")
+dem += f"""variable st equal step
 variable pz equal z[1]
 variable vz equal vz[1]
 fix pr all print 100 "${{st}} ${{pz}} ${{vz}}" file DEM/particle.dat screen no title "# step z vz"
@@ -55,9 +55,9 @@ ck.box_case(case, (0, 0, 0), (hs, hs, 75 * hs), (1, 1, 75), U_in=(0, 0, 0), delt
                           modelType="B", gasFeedback="false"))
 dem = ck.dem_header((0, 0, 0), (hs, hs, 75 * hs), dt, Ns, force="couple/cfd/force/implicit")
 dem = dem.replace("neighbor 0.0002 bin", "neighbor 0.01 bin")   # one particle in a tall box: few, large bins
-dem += f"""create_atoms 1 single {hs / 2} {hs / 2} 1.45 units box
-set atom 1 diameter {d} density {ck.RHO_P}
-variable st equal step
+dem = ck.restartable(dem, f"""create_atoms 1 single {hs / 2} {hs / 2} 1.45 units box
+set atom 1 diameter {d} density {ck.RHO_P}""")
+dem += f"""variable st equal step
 variable pz equal z[1]
 variable vz equal vz[1]
 fix pr all print 100 "${{st}} ${{pz}} ${{vz}}" file DEM/particle.dat screen no title "# step z vz"

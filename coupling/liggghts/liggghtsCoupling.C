@@ -290,7 +290,7 @@ bool Foam::cfdDem::liggghtsCoupling::checkStartTime
         if (state.getOrDefault<label>("particles", -1) == 0)
         {
             Info<< "cfdDem: all particles left the domain at t = "
-                << state.getOrDefault<scalar>("bedEmptiedAt", time.value())
+                << Time::timeName(state.getOrDefault<scalar>("bedEmptiedAt", time.value()))
                 << " s: checkpoint " << t << "/ holds the gas only; nothing to continue, stopping" << nl;
             return false;
         }
@@ -707,7 +707,7 @@ void Foam::cfdDem::liggghtsCoupling::writeCheckpoint(const word& timeName) const
         os  << "// written by cfdDemFoam (couplingModel liggghts) with each checkpoint" << nl
             << "demStep     " << label(dem_->step()) << ";" << nl
             << "particles   " << n << ";" << nl;
-        if (emptiedAt_ >= 0) os << "bedEmptiedAt " << emptiedAt_ << ";" << nl;
+        if (emptiedAt_ >= 0) os << "bedEmptiedAt " << Time::timeName(emptiedAt_) << ";" << nl;
         os.flush();
         if (!os.good())
         {

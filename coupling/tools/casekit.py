@@ -398,16 +398,29 @@ fix pr all print {interval} "${{st}} ${{zm}} ${{ke}}" file DEM/bed.dat screen no
 """
 
 
+def restartable(script, create):
+    """A dem_header script whose particles come from the LIGGGHTS lines `create` on a
+    fresh start and from the checkpoint's restart when cfdDemFoam continues one
+    (cfdDemRestart 1): the box and the particles are made only on a fresh start."""
+    if "create_box 1 domain\n" not in script:
+        raise ValueError("restartable: the script has no 'create_box 1 domain' line (not a dem_header script)")
+    script = script.replace("create_box 1 domain\n",
+                            'if "${cfdDemRestart} == 1" then "read_restart ${cfdDemRestartFile}" else "create_box 1 domain"\n')
+    lines = [l for l in create.splitlines() if l.strip()]
+    return script + 'if "${cfdDemRestart} == 0" then ' + " ".join('"%s"' % l for l in lines) + "\n"
+
+
 def restart_header(restart, dt, N, force="couple/cfd/force", pre="", extra="", boundary="f f f"):
     """A coupled DEM script starting from a restart of a bed_settle run (same
-    materials; the restart's step counter is 0 = CFD time 0)."""
+    materials; the restart's step counter is 0 = CFD time 0).  A run continued from a
+    checkpoint reads the checkpoint's restart instead (cfdDemRestart 1)."""
     return f"""units si
 atom_style granular
 atom_modify map array
 boundary {boundary}
 newton off
 communicate single vel yes
-{pre}read_restart {restart}
+{pre}if "${{cfdDemRestart}} == 1" then "read_restart ${{cfdDemRestartFile}}" else "read_restart {restart}"
 neighbor 0.0002 bin
 neigh_modify delay 0
 fix m1 all property/global kn peratomtypepair 1 800
