@@ -21,9 +21,13 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from cfddem_post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
 from cfddem_post.lacey import lacey_index, LaceyError        # noqa: E402
 from cfddem_post.bed import bed_height, mean_kinetic_energy  # noqa: E402
+from cfddem_post.agglomerates import agglomerate_stats, CONTRACT_KEYS  # noqa: E402
 
+# agglomerate columns (wet runs whose dumps carry the bridge partners; empty otherwise):
+# agglomerates of >= 2 and >= 10 particles, the largest one's share of the bed, the mean
+# agglomerate size by particle (cfddem_post/agglomerates.py)
 COLUMNS = ["t", "lacey", "lacey_samples", "particles_per_sample", "bed_height",
-           "mean_ke", "particles", "dp_bed", "bridges"]
+           "mean_ke", "particles", "dp_bed", "bridges"] + list(CONTRACT_KEYS)
 
 
 def live_bridges(snap):
@@ -82,6 +86,8 @@ def interval_mean(series, t0, t1):
 def read_rows(path):
     """The rows of an existing particles.csv (numbers as written: ints stay ints)"""
     def number(v):
+        if v == "":
+            return None
         try:
             return int(v)
         except ValueError:
@@ -100,12 +106,17 @@ def dump_step(path):
     return int(m[-1]) if m else -1
 
 
+def cells(row):
+    """a row as written: floats with 6 digits, None (not defined: a dry run's agglomerates) empty"""
+    return ["" if v is None else "%.6g" % v if isinstance(v, float) else v for v in row]
+
+
 def write_rows(path, rows):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(COLUMNS)
         for row in rows:
-            w.writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
+            w.writerow(cells(row))
 
 
 def alive(pid):
@@ -199,6 +210,8 @@ def main(argv=None):
                        mean_kinetic_energy(snap.vel(), r, a.density), len(snap),
                        interval_mean(read_pressure_drop(a.case, a.rho_gas, a.gas_column, a.t_gas), t_prev, t),
                        live_bridges(snap)]
+                agg = agglomerate_stats(snap)
+                row += [agg[k] for k in CONTRACT_KEYS]
                 rows.append(row)
                 if len(rows) > 1 and rows[-2][0] > t:
                     # an earlier dump than the kept rows' last (continued run): in time order
@@ -206,7 +219,7 @@ def main(argv=None):
                     write_rows(out_path, rows)
                 else:
                     with open(out_path, "a", newline="") as f:
-                        csv.writer(f).writerow(["%.6g" % v if isinstance(v, float) else v for v in row])
+                        csv.writer(f).writerow(cells(row))
                 if t_first is None:
                     t_first = t
                 wall = time.time() - wall0
@@ -221,7 +234,10 @@ def main(argv=None):
                     print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %s  dP = %.1f Pa  H = %.1f mm  N = %d%s"
                           % (label, t, wall, eta_s, "%.3f" % M if math.isfinite(M) else "undefined",
                              row[7], row[4] * 1e3, len(snap),
-                             "" if math.isnan(row[8]) else "  bridges %d" % row[8]), flush=True)
+                             "" if math.isnan(row[8]) else "  bridges %d" % row[8])
+                          + ("" if agg["agglomerates"] is None else
+                             "  agglomerates %d (largest %.0f %%)" % (agg["agglomerates"], 100 * agg["largest_agglomerate_share"])),
+                          flush=True)
             done.add(path)
         if not running:
             # the solver's pressure output is complete now: join it again, as the mean over

@@ -18,6 +18,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from cfddem_post import plots                         # noqa: E402
 from cfddem_post.dumps import read_dump, dump_files   # noqa: E402
+from cfddem_post import agglomerates as agg            # noqa: E402
 
 
 def mixing_time(t, M, threshold=0.8):
@@ -29,6 +30,11 @@ def mixing_time(t, M, threshold=0.8):
     last_bad = np.where(~ok)[0]
     i = last_bad[-1] + 1 if len(last_bad) else 0
     return float(t[i])
+
+
+def finite_or_none(v):
+    """JSON has no NaN: an undefined value is null"""
+    return float(v) if v is not None and math.isfinite(v) else None
 
 
 def time_average(t, y, t_from):
@@ -63,16 +69,27 @@ def main(argv=None):
         runs.append((label, d))
         t_fl = a.t_fluidize if a.t_fluidize is not None else float(d["t"][0])
         tm = mixing_time(d["t"], d["lacey"])
+        n = np.asarray(d["particles"])
+        emptied = np.where(n == 0)[0]
+        M_ok = np.isfinite(np.asarray(d["lacey"]))
         summary[label] = {
             "case": case,
             "t_end": float(d["t"][-1]),
-            "lacey_final": float(d["lacey"][-1]),
+            # the last defined M (an emptied bed has none at its end)
+            "lacey_final": float(np.asarray(d["lacey"])[M_ok][-1]) if M_ok.any() else None,
+            "lacey_note": "the Lacey index at the last dump" if M_ok.any() and M_ok[-1] else
+                          ("undefined at the end (too few particles in the sample blocks): the last defined value"
+                           if M_ok.any() else "undefined in every dump: too few particles per sample block"),
             "mixing_time_s": tm if tm is None else tm - t_fl,
             "mixing_time_note": "first time after the gas is switched on from which M > 0.8 to the end"
                                 if tm is not None else "not reached",
-            "dp_bed_mean_Pa": time_average(d["t"], d["dp_bed"], t_fl + 0.1 * (d["t"][-1] - t_fl)),
-            "bed_height_mean_m": time_average(d["t"], d["bed_height"], t_fl + 0.1 * (d["t"][-1] - t_fl)),
+            "dp_bed_mean_Pa": finite_or_none(time_average(d["t"], d["dp_bed"], t_fl + 0.1 * (d["t"][-1] - t_fl))),
+            "bed_height_mean_m": finite_or_none(time_average(d["t"], d["bed_height"], t_fl + 0.1 * (d["t"][-1] - t_fl))),
+            "bed_emptied_at_s": float(d["t"][emptied[0]]) if len(emptied) else None,
         }
+        for k in agg.CONTRACT_KEYS:
+            v = np.asarray(d.get(k, [np.nan]))
+            summary[label][k + "_final"] = finite_or_none(v[-1]) if len(v) else None
     hl = {"lacey": [(0.8, "M = 0.8")]}
     if a.weight_per_area:
         hl["dp_bed"] = [(a.weight_per_area, "W/A")]
@@ -84,6 +101,11 @@ def main(argv=None):
     if "bridges" in runs[0][1]:
         plots.time_series(runs, ["bridges"], os.path.join(a.out, "bridges.png"),
                           ylabels={"bridges": "live liquid bridges"})
+    wet = [(label, d) for label, d in runs if np.isfinite(d.get("agglomerates", [np.nan])).any()]
+    if wet:
+        plots.time_series(wet, list(agg.CONTRACT_KEYS), os.path.join(a.out, "agglomerates.png"),
+                          ylabels={"agglomerates": "agglomerates (>= 2)", "agglomerates_10": "agglomerates (>= 10)",
+                                   "largest_agglomerate_share": "largest / bed", "mean_agglomerate_size": "mean size (by particle)"})
 
     for label, case in a.run:
         files = dump_files(os.path.join(case, a.dumps))
@@ -100,13 +122,24 @@ def main(argv=None):
         box = chosen[0][0].box
         plots.snapshot_strip(chosen, box, os.path.join(a.out, "snapshots-%s.png" % label),
                              zmax=a.zmax, suptitle="%s: lower layer blue, upper layer amber" % label)
+        if agg.bridge_pairs(chosen[0][0]) is not None:
+            plots.agglomerate_strip(chosen, box, os.path.join(a.out, "agglomerates-%s.png" % label),
+                                    zmax=a.zmax, suptitle="%s: liquid-bridge agglomerates (largest in colour, single particles grey)" % label)
+            plots.size_distribution_plot([(agg.agglomerate_stats(s)["size_distribution"], title) for s, title in chosen],
+                                         os.path.join(a.out, "agglomerate-sizes-%s.png" % label),
+                                         title="%s: agglomerate sizes" % label, log_bins=True)
     with open(os.path.join(a.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+        json.dump(summary, f, indent=2, allow_nan=False)
+    fmt = lambda v, f, unit="": "n/a" if v is None else (f % v) + unit   # noqa: E731
     for label, s in summary.items():
         mt = s["mixing_time_s"]
-        print("%-8s mixing time %s, final M = %.3f, <dP> = %.1f Pa, <H> = %.1f mm"
-              % (label, "%.3f s" % mt if mt is not None else "not reached", s["lacey_final"],
-                 s["dp_bed_mean_Pa"], 1e3 * s["bed_height_mean_m"] if math.isfinite(s["bed_height_mean_m"]) else float("nan")))
+        print("%-8s mixing time %s, final M = %s, <dP> = %s, <H> = %s%s%s"
+              % (label, "%.3f s" % mt if mt is not None else "not reached", fmt(s["lacey_final"], "%.3f"),
+                 fmt(s["dp_bed_mean_Pa"], "%.1f", " Pa"),
+                 fmt(None if s["bed_height_mean_m"] is None else 1e3 * s["bed_height_mean_m"], "%.1f", " mm"),
+                 "" if s["agglomerates_final"] is None else
+                 ", %d agglomerates at the end (largest %.0f %% of the bed)" % (s["agglomerates_final"], 100 * (s["largest_agglomerate_share_final"] or 0)),
+                 "" if s["bed_emptied_at_s"] is None else ", no particles in the bed from t = %.4f s" % s["bed_emptied_at_s"]))
     return 0
 
 
