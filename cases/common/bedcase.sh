@@ -14,6 +14,12 @@
 #                                the CFD step is then BED_DT x BED_CI
 #   BED_BLOCK="dx dy dz"         Lacey sample block [m]
 #   BED_DUMP BED_VTK             dump intervals [DEM steps]
+#   BED_OVERLAP BED_GAP BED_WALL BED_BYWEIGHT
+#                                the wet runs' bridge conventions (contact-wet*.liggghts):
+#                                hold|none, full|half, seed|bounded, 0|1 (default: as printed)
+#   BED_SETTLE_CONTACT BED_SETTLE_PHI
+#                                settle wet (e.g. contact-wet.liggghts and its phi, with the
+#                                conventions above) instead of dry (default contact.liggghts)
 
 : "${CFDDEM_ROOT:?source etc/cfddem.sh first (./cfddem run does it)}"
 BED_COMMON=$CFDDEM_ROOT/cases/common
@@ -28,8 +34,18 @@ bed_settle_dt() { echo "${BED_SETTLE_DT:-$BED_DT}"; }
 # by every case with the same bed (cases/common/settled/<parameters>/, or under
 # $BED_SETTLED_ROOT when set)
 bed_settle_dir() {
-    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt$(bed_settle_dt)"
+    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt$(bed_settle_dt)$(bed_settle_wet)"
 }
+
+# bed_settle_wet: "" for a dry settling, else a tag of its contact file, liquid and conventions
+bed_settle_wet() {
+    local c=${BED_SETTLE_CONTACT:-contact.liggghts}
+    [ "$c" = contact.liggghts ] && return 0
+    echo "_${c%.liggghts}_phi${BED_SETTLE_PHI:?BED_SETTLE_PHI: the liquid of the wet settling}_$(bed_conventions | tr ' ' '-')"
+}
+
+# bed_conventions: "overlap gap wall byweight" of the wet runs
+bed_conventions() { echo "${BED_OVERLAP:-hold} ${BED_GAP:-full} ${BED_WALL:-seed} ${BED_BYWEIGHT:-0}"; }
 
 # bed_settle <dir>: insert and settle the bed with LIGGGHTS alone -> <dir>/settled.restart
 # (reused when it was made with the same parameters)
@@ -37,7 +53,9 @@ bed_settle_dir() {
 bed_settle() {
     local dir=$1
     local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
-    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed"
+    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet)"
+    local contact=${BED_SETTLE_CONTACT:-contact.liggghts} ov gp wl bw
+    read -r ov gp wl bw <<<"$(bed_conventions)"
     mkdir -p "$dir"
     if [ -f "$dir/settled.restart" ] && [ "$(cat "$dir/settled.key" 2>/dev/null)" = "$key" ]; then
         echo "[settle] reusing $dir/settled.restart ($key)"
@@ -47,7 +65,9 @@ bed_settle() {
     rm -f "$dir/settled.restart" "$dir/settled.key"
     (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
         -var N "$BED_N" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
-        -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" > "$dir/screen.settle" 2>&1) \
+        -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" \
+        -var contact "$contact" -var phi "${BED_SETTLE_PHI:-0}" -var mikamiOverlap "$ov" -var mikamiGap "$gp" \
+        -var mikamiWall "$wl" -var liquidByWeight "$bw" > "$dir/screen.settle" 2>&1) \
         || bed_die "settling failed, see $dir/log.settle"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
@@ -84,6 +104,10 @@ variable dt               equal $BED_DT
 variable couplingInterval equal $ci
 variable dumpEvery        equal $BED_DUMP
 variable vtkEvery         equal $BED_VTK
+variable mikamiOverlap    string $(bed_conventions | cut -d' ' -f1)
+variable mikamiGap        string $(bed_conventions | cut -d' ' -f2)
+variable mikamiWall       string $(bed_conventions | cut -d' ' -f3)
+variable liquidByWeight   equal $(bed_conventions | cut -d' ' -f4)
 PAR
     [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
     (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
