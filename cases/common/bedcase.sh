@@ -30,6 +30,26 @@ bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 # the DEM time step of the settling: BED_SETTLE_DT, else the run's BED_DT
 bed_settle_dt() { echo "${BED_SETTLE_DT:-$BED_DT}"; }
 
+# bed_convention <name>: the liquid-bridge reading of a wet run (and its contact file in
+# BED_CONTACT); the names of the regime map (tests/benchmarks/wet_regime.py, README):
+#   printed       eqs. (14)-(22) as printed: f(h = 0) while overlapping, h^ = h/R, eq. (21)
+#   no-overlap    no capillary force while the surfaces overlap (acts for 0 < h < h_c)
+#   bounded-wall  eq. (21) with -0.012 ln V^ (the wall bridge below 4 pi R gamma)
+#   dry-walls     bridges between particles only
+#   group-code    no force at overlap, half gap h/(2R), liquid as mass fraction (water)
+bed_convention() {
+    BED_OVERLAP=hold BED_GAP=full BED_WALL=seed BED_BYWEIGHT=0 BED_CONTACT=contact-wet.liggghts
+    case $1 in
+        printed) ;;
+        no-overlap) BED_OVERLAP=none ;;
+        bounded-wall) BED_WALL=bounded ;;
+        dry-walls) BED_CONTACT=contact-wet-drywalls.liggghts ;;
+        group-code) BED_OVERLAP=none BED_GAP=half BED_BYWEIGHT=1 ;;
+        *) bed_die "unknown bridge convention '$1' (printed, no-overlap, bounded-wall, dry-walls, group-code)" ;;
+    esac
+    export BED_OVERLAP BED_GAP BED_WALL BED_BYWEIGHT BED_CONTACT
+}
+
 # bed_settle_dir: the folder of the settled bed for the current BED_* parameters, shared
 # by every case with the same bed (cases/common/settled/<parameters>/, or under
 # $BED_SETTLED_ROOT when set)

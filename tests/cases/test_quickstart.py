@@ -2,9 +2,12 @@
 it must produce every output (CSV time series with Lacey index, dP, bed height, KE and
 live bridges; PNG plots and snapshots; summary; VTK particles; OpenFOAM fields), the
 time-averaged bed pressure drop during fluidization must be within 5 % of the bed's
-buoyant weight per area W/A (evaluated by hand from N, d, rho_p, rho_f), and - a physics
-check, not a tuned number - the dry Lacey index must rise faster than the wet one over
-the same simulated time."""
+buoyant weight per area W/A (evaluated by hand from N, d, rho_p, rho_f), and - physics
+checks, not tuned numbers - the dry Lacey index must rise faster than the wet one over
+the same simulated time, while the wet bed (the default reading: phi = 1e-3, no capillary
+force while surfaces overlap) fluidizes as agglomerates: it moves, expands to more than
+twice its settled height (4.4 x measured in the regime map's identical run) and ends as
+more than one agglomerate (7 measured)."""
 import glob
 import math
 import os
@@ -57,7 +60,8 @@ for v in ("dry", "wet"):
         continue
     d = read_csv(csvp)
     series[v] = d
-    for col in ("t", "lacey", "dp_bed", "bed_height", "mean_ke", "particles", "bridges"):
+    for col in ("t", "lacey", "dp_bed", "bed_height", "mean_ke", "particles", "bridges", "agglomerates",
+                "agglomerates_10", "largest_agglomerate_share", "mean_agglomerate_size"):
         check("%s: column %s" % (v, col), col in d and len(d[col]) > 10, len(d.get(col, [])))
     check("%s: no particle lost" % v, np.all(d["particles"] == N), d["particles"][-1])
     check("%s: VTK particle files" % v, len(glob.glob(os.path.join(run, "DEM", "post", "*.vtk"))) >= 2)
@@ -71,13 +75,20 @@ for v in ("dry", "wet"):
         check("dry: <dP> = %.1f Pa within 5 %% of W/A = %.1f Pa" % (dp, W_A), abs(dp / W_A - 1) <= 0.05,
               "(%+.1f %%)" % (100 * (dp / W_A - 1)))
     else:
-        # phi = 1e-2: bridges to each other and to the walls (about 18 and 36 x the weight
-        # per contact) hold the bed: it does not fluidize, the gas flows through a fixed
-        # bed and dP is its drag, well above W/A, with the particles at rest
+        # the wet default (phi = 1e-3, no capillary force while surfaces overlap): the bed
+        # fluidizes as agglomerates - it moves (not held at rest by its bridges, as the
+        # printed formula does) and expands well above its settled height
         ke_dry = float(np.mean(series["dry"]["mean_ke"][series["dry"]["t"] > t_settle]))
         ke_wet = float(np.mean(d["mean_ke"][d["t"] > t_settle]))
-        check("wet: defluidized, <dP> = %.1f Pa > 1.05 W/A" % dp, dp > 1.05 * W_A, "(%.2f W/A)" % (dp / W_A))
-        check("wet: particles nearly at rest, mean KE %.2e J << dry %.2e J" % (ke_wet, ke_dry), ke_wet < 1e-2 * ke_dry)
+        check("wet: the bed moves, mean KE %.2e J > 0.1 x dry %.2e J" % (ke_wet, ke_dry), ke_wet > 0.1 * ke_dry)
+        h0 = float(d["bed_height"][0])
+        h = float(np.nanmean(d["bed_height"][d["t"] >= t_settle + t_gas / 2]))
+        check("wet: fluidized, mean bed height %.1f mm over the second half > 2 x settled %.1f mm" % (1e3 * h, 1e3 * h0),
+              h > 2 * h0, "(%.2f x)" % (h / h0))
+        n_agg = d["agglomerates"][-1]
+        share = d["largest_agglomerate_share"][-1]
+        check("wet: more than one agglomerate at the end (%d), the largest not the whole bed (%.2f)" % (n_agg, share),
+              n_agg > 1 and share < 1)
     check("%s: every Lacey value finite" % v, np.all(np.isfinite(d["lacey"])))
 
 if "wet" in series:
@@ -85,7 +96,9 @@ if "wet" in series:
     check("wet: live liquid bridges counted", np.all(np.isfinite(b)) and b.max() > N, "max %d" % b.max())
 if "dry" in series:
     check("dry: no bridges (nan)", np.all(np.isnan(series["dry"]["bridges"])))
-for f in ("time-series.png", "snapshots-dry.png", "snapshots-wet.png", "summary.json"):
+    check("dry: no agglomerates (empty)", np.all(np.isnan(series["dry"]["agglomerates"])))
+for f in ("time-series.png", "snapshots-dry.png", "snapshots-wet.png", "agglomerates-wet.png", "agglomerates.png",
+          "summary.json"):
     check("results/%s" % f, os.path.exists(os.path.join(case, "results", f)))
 
 if len(series) == 2:

@@ -1,0 +1,268 @@
+#!/usr/bin/python3
+"""The wet-bed regime map: which reading of the printed bridge model gives which bed.
+
+The quickstart's bed (4,000 spheres of 1 mm, 2500 kg/m3, in a 32 x 8 x 200 mm column with
+4 mm cells, DEM dt 2e-6 s, couplingInterval 50) settled for 0.15 s, then fluidized at
+1.6 m/s for 0.4 s (the quickstart's --short run), for every
+    liquid content  phi = 1e-5, 1e-4, 1e-3, 1e-2
+    convention      printed      eqs. (14)-(22) as printed: force f(0) while the surfaces overlap,
+                                 h^ = h/R, wall bridges with eq. (21) as printed, phi = liquid
+                                 volume / particle volume
+                    no-overlap   no capillary force while the surfaces overlap (the bridge
+                                 forms at contact and acts from h = 0+ until rupture)
+                    bounded-wall eq. (21) with -0.012 ln V^: wall bridge at contact 0.92 x the
+                                 sphere-plate limit 4 pi R gamma
+                    dry-walls    bridges between particles only
+                    group-code   the conventions reported for a public code of the paper's
+                                 group: no force at overlap, the half gap h/(2R), liquid as
+                                 weight fraction of the particle (phi here = liquid mass /
+                                 particle mass; bridge volume = 2.5 phi V_p with water)
+    settling        dry          settled dry, wetted when the gas comes on
+                    wet          settled with the bridges (cohesive packing); the contact
+                                 history is not carried over: bridges form again at contact
+and the dry bed as the reference.  For each run: the mixing time (M > 0.8 to the end) or
+'not reached', M at the end (mean of the last 0.1 s), dP / (W/A) and the mean bed height
+(second half of the run), the largest agglomerate's share and the number of agglomerates
+(>= 2 particles) at the end, the solver's CPU time; the regime named by the rules below.
+
+    wet_regime.py [--jobs 2] [--only CONV ...] [--phi ...] [--settling dry wet]
+                  [--work DIR] [--gas-time 0.4]
+Writes tests/benchmarks/results/wet-regime.csv (one row per run, rows of earlier calls
+with other selections kept) and wet-regime.png (final M against phi, one line per
+convention and settling, the dry bed as a reference line).
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+ROOT = os.environ.get("CFDDEM_ROOT") or os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem_post import plots                      # noqa: E402
+from cfddem_post.report import mixing_time          # noqa: E402
+
+RESULTS = os.path.join(ROOT, "tests", "benchmarks", "results")
+CSV = os.path.join(RESULTS, "wet-regime.csv")
+COLUMNS = ["phi", "convention", "settling", "mixing_time_s", "lacey_final", "dp_over_wa", "bed_height_mm",
+           "largest_agglomerate_share", "agglomerates", "cpu_s", "regime", "liquid_volume_fraction",
+           "gas_time_s", "settled_height_mm", "particles_end"]
+
+# the quickstart's bed (cases/quickstart/Allrun, --short settling)
+BED = dict(BED_N="4000", BED_LX="0.032", BED_LY="0.008", BED_LZ="0.2", BED_DT="2e-6", BED_TSETTLE="0.15",
+           BED_BLOCK="0.004 0.008 0.004", BED_DUMP="5000", BED_VTK="50000")
+W_A = 4000 * 2500 * math.pi * 1e-9 / 6 * 9.81 * (1 - 1.205 / 2500) / (0.032 * 0.008)
+CONVENTIONS = {
+    "printed":      dict(contact="contact-wet.liggghts"),
+    "no-overlap":   dict(contact="contact-wet.liggghts", BED_OVERLAP="none"),
+    "bounded-wall": dict(contact="contact-wet.liggghts", BED_WALL="bounded"),
+    "dry-walls":    dict(contact="contact-wet-drywalls.liggghts"),
+    "group-code":   dict(contact="contact-wet.liggghts", BED_OVERLAP="none", BED_GAP="half", BED_BYWEIGHT="1"),
+}
+PHIS = ["1e-5", "1e-4", "1e-3", "1e-2"]
+lock = threading.Lock()
+
+
+def log(msg):
+    with lock:
+        print(msg, flush=True)
+
+
+def run_one(work, conv, phi, settling, tgas):
+    """one coupled run (bedcase.sh functions, the quickstart's case as the template)"""
+    name = "dry" if conv == "dry" else f"{conv}_phi{phi}_settle-{settling}"
+    run = os.path.join(work, name)
+    env = dict(os.environ, **BED, BED_SETTLED_ROOT=os.path.join(work, "settled"))
+    contact = "contact.liggghts"
+    if conv != "dry":
+        c = dict(CONVENTIONS[conv])
+        contact = c.pop("contact")
+        env.update(c)
+        if settling == "wet":
+            env.update(BED_SETTLE_CONTACT=contact, BED_SETTLE_PHI=phi)
+    script = f"""set -euo pipefail
+. "{ROOT}/cases/common/bedcase.sh"
+settled=$(bed_settle_dir)
+mkdir -p "$(dirname "$settled")"
+exec 9>"$settled.lock"; flock 9          # one settling per bed, shared by the runs
+bed_settle "$settled"
+flock -u 9
+bed_prepare "{ROOT}/cases/quickstart" "{run}" {contact} {phi if conv != 'dry' else 0} "$settled/settled.restart" {tgas}
+bed_run "{run}" "{name}" "$("$BED_PY" -c "print($BED_TSETTLE + {tgas})")"
+"""
+    t0 = time.time()
+    log(f"[regime] start {name}")
+    with open(os.path.join(work, f"{name}.log"), "w") as f:
+        rc = subprocess.run(["bash", "-c", script], env=env, stdout=f, stderr=subprocess.STDOUT).returncode
+    log(f"[regime] {name}: exit {rc}, {time.time() - t0:.0f} s wall")
+    return name, run, rc
+
+
+def evaluate(run, tgas, rc):
+    path = os.path.join(run, "postProcessing", "particles.csv")
+    if rc != 0 or not os.path.exists(path):
+        return None
+    d = plots.read_csv(path)
+    t_gas = float(BED["BED_TSETTLE"])
+    t, M = d["t"], d["lacey"]
+    tm = mixing_time(t, M)
+    end = t >= t[-1] - 0.1 + 1e-9
+    half = t >= t_gas + tgas / 2
+    cpu = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", open(os.path.join(run, "log.cfdDemFoam")).read())
+
+    def last(k):
+        v = d.get(k)
+        return float(v[-1]) if v is not None and len(v) and np.isfinite(v[-1]) else None
+    return dict(mixing_time_s=None if tm is None else tm - t_gas,
+                lacey_final=float(np.nanmean(M[end])) if np.isfinite(M[end]).any() else None,
+                dp_over_wa=float(np.nanmean(d["dp_bed"][half]) / W_A),
+                bed_height_mm=float(1e3 * np.nanmean(d["bed_height"][half])),
+                largest_agglomerate_share=last("largest_agglomerate_share"),
+                agglomerates=None if last("agglomerates") is None else int(last("agglomerates")),
+                cpu_s=float(cpu[-1]) if cpu else None, particles_end=int(d["particles"][-1]),
+                height_start_mm=float(1e3 * d["bed_height"][0]))
+
+
+def regime(r, dry, settled_height_mm):
+    """the regime of a wet run, against the dry bed (the rules the README states):
+       plug              the bed moves as one body: particles leave the column, or the
+                         largest agglomerate holds >= 50 % of the bed while dP < 0.7 W/A
+                         (the gas lifts a body it does not fluidize: a fluidized bed
+                         carries its weight, dP = W/A)
+       defluidized       dP >= 1.3 W/A (the bridges hold the bed, the gas flows through it)
+                         or the bed does not expand (mean height < 1.2 x settled)
+       mixes like dry    final M >= 0.8 x the dry bed's
+       agglomerates that mix slowly   otherwise: fluidized, M below 0.8 x the dry bed's"""
+    if r is None:
+        return "failed"
+    share = r["largest_agglomerate_share"] or 0
+    if r["particles_end"] < 0.9 * int(BED["BED_N"]) or (share >= 0.5 and r["dp_over_wa"] < 0.7):
+        return "plug"
+    if r["dp_over_wa"] >= 1.3 or r["bed_height_mm"] < 1.2 * settled_height_mm:
+        return "defluidized"
+    if r["lacey_final"] is not None and dry["lacey_final"] is not None and r["lacey_final"] >= 0.8 * dry["lacey_final"]:
+        return "mixes like dry"
+    return "agglomerates that mix slowly"
+
+
+def read_rows():
+    if not os.path.exists(CSV):
+        return []
+    with open(CSV, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def write_rows(rows):
+    os.makedirs(RESULTS, exist_ok=True)
+    key = lambda r: (r["convention"] != "dry", r["convention"], r["settling"], float(r["phi"] or 0))   # noqa: E731
+    with open(CSV, "w", newline="") as f:
+        w = csv.DictWriter(f, COLUMNS)
+        w.writeheader()
+        for r in sorted(rows, key=key):
+            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in COLUMNS})
+
+
+def figure(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=120)
+    dry = [r for r in rows if r["convention"] == "dry"]
+    markers = {"mixes like dry": "o", "agglomerates that mix slowly": "s", "defluidized": "x", "plug": "^", "failed": "."}
+    styles = {"dry": "-", "wet": "--"}
+    for conv in CONVENTIONS:
+        for settling in ("dry", "wet"):
+            sel = sorted((r for r in rows if r["convention"] == conv and r["settling"] == settling
+                          and r["lacey_final"] not in ("", None)), key=lambda r: float(r["phi"]))
+            if not sel:
+                continue
+            x = [float(r["phi"]) for r in sel]
+            y = [float(r["lacey_final"]) for r in sel]
+            line, = ax.plot(x, y, styles[settling], lw=1.2, label=f"{conv}, settled {settling}")
+            for xi, yi, r in zip(x, y, sel):
+                ax.plot(xi, yi, markers.get(r["regime"], "."), color=line.get_color(), ms=7, mfc="none")
+    if dry and dry[0]["lacey_final"] not in ("", None):
+        ax.axhline(float(dry[0]["lacey_final"]), color="k", lw=1.5, label="dry bed")
+    for reg, m in markers.items():
+        if reg != "failed":
+            ax.plot([], [], m, color="0.3", mfc="none", label=reg)
+    ax.set_xscale("log")
+    ax.set_xlabel("liquid content phi (volume; group-code: mass fraction)")
+    ax.set_ylabel("Lacey index M at the end")
+    gt = rows[0].get("gas_time_s", "") if rows else ""
+    ax.set_title(f"Wet-bed regime map: quickstart bed, 1.6 m/s, {gt} s of gas")
+    ax.legend(fontsize=6.5, ncol=2, loc="best")
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--only", nargs="*", default=list(CONVENTIONS), choices=list(CONVENTIONS))
+    ap.add_argument("--phi", nargs="*", default=PHIS)
+    ap.add_argument("--settling", nargs="*", default=["dry", "wet"], choices=["dry", "wet"])
+    ap.add_argument("--work", default=os.path.join(os.getcwd(), "wet-regime"))
+    ap.add_argument("--gas-time", type=float, default=0.4)
+    ap.add_argument("--no-dry", action="store_true", help="reuse the dry reference of the table")
+    ap.add_argument("--reclassify", action="store_true",
+                    help="run nothing: evaluate every run of the table again from its folder in --work")
+    a = ap.parse_args(argv)
+    os.makedirs(a.work, exist_ok=True)
+    if a.reclassify:
+        tasks = [(r["convention"], r["phi"], r["settling"]) for r in read_rows()]
+        rows = []
+        done = [(t, (None, os.path.join(a.work, "dry" if t[0] == "dry" else f"{t[0]}_phi{t[1]}_settle-{t[2]}"), 0))
+                for t in tasks]
+    else:
+        tasks = [] if a.no_dry else [("dry", "", "dry")]
+        tasks += [(c, p, s) for c in a.only for p in a.phi for s in a.settling]
+        rows = [r for r in read_rows() if (r["convention"], r["phi"], r["settling"]) not in
+                {(c, p if c != "dry" else "", s) for c, p, s in tasks}]
+        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+            done = list(pool.map(lambda t: (t, run_one(a.work, t[0], t[1], t[2], a.gas_time)), tasks))
+    results = {}
+    for (conv, phi, settling), (name, run, rc) in done:
+        results[(conv, phi, settling)] = evaluate(run, a.gas_time, rc)
+    dry = results.get(("dry", "", "dry"))
+    if dry is None:
+        old = [r for r in rows if r["convention"] == "dry"]
+        if not old:
+            raise SystemExit("wet_regime: no dry reference (run without --no-dry)")
+        dry = {k: (float(old[0][k]) if old[0][k] not in ("", None) else None) for k in ("lacey_final", "bed_height_mm")}
+        dry["height_start_mm"] = float(old[0]["settled_height_mm"]) if old[0].get("settled_height_mm") else None
+    # the settled (dry) bed's height: the dry run's first dump, when the gas comes on
+    settled_h = dry.get("height_start_mm") or 0.0
+    for (conv, phi, settling), r in results.items():
+        row = dict(phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time,
+                   liquid_volume_fraction="" if conv == "dry" else
+                   (float(phi) * 2500 / 1000 if CONVENTIONS[conv].get("BED_BYWEIGHT") == "1" else float(phi)))
+        if r is not None:
+            row.update({k: r[k] for k in r if k in COLUMNS})
+            for k in ("mixing_time_s", "lacey_final", "dp_over_wa", "bed_height_mm", "largest_agglomerate_share", "cpu_s"):
+                if row.get(k) is not None:
+                    row[k] = "%.4g" % row[k]
+        row["regime"] = "reference" if conv == "dry" else regime(r, dry, settled_h)
+        if conv == "dry" and r is not None:
+            row["settled_height_mm"] = "%.4g" % r["height_start_mm"]
+        rows.append(row)
+        log(f"[regime] {conv:13s} phi {phi:5s} settled {settling}: {row['regime']}  "
+            + ", ".join(f"{k} {row.get(k)}" for k in ("lacey_final", "mixing_time_s", "dp_over_wa", "bed_height_mm",
+                                                      "largest_agglomerate_share", "agglomerates", "cpu_s")))
+    write_rows(rows)
+    figure(read_rows(), os.path.join(RESULTS, "wet-regime.png"))
+    print(f"[regime] {CSV} and wet-regime.png written")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
