@@ -131,6 +131,9 @@ variable liquidByWeight   equal $(bed_conventions | cut -d' ' -f4)
 PAR
     [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
     (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
+    # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.pvd (particles, written
+    # by the monitor), both on the gas time
+    : > "$run/$(basename "$run").foam"
 }
 
 # bed_checkpoint <rundir>: the latest complete checkpoint of a run folder, as "time step"
@@ -203,11 +206,14 @@ bed_run() {
     local col
     # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
     col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*1e-9/6/($BED_LX*$BED_LY))")
+    # BED_NP > 1: in parallel (the run folder decomposed: processor*/)
+    local solver=(cfdDemFoam)
+    [ "${BED_NP:-1}" -gt 1 ] && solver=(mpirun -np "$BED_NP" cfdDemFoam -parallel)
     if [ -n "$resume" ]; then
         { echo; echo "// ---- continued from its latest checkpoint (DEM step $resume), $(date)"; } >> "$run/log.cfdDemFoam"
-        (cd "$run" && exec cfdDemFoam >> log.cfdDemFoam 2>&1) &
+        (cd "$run" && exec "${solver[@]}" >> log.cfdDemFoam 2>&1) &
     else
-        (cd "$run" && exec cfdDemFoam > log.cfdDemFoam 2>&1) &
+        (cd "$run" && exec "${solver[@]}" > log.cfdDemFoam 2>&1) &
     fi
     local pid=$!
     # shellcheck disable=SC2086

@@ -76,7 +76,7 @@ U_mf_ergun = ck.bisect(lambda U: ck.ergun_bed_dp(first, U) - W, 0.05, 3.0)
 d, g = 0.001, ck.G
 Ar = ck.RHO_F * (ck.RHO_P - ck.RHO_F) * g * d ** 3 / ck.MU_F ** 2
 U_wy = (math.sqrt(33.7 ** 2 + 0.0408 * Ar) - 33.7) * ck.MU_F / (ck.RHO_F * d)
-# the same force balance at eps = 0.40 (physics.md: 0.581 m/s, Ergun 0.560 m/s)
+# the same force balance at eps = 0.40 (reference: 0.581 m/s, Ergun 0.560 m/s)
 Vp = 4 / 3 * math.pi * (d / 2) ** 3
 w04 = (1 - 0.4) * (ck.RHO_P - ck.RHO_F) * g          # buoyant weight per bed volume
 U_04 = ck.bisect(lambda U: ck.difelice_bed_dpdl(U, 0.4, d) - w04, 0.05, 3.0)
@@ -85,7 +85,7 @@ print(f"bed: {len(P)} particles, 2 x mean height {H_bed * 1e3:.2f} mm, bulk eps 
       f"mean eps of the particles' cells {sum(eps_i) / len(eps_i):.4f}")
 print(f"buoyant weight / area W/A = {W:.2f} Pa")
 print(f"U_mf references: Di Felice force balance at the measured eps {U_mf_ref:.4f} m/s, Ergun {U_mf_ergun:.4f} m/s;"
-      f" at eps 0.40: Di Felice {U_04:.4f} m/s (physics.md 0.581), Ergun {U_04e:.4f} (0.560);"
+      f" at eps 0.40: Di Felice {U_04:.4f} m/s (reference 0.581), Ergun {U_04e:.4f} (0.560);"
       f" Wen & Yu {U_wy:.4f} m/s (0.537)")
 
 rows = []

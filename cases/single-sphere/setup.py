@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Write the two single-sphere cases (the paper's particle and gas, physics.md):
+"""Write the two single-sphere cases (the paper's particle and gas):
 
   hover/   an upward gas stream at the sphere's terminal slip velocity, corrected
            for the eps of its cell: the sphere must hover (mean acceleration < 1 % g)

@@ -11,7 +11,7 @@ the interstitial velocity is u = U0/eps.  Steady momentum balance of eq. (8):
     d = 1 mm; model A uses eps x the model-B coefficient): the drag part of
     the pressure gradient in both forms equals the sum of eq. (9) over the
     particles per unit volume, evaluated here independently from eqs. (9)-(13),
-    and physics.md's 5842 Pa/m, to 1 %."""
+    and the reference 5842 Pa/m (evaluated by hand), to 1 %."""
 import math
 import numpy as np
 import solvertest as st
@@ -72,8 +72,8 @@ for model, ref in (('B', Ksl * u + rho * eps * g), ('A', Ksl * u / eps + rho * g
 
 # (2) Di Felice Ksl computed by the coupling model from the gas velocity
 F_ref = difelice_force_per_volume(eps, u, d)
-print('Di Felice sum over particles, eqs. (9)-(13): %.1f Pa/m (physics.md: 5842)' % F_ref)
-st.check('independent Di Felice evaluation vs physics.md [Pa/m]', F_ref, 5842.0, 0.001)
+print('Di Felice sum over particles, eqs. (9)-(13): %.1f Pa/m (reference: 5842)' % F_ref)
+st.check('independent Di Felice evaluation vs the hand value [Pa/m]', F_ref, 5842.0, 0.001)
 for model, weight in (('B', rho * eps * g), ('A', rho * g)):
     case = bed_case('porous-difelice-' + model, model, 'prescribedBedSurface')
     props = 'prescribedBedSurfaceProps.'
@@ -85,5 +85,5 @@ for model, weight in (('B', rho * eps * g), ('A', rho * g)):
     st.solve(case)
     dpdz, Um = bed_gradient(case)
     st.check('model %s, Di Felice: drag part of -dP/dz [Pa/m]' % model, dpdz - weight, F_ref, 0.01)
-    st.check('model %s, Di Felice: drag part vs physics.md [Pa/m]' % model, dpdz - weight, 5842.0, 0.01)
+    st.check('model %s, Di Felice: drag part vs the hand value [Pa/m]' % model, dpdz - weight, 5842.0, 0.01)
 st.finish()

@@ -119,6 +119,25 @@ def write_rows(path, rows):
             w.writerow(cells(row))
 
 
+def write_pvd(case, t_start, step0, dt, t_gas):
+    """DEM/post/particles.pvd: the VTK particle files as one ParaView time series, on the
+    gas (OpenFOAM) time base, so that they play together with the case's <case>.foam"""
+    files = sorted((p for p in glob.glob(os.path.join(case, "DEM", "post", "particles_*.vtk"))
+                    if re.fullmatch(r"particles_\d+\.vtk", os.path.basename(p))), key=dump_step)
+    if not files:
+        return None
+    path = os.path.join(case, "DEM", "post", "particles.pvd")
+    with open(path + ".tmp", "w") as f:
+        f.write('<?xml version="1.0"?>\n<!-- LIGGGHTS particles; timestep = gas time [s] (OpenFOAM time of the case) -->\n'
+                '<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
+        for p in files:
+            t = t_start + (dump_step(p) - step0) * dt - t_gas
+            f.write('    <DataSet timestep="%.10g" file="%s"/>\n' % (t, os.path.basename(p)))
+        f.write("  </Collection>\n</VTKFile>\n")
+    os.replace(path + ".tmp", path)
+    return path
+
+
 def alive(pid):
     if pid is None:
         return False
@@ -246,6 +265,7 @@ def main(argv=None):
             for k, row in enumerate(rows):
                 row[7] = interval_mean(dp, rows[k - 1][0] if k else row[0], row[0])
             write_rows(out_path, rows)
+            write_pvd(a.case, a.t_start, a.step0, a.dt, a.t_gas)
             break
         time.sleep(a.poll)
     return status
