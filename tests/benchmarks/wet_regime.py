@@ -21,7 +21,7 @@ The quickstart's bed (4,000 spheres of 1 mm, 2500 kg/m3, in a 32 x 8 x 200 mm co
                     wet          settled with the bridges (cohesive packing); the contact
                                  history is not carried over: bridges form again at contact
 and the dry bed as the reference.  For each run: the mixing time (M > 0.8 to the end) or
-'not reached', M at the end (mean of the last 0.1 s), dP / (W/A) and the mean bed height
+'not reached', M at the end (mean of the last 0.1 s, and its scatter there), dP / (W/A) and the mean bed height
 (second half of the run), the largest agglomerate's share and the number of agglomerates
 (>= 2 particles) at the end, the solver's CPU time; the regime named by the rules below.
 
@@ -53,19 +53,16 @@ RESULTS = os.path.join(ROOT, "tests", "benchmarks", "results")
 CSV = os.path.join(RESULTS, "wet-regime.csv")
 COLUMNS = ["phi", "convention", "settling", "mixing_time_s", "lacey_final", "dp_over_wa", "bed_height_mm",
            "largest_agglomerate_share", "agglomerates", "cpu_s", "regime", "liquid_volume_fraction",
-           "gas_time_s", "settled_height_mm", "particles_end"]
+           "gas_time_s", "settled_height_mm", "particles_end", "lacey_final_sd"]
 
 # the quickstart's bed (cases/quickstart/Allrun, --short settling)
 BED = dict(BED_N="4000", BED_LX="0.032", BED_LY="0.008", BED_LZ="0.2", BED_DT="2e-6", BED_TSETTLE="0.15",
            BED_BLOCK="0.004 0.008 0.004", BED_DUMP="5000", BED_VTK="50000")
 W_A = 4000 * 2500 * math.pi * 1e-9 / 6 * 9.81 * (1 - 1.205 / 2500) / (0.032 * 0.008)
-CONVENTIONS = {
-    "printed":      dict(contact="contact-wet.liggghts"),
-    "no-overlap":   dict(contact="contact-wet.liggghts", BED_OVERLAP="none"),
-    "bounded-wall": dict(contact="contact-wet.liggghts", BED_WALL="bounded"),
-    "dry-walls":    dict(contact="contact-wet-drywalls.liggghts"),
-    "group-code":   dict(contact="contact-wet.liggghts", BED_OVERLAP="none", BED_GAP="half", BED_BYWEIGHT="1"),
-}
+# the readings, as cases/common/bedcase.sh's bed_convention names them (it sets the
+# contact file and the plugin keywords); group-code gives the liquid as mass fraction
+CONVENTIONS = ["printed", "no-overlap", "bounded-wall", "dry-walls", "group-code"]
+BY_WEIGHT = {"group-code"}
 PHIS = ["1e-5", "1e-4", "1e-3", "1e-2"]
 lock = threading.Lock()
 
@@ -80,21 +77,21 @@ def run_one(work, conv, phi, settling, tgas):
     name = "dry" if conv == "dry" else f"{conv}_phi{phi}_settle-{settling}"
     run = os.path.join(work, name)
     env = dict(os.environ, **BED, BED_SETTLED_ROOT=os.path.join(work, "settled"))
-    contact = "contact.liggghts"
+    wet = ""
     if conv != "dry":
-        c = dict(CONVENTIONS[conv])
-        contact = c.pop("contact")
-        env.update(c)
+        wet = f'bed_convention {conv}; contact=$BED_CONTACT'
         if settling == "wet":
-            env.update(BED_SETTLE_CONTACT=contact, BED_SETTLE_PHI=phi)
+            wet += f'; export BED_SETTLE_CONTACT=$BED_CONTACT BED_SETTLE_PHI={phi}'
     script = f"""set -euo pipefail
 . "{ROOT}/cases/common/bedcase.sh"
+contact=contact.liggghts
+{wet}
 settled=$(bed_settle_dir)
 mkdir -p "$(dirname "$settled")"
 exec 9>"$settled.lock"; flock 9          # one settling per bed, shared by the runs
 bed_settle "$settled"
 flock -u 9
-bed_prepare "{ROOT}/cases/quickstart" "{run}" {contact} {phi if conv != 'dry' else 0} "$settled/settled.restart" {tgas}
+bed_prepare "{ROOT}/cases/quickstart" "{run}" "$contact" {phi if conv != 'dry' else 0} "$settled/settled.restart" {tgas}
 bed_run "{run}" "{name}" "$("$BED_PY" -c "print($BED_TSETTLE + {tgas})")"
 """
     t0 = time.time()
@@ -122,6 +119,9 @@ def evaluate(run, tgas, rc):
         return float(v[-1]) if v is not None and len(v) and np.isfinite(v[-1]) else None
     return dict(mixing_time_s=None if tm is None else tm - t_gas,
                 lacey_final=float(np.nanmean(M[end])) if np.isfinite(M[end]).any() else None,
+                # its scatter over that window (the dumps every 0.01 s): how far one reading
+                # of a chaotic bed can be trusted
+                lacey_final_sd=float(np.nanstd(M[end])) if np.isfinite(M[end]).sum() > 1 else None,
                 dp_over_wa=float(np.nanmean(d["dp_bed"][half]) / W_A),
                 bed_height_mm=float(1e3 * np.nanmean(d["bed_height"][half])),
                 largest_agglomerate_share=last("largest_agglomerate_share"),
@@ -170,10 +170,13 @@ def write_rows(rows):
 
 
 def figure(rows, path):
+    """M at the end (top) and dP / (W/A) (bottom) against phi: a line per reading and
+    settling, markers by regime, the dry bed as reference lines"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=120)
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(7.5, 7.2), dpi=120, sharex=True,
+                                  gridspec_kw=dict(height_ratios=[3, 2]))
     dry = [r for r in rows if r["convention"] == "dry"]
     markers = {"mixes like dry": "o", "agglomerates that mix slowly": "s", "defluidized": "x", "plug": "^", "failed": "."}
     styles = {"dry": "-", "wet": "--"}
@@ -184,22 +187,32 @@ def figure(rows, path):
             if not sel:
                 continue
             x = [float(r["phi"]) for r in sel]
-            y = [float(r["lacey_final"]) for r in sel]
-            line, = ax.plot(x, y, styles[settling], lw=1.2, label=f"{conv}, settled {settling}")
-            for xi, yi, r in zip(x, y, sel):
-                ax.plot(xi, yi, markers.get(r["regime"], "."), color=line.get_color(), ms=7, mfc="none")
+            line, = ax.plot(x, [float(r["lacey_final"]) for r in sel], styles[settling], lw=1.2,
+                            label=f"{conv}, settled {settling}")
+            ax2.plot(x, [float(r["dp_over_wa"]) for r in sel], styles[settling], lw=1.2, color=line.get_color())
+            for r in sel:
+                m = markers.get(r["regime"], ".")
+                ax.plot(float(r["phi"]), float(r["lacey_final"]), m, color=line.get_color(), ms=7, mfc="none")
+                ax2.plot(float(r["phi"]), float(r["dp_over_wa"]), m, color=line.get_color(), ms=7, mfc="none")
     if dry and dry[0]["lacey_final"] not in ("", None):
         ax.axhline(float(dry[0]["lacey_final"]), color="k", lw=1.5, label="dry bed")
+        ax.axhline(0.8 * float(dry[0]["lacey_final"]), color="k", lw=0.8, ls=":", label="0.8 x dry")
+        ax2.axhline(float(dry[0]["dp_over_wa"]), color="k", lw=1.5)
+    for y in (0.7, 1.3):
+        ax2.axhline(y, color="0.5", lw=0.8, ls=":")
     for reg, m in markers.items():
         if reg != "failed":
             ax.plot([], [], m, color="0.3", mfc="none", label=reg)
     ax.set_xscale("log")
-    ax.set_xlabel("liquid content phi (volume; group-code: mass fraction)")
+    ax2.set_xlabel("liquid content phi (liquid volume / particle volume; group-code: liquid mass / particle mass)")
     ax.set_ylabel("Lacey index M at the end")
+    ax2.set_ylabel("dP / (W/A), second half")
+    ax2.set_yscale("log")
     gt = rows[0].get("gas_time_s", "") if rows else ""
-    ax.set_title(f"Wet-bed regime map: quickstart bed, 1.6 m/s, {gt} s of gas")
+    ax.set_title(f"Wet-bed regime map: the quickstart bed (4,000 spheres), 1.6 m/s, {gt} s of gas")
     ax.legend(fontsize=6.5, ncol=2, loc="best")
-    ax.grid(True, which="both", alpha=0.3)
+    for a_ in (ax, ax2):
+        a_.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -208,7 +221,7 @@ def figure(rows, path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--only", nargs="*", default=list(CONVENTIONS), choices=list(CONVENTIONS))
+    ap.add_argument("--only", nargs="*", default=CONVENTIONS, choices=CONVENTIONS)
     ap.add_argument("--phi", nargs="*", default=PHIS)
     ap.add_argument("--settling", nargs="*", default=["dry", "wet"], choices=["dry", "wet"])
     ap.add_argument("--work", default=os.path.join(os.getcwd(), "wet-regime"))
@@ -245,10 +258,11 @@ def main(argv=None):
     for (conv, phi, settling), r in results.items():
         row = dict(phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time,
                    liquid_volume_fraction="" if conv == "dry" else
-                   (float(phi) * 2500 / 1000 if CONVENTIONS[conv].get("BED_BYWEIGHT") == "1" else float(phi)))
+                   (float(phi) * 2500 / 1000 if conv in BY_WEIGHT else float(phi)))
         if r is not None:
             row.update({k: r[k] for k in r if k in COLUMNS})
-            for k in ("mixing_time_s", "lacey_final", "dp_over_wa", "bed_height_mm", "largest_agglomerate_share", "cpu_s"):
+            for k in ("mixing_time_s", "lacey_final", "lacey_final_sd", "dp_over_wa", "bed_height_mm",
+                      "largest_agglomerate_share", "cpu_s"):
                 if row.get(k) is not None:
                     row[k] = "%.4g" % row[k]
         row["regime"] = "reference" if conv == "dry" else regime(r, dry, settled_h)

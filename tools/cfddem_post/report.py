@@ -125,7 +125,7 @@ def main(argv=None):
         if agg.bridge_pairs(chosen[0][0]) is not None:
             plots.agglomerate_strip(chosen, box, os.path.join(a.out, "agglomerates-%s.png" % label),
                                     zmax=a.zmax, suptitle="%s: liquid-bridge agglomerates (largest in colour, single particles grey)" % label)
-            plots.size_distribution_plot([(agg.agglomerate_stats(s)["size_distribution"], title) for s, title in chosen],
+            plots.size_distribution_plot([(title, agg.agglomerate_stats(s)["size_distribution"]) for s, title in chosen],
                                          os.path.join(a.out, "agglomerate-sizes-%s.png" % label),
                                          title="%s: agglomerate sizes" % label, log_bins=True)
     with open(os.path.join(a.out, "summary.json"), "w") as f:
