@@ -272,8 +272,20 @@ def main(argv=None):
         log(f"[regime] {conv:13s} phi {phi:5s} settled {settling}: {row['regime']}  "
             + ", ".join(f"{k} {row.get(k)}" for k in ("lacey_final", "mixing_time_s", "dp_over_wa", "bed_height_mm",
                                                       "largest_agglomerate_share", "agglomerates", "cpu_s")))
-    write_rows(rows)
-    figure(read_rows(), os.path.join(RESULTS, "wet-regime.png"))
+    # merged into the table as it is now (another invocation may have added rows meanwhile)
+    import fcntl
+    os.makedirs(RESULTS, exist_ok=True)
+    with open(CSV + ".lock", "w") as lk:
+        fcntl.flock(lk, fcntl.LOCK_EX)
+        mine = [r for r in rows if (r["convention"], r["phi"], r["settling"]) in
+                {(c, p, s_) for (c, p, s_) in results}]
+        if a.reclassify:
+            merged = mine
+        else:
+            keys = {(c, p, s_) for (c, p, s_) in results}
+            merged = [r for r in read_rows() if (r["convention"], r["phi"], r["settling"]) not in keys] + mine
+        write_rows(merged)
+        figure(read_rows(), os.path.join(RESULTS, "wet-regime.png"))
     print(f"[regime] {CSV} and wet-regime.png written")
     return 0
 
