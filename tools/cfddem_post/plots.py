@@ -118,7 +118,7 @@ def agglomerate_colours(snap, n_largest=8):
                       for c in range(sizes.size)], dtype=object)
     n_agg = int(np.count_nonzero(sizes >= 2))
     share = sizes[0] / labels.size if n_agg else 0.0
-    caption = "%d agglomerates, largest %.0f %%" % (n_agg, 100 * share)
+    caption = "%d aggl., largest %.0f %%" % (n_agg, 100 * share)
     return list(table[labels]), caption
 
 
