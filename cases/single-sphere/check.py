@@ -17,7 +17,7 @@ def ref(case):
 
 
 def history(case, dt):
-    rows = ck.read_table(f"{here}/{case}/DEM/particle.dat")
+    rows = ck.read_table(f"{here}/{case}/DEM/particle.dat", by_step=True)
     return [(r[0] * dt, r[1], r[2]) for r in rows]
 
 

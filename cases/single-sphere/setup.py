@@ -38,7 +38,7 @@ set atom 1 diameter {d} density {ck.RHO_P}""")
 dem += f"""variable st equal step
 variable pz equal z[1]
 variable vz equal vz[1]
-fix pr all print 100 "${{st}} ${{pz}} ${{vz}}" file DEM/particle.dat screen no title "# step z vz"
+{ck.PRINT_TO}fix pr all print 100 "${{st}} ${{pz}} ${{vz}}" ${{printTo}} DEM/particle.dat screen no title "# step z vz"
 """
 ck.write(f"{case}/DEM/in.liggghts", dem)
 ck.write(f"{case}/reference.txt", f"eps_c {eps_c!r}\nu_slip {u_t!r}\nU_in {U_in!r}\ndt {dt}\n")
@@ -60,7 +60,7 @@ set atom 1 diameter {d} density {ck.RHO_P}""")
 dem += f"""variable st equal step
 variable pz equal z[1]
 variable vz equal vz[1]
-fix pr all print 100 "${{st}} ${{pz}} ${{vz}}" file DEM/particle.dat screen no title "# step z vz"
+{ck.PRINT_TO}fix pr all print 100 "${{st}} ${{pz}} ${{vz}}" ${{printTo}} DEM/particle.dat screen no title "# step z vz"
 """
 ck.write(f"{case}/DEM/in.liggghts", dem)
 ck.write(f"{case}/reference.txt", f"eps_c {eps_s!r}\ndt {dt}\n")

@@ -1,5 +1,6 @@
 """Small OpenFOAM + LIGGGHTS cases for the coupling tests (written, never copied)."""
 import math
+import glob
 import os
 import re
 import subprocess
@@ -171,13 +172,40 @@ def build_bin(name):
     return os.path.join(os.environ["CFDDEM_BUILD"], "bin", name)
 
 
-def read_table(path):
+def read_table(path, by_step=False):
+    """The numbers of a whitespace table ('#' lines skipped).  by_step: one row per value of
+    the first column (a step or time), the last one written winning, in ascending order -
+    a run continued from a checkpoint appends again the rows after the checkpoint"""
     rows = []
     for line in open(path):
         if line.startswith("#") or not line.strip():
             continue
         rows.append([float(w) for w in line.split()])
+    if by_step:
+        rows = [r for _, r in sorted({r[0]: r for r in rows}.items())]
     return rows
+
+
+def function_object_table(case, name):
+    """{time: first value} of a function object's output over every start of a run:
+    postProcessing/<name>/<start time>/*.dat (a second start in one folder writes
+    <file>_<time>.dat), each later file superseding what earlier ones hold after its start"""
+    files = []
+    for path in glob.glob(f"{case}/postProcessing/{name}/*/*.dat"):
+        try:
+            files.append((float(os.path.basename(os.path.dirname(path))), os.path.getmtime(path), path))
+        except ValueError:
+            continue
+    out = {}
+    for start, _, path in sorted(files):
+        out = {t: v for t, v in out.items() if t <= start + 1e-12}
+        out.update({round(r[0], 9): r[1] for r in read_table(path)})
+    return out
+
+
+# a fix print that continues its file when the run continues from a checkpoint
+# (cfdDemRestart 1: append) and starts it afresh otherwise: fix print ... ${printTo} FILE
+PRINT_TO = 'if "${cfdDemRestart} == 1" then "variable printTo string append" else "variable printTo string file"\n'
 
 
 def work_dir(name):
@@ -394,7 +422,7 @@ thermo_modify lost ignore norm no
 variable st equal step
 variable zm equal c_zmean
 variable ke equal ke
-fix pr all print {interval} "${{st}} ${{zm}} ${{ke}}" file DEM/bed.dat screen no title "# step zmean ke"
+{PRINT_TO}fix pr all print {interval} "${{st}} ${{zm}} ${{ke}}" ${{printTo}} DEM/bed.dat screen no title "# step zmean ke"
 """
 
 
@@ -469,8 +497,8 @@ def bed_series(case):
         v = [float(a) for a in s.split(":")]
         levels.append((v[0], v[1], v[2] if len(v) > 2 else float(ref["avgFrom"][0]) * v[1]))
     H = float(ref["H"][0])
-    pin = {round(r[0], 9): r[1] for r in read_table(f"{case}/postProcessing/pInlet/0/surfaceFieldValue.dat")}
-    pout = {round(r[0], 9): r[1] for r in read_table(f"{case}/postProcessing/pOutlet/0/surfaceFieldValue.dat")}
+    pin = function_object_table(case, "pInlet")
+    pout = function_object_table(case, "pOutlet")
     dt = float(ref["dt"][0])
     s0 = int(ref["settleSteps"][0])
     bed = {round((r[0] - s0) * dt, 9): r[1] for r in read_table(f"{case}/DEM/bed.dat")}
