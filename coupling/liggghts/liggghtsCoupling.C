@@ -353,7 +353,7 @@ Foam::fileName Foam::cfdDem::liggghtsCoupling::stateFile(const word& timeName) c
 
 Foam::label Foam::cfdDem::liggghtsCoupling::nParticles() const
 {
-    return std::count_if(P_.r.begin(), P_.r.begin() + P_.n, [](double r){ return r > 0; });
+    return nLive_;
 }
 
 Foam::cfdDem::liggghtsCoupling::~liggghtsCoupling()
@@ -427,7 +427,8 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     auto t0 = steadyClock::now();
     P_.n = dem_->gather(P_.x, P_.v, P_.r);
     const label n = P_.n;
-    hadParticles_ = hadParticles_ || nParticles() > 0;
+    nLive_ = std::count_if(P_.r.begin(), P_.r.begin() + n, [](double r){ return r > 0; });
+    hadParticles_ = hadParticles_ || nLive_ > 0;
     // a NaN/Inf particle stops here, before it is located or enters the drag
     // (the start-up exchange comes before the first DEM interval)
     guard_.checkParticles(dem_->step(), P_, [this](bool finite){ return writeLastState(finite, started_); });

@@ -100,7 +100,8 @@ private:
                                            // may insert them later)
     scalar emptiedAt_ = -1;                // gas time at which the last one left [s]
 
-    //- Number of particles in the DEM (the last gathered state)
+    label nLive_ = 0;                      // particles in the DEM at the last exchange
+    //- Number of particles in the DEM (the last gathered state, counted once per exchange)
     label nParticles() const;
     //- The coupling's record of a checkpoint, <case>/<time>/cfdDemState (an OpenFOAM
     //  dictionary: demStep, particles, bedEmptiedAt), written before liggghts.restart
