@@ -5,8 +5,10 @@
 # and in.fluidize (the coupled run, read by cfdDemFoam through couplingProperties).
 # Each variant (dry, wet, ...) runs in its own folder run/<label>/ made from the case.
 #
-# The Allrun sets, before calling these functions:
+# The Allrun reads the case's caseParameters with bed_params, which sets (or a script sets
+# them itself before calling these functions):
 #   BED_N BED_LX BED_LY BED_LZ   particles, bed size [m] (must match system/blockMeshDict)
+#   BED_D BED_RHO                particle diameter [m], density [kg/m3] (default 0.001, 2500)
 #   BED_TSETTLE BED_DT           settling time, DEM time step of the coupled run [s]
 #   BED_SETTLE_DT                DEM time step of the settling (default BED_DT): a coupled run
 #                                at a larger dt can start from the bed settled at the reference dt
@@ -17,6 +19,9 @@
 #   BED_OVERLAP BED_GAP BED_WALL BED_BYWEIGHT
 #                                the wet runs' bridge conventions (contact-wet*.liggghts):
 #                                hold|none, full|half, seed|bounded, 0|1 (default: as printed)
+#   BED_PHI BED_PHI2 BED_CONVENTION BED_VARIANTS BED_TGAS BED_U
+#                                the wet runs' liquid per atom type, their bridge reading,
+#                                the runs of the case, the gas time [s] and velocity [m/s]
 #   BED_SETTLE_CONTACT BED_SETTLE_PHI
 #                                settle wet (e.g. contact-wet.liggghts and its phi, with the
 #                                conventions above) instead of dry (default contact.liggghts)
@@ -24,8 +29,36 @@
 : "${CFDDEM_ROOT:?source etc/cfddem.sh first (./cfddem run does it)}"
 BED_COMMON=$CFDDEM_ROOT/cases/common
 BED_PY=${CFDDEM_PYTHON:-/usr/bin/python3}
+BED_D=${BED_D:-0.001} BED_RHO=${BED_RHO:-2500}
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
+
+# bed_params <case>: read and check <case>/caseParameters (tools/cfddem/case/parameters.py),
+# set the BED_* variables from it and write (or check) the case files that repeat a value:
+# system/blockMeshDict, 0/U, endTime/deltaT/writeInterval of system/controlDict, the
+# couplingInterval of constant/couplingProperties. An error names the file and the entry.
+bed_params() {
+    local out
+    out=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" shell "$1") || exit 2
+    eval "$out"
+    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" generate "$1" || exit 2
+}
+
+# bed_gas_density <case>: rho of <case>/constant/transportProperties [kg/m3]
+bed_gas_density() {
+    local rho
+    rho=$(sed -n 's/^ *rho *\([0-9.eE+-]*\);.*/\1/p' "$1/constant/transportProperties")
+    [ -n "$rho" ] || bed_die "$1/constant/transportProperties: no 'rho <value>;' entry"
+    echo "$rho"
+}
+
+# bed_weight_per_area <case>: the bed's buoyant weight per base area W/A [Pa], with the gas
+# density of <case>/constant/transportProperties
+bed_weight_per_area() {
+    local rho
+    rho=$(bed_gas_density "$1") || exit 1
+    "$BED_PY" -c "import math; print($BED_N*$BED_RHO*math.pi*$BED_D**3/6*9.81*(1-$rho/$BED_RHO)/($BED_LX*$BED_LY))"
+}
 
 # the DEM time step of the settling: BED_SETTLE_DT, else the run's BED_DT
 bed_settle_dt() { echo "${BED_SETTLE_DT:-$BED_DT}"; }
@@ -54,14 +87,15 @@ bed_convention() {
 # by every case with the same bed (cases/common/settled/<parameters>/, or under
 # $BED_SETTLED_ROOT when set)
 bed_settle_dir() {
-    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt$(bed_settle_dt)$(bed_settle_wet)"
+    echo "${BED_SETTLED_ROOT:-$BED_COMMON/settled}/N${BED_N}_d${BED_D}_rho${BED_RHO}_${BED_LX}x${BED_LY}x${BED_LZ}_t${BED_TSETTLE}_dt$(bed_settle_dt)$(bed_settle_wet)"
 }
 
 # bed_settle_wet: "" for a dry settling, else a tag of its contact file, liquid and conventions
 bed_settle_wet() {
     local c=${BED_SETTLE_CONTACT:-contact.liggghts}
     [ "$c" = contact.liggghts ] && return 0
-    echo "_${c%.liggghts}_phi${BED_SETTLE_PHI:?BED_SETTLE_PHI: the liquid of the wet settling}_$(bed_conventions | tr ' ' '-')"
+    local p2=${BED_SETTLE_PHI2:-${BED_SETTLE_PHI:-}}
+    echo "_${c%.liggghts}_phi${BED_SETTLE_PHI:?BED_SETTLE_PHI: the liquid of the wet settling}$([ "$p2" = "$BED_SETTLE_PHI" ] || echo "-$p2")_$(bed_conventions | tr ' ' '-')"
 }
 
 # bed_conventions: "overlap gap wall byweight" of the wet runs
@@ -73,7 +107,11 @@ bed_conventions() { echo "${BED_OVERLAP:-hold} ${BED_GAP:-full} ${BED_WALL:-seed
 bed_settle() {
     local dir=$1
     local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
-    local key="N=$BED_N Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet)"
+    # the key: every input of the settling, and the scripts it reads (an edited script settles again)
+    local scripts
+    scripts=$(cat "$BED_COMMON/DEM/in.settle" "$BED_COMMON/DEM/materials.liggghts" \
+              "$BED_COMMON/DEM/${BED_SETTLE_CONTACT:-contact.liggghts}" | md5sum | cut -c1-12)
+    local key="N=$BED_N d=$BED_D rho=$BED_RHO Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet) scripts=$scripts"
     local contact=${BED_SETTLE_CONTACT:-contact.liggghts} ov gp wl bw
     read -r ov gp wl bw <<<"$(bed_conventions)"
     mkdir -p "$dir"
@@ -84,9 +122,10 @@ bed_settle() {
     echo "[settle] $BED_N spheres, $BED_TSETTLE s with no gas (LIGGGHTS alone), log $dir/log.settle"
     rm -f "$dir/settled.restart" "$dir/settled.key"
     (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
-        -var N "$BED_N" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
+        -var N "$BED_N" -var diameter "$BED_D" -var density "$BED_RHO" \
+        -var particleVolume "$("$BED_PY" -c "import math; print('%.7g' % (math.pi/6*$BED_D**3))")" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
         -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" \
-        -var contact "$contact" -var phi "${BED_SETTLE_PHI:-0}" -var mikamiOverlap "$ov" -var mikamiGap "$gp" \
+        -var contact "$contact" -var phi "${BED_SETTLE_PHI:-0}" -var phi2 "${BED_SETTLE_PHI2:-${BED_SETTLE_PHI:-0}}" -var mikamiOverlap "$ov" -var mikamiGap "$gp" \
         -var mikamiWall "$wl" -var liquidByWeight "$bw" > "$dir/screen.settle" 2>&1) \
         || bed_die "settling failed, see $dir/log.settle"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
@@ -94,15 +133,31 @@ bed_settle() {
     echo "$key" > "$dir/settled.key"
 }
 
+# bed_record <rundir> <variant> <phi> <phi2> <convention> <gas time>: every input of one
+# run as <rundir>/inputs.json (the report copies it into summary.json)
+bed_record() {
+    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" record "$1" variant="$2" \
+        nParticles="$BED_N" particleDiameter="$BED_D" particleDensity="$BED_RHO" \
+        bedSize="$BED_LX $BED_LY $BED_LZ" cells="${BED_CELLS:-}" gasVelocity="${BED_U:-}" \
+        liquidContent="$3 $4" bridgeConvention="$5" bridgeKeywords="$( [ -n "$5" ] && bed_conventions)" \
+        settleTime="$BED_TSETTLE" settleTimeStep="$(bed_settle_dt)" gasTime="$6" demTimeStep="$BED_DT" \
+        couplingInterval="$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$1/constant/couplingProperties")" \
+        dumpSteps="$BED_DUMP" vtkSteps="$BED_VTK" laceyBlock="$BED_BLOCK" \
+        caseParameters="${BED_PARAMETERS:-}" settledBed="$(bed_settle_dir)" \
+        || bed_die "could not write $1/inputs.json"
+}
+
 # bed_settle_steps: the DEM step at which the coupled run starts (the end of the settling)
 bed_settle_steps() { "$BED_PY" -c "print(round($BED_TSETTLE/$(bed_settle_dt)))"; }
 
-# bed_prepare <case> <rundir> <contact file> <phi> <restart> [endTime]
-# Make the run folder from the OpenFOAM case, with the coupled DEM script and its parameters.
+# bed_prepare <case> <rundir> <contact file> <phi> <restart> [endTime] [phi2]
+# Make the run folder from the OpenFOAM case, with the coupled DEM script and its parameters
+# (phi, phi2: the liquid of atom types 1 and 2; phi2 defaults to phi).
 bed_prepare() {
-    local case=$1 run=$2 contact=$3 phi=$4 restart=$5 endTime=${6:-}
+    local case=$1 run=$2 contact=$3 phi=$4 restart=$5 endTime=${6:-} phi2=${7:-$4}
     rm -rf "$run"; mkdir -p "$run/DEM/post"
     cp -r "$case/0" "$case/constant" "$case/system" "$run/"
+    [ -f "$case/caseParameters" ] && cp "$case/caseParameters" "$run/"
     cp "$BED_COMMON"/DEM/*.liggghts "$BED_COMMON/DEM/in.fluidize" "$run/DEM/"
     local ci
     if [ -n "${BED_CI:-}" ]; then
@@ -120,6 +175,9 @@ variable Lx               equal $BED_LX
 variable Ly               equal $BED_LY
 variable contact          string $contact
 variable phi              equal $phi
+variable phi2             equal $phi2
+variable particleRadius   equal $("$BED_PY" -c "print('%.12g' % ($BED_D/2))")
+variable particleDensity  equal $BED_RHO
 variable dt               equal $BED_DT
 variable couplingInterval equal $ci
 variable dumpEvery        equal $BED_DUMP
@@ -205,7 +263,7 @@ bed_run() {
     local run=$1 label=$2 tend=$3 resume=${4:-}
     local col
     # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
-    col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*1e-9/6/($BED_LX*$BED_LY))")
+    col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*$BED_D**3/6/($BED_LX*$BED_LY))")
     # BED_NP > 1: in parallel (the run folder decomposed: processor*/)
     local solver=(cfdDemFoam)
     [ "${BED_NP:-1}" -gt 1 ] && solver=(mpirun -np "$BED_NP" cfdDemFoam -parallel)
@@ -217,9 +275,9 @@ bed_run() {
     fi
     local pid=$!
     # shellcheck disable=SC2086
-    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/monitor.py" "$run" --label "$label" \
+    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/post/monitor.py" "$run" --label "$label" \
         --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
-        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --pid "$pid" --poll 5 \
+        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --density "$BED_RHO" --rho-gas "$(bed_gas_density "$run")" --pid "$pid" --poll 5 \
         ${resume:+--resume-step "$resume"} || true
     local rc=0
     wait "$pid" || rc=$?

@@ -1,25 +1,24 @@
-# The seed paper's bed (Table I), shared by fluidized-bed-dry and fluidized-bed-wet.
-#   25,000 spheres, d = 1.0 mm, 2500 kg/m3, in a 64 x 8 x 800 mm bed; 16 x 2 x 200 cells of
-#   4 mm (the paper gives no cell size: 4 mm = 4 d is the usual CFD-DEM choice, cell/particle
-#   volume 122, and 2 x 2 x 2 cells = 8 mm Lacey blocks as the paper's group used);
-#   settled 0.5 s with no gas, then gas at 1.6 m/s; DEM dt 1e-6 s, couplingInterval 100.
-# The settling (LIGGGHTS alone, mostly a packed bed: 4.2e6 particle-steps/s on one core) runs
-# at dt 5e-6 s, 18 steps per collision: at 1e-6 s it would take about 50 min of one core (measured: 601 s for 1e5 steps at 5e-6 s) for an
-# initial condition. Every coupled run, at whatever dt, starts from this one settled bed.
-BED_N=25000 BED_LX=0.064 BED_LY=0.008 BED_LZ=0.8
-BED_TSETTLE=0.5 BED_SETTLE_DT=5e-6  # the settling runs at dt 5e-6 s whatever the coupled dt (see below)
-BED_BLOCK="0.008 0.008 0.008"
-
-# paper_set_dt <dt> [ci]: DEM dt of the coupled run; couplingInterval (default: the CFD step
-# stays 1e-4 s); particle dumps every 0.02 s and VTK every 0.1 s of simulated time whatever dt.
-# The README's speed-versus-error study chose dt 5e-6 s (couplingInterval 20).
+# The seed paper's bed cases, fluidized-bed-dry and fluidized-bed-wet: their parameters are
+# in each case's caseParameters (Table I plus the documented choices: 4 mm cells = 4 d, the
+# paper gives none, cell/particle volume 122; 2 x 2 x 2 cells = 8 mm Lacey blocks as the
+# paper's group used; settled 0.5 s with no gas, then gas at 1.6 m/s; DEM dt 1e-6 s,
+# couplingInterval 100). The settling (LIGGGHTS alone, mostly a packed bed: 4.2e6
+# particle-steps/s on one core) runs at settleTimeStep 5e-6 s, 18 steps per collision: at
+# 1e-6 s it would take about 50 min of one core (measured: 601 s for 1e5 steps at 5e-6 s)
+# for an initial condition. Every coupled run, at whatever dt, starts from this one settled bed.
+#
+# paper_set_dt <dt> [ci]: another DEM dt of the coupled run than caseParameters'; the
+# couplingInterval (default: the CFD step of caseParameters stays); the particle dumps and
+# VTK files keep their intervals in simulated time (dumpInterval, vtkInterval).
+# The speed-versus-error study (docs/validation.md) chose dt 5e-6 s (couplingInterval 20).
 paper_set_dt() {
+    local cfd
+    cfd=$("$BED_PY" -c "print($BED_DT*$BED_CI)")
     BED_DT=$1
-    BED_CI=${2:-$("$BED_PY" -c "print(max(1, round(1e-4/$1)))")}
-    BED_DUMP=$("$BED_PY" -c "print(round(0.02/$1))")
-    BED_VTK=$("$BED_PY" -c "print(round(0.1/$1))")
+    BED_CI=${2:-$("$BED_PY" -c "print(max(1, round($cfd/$1)))")}
+    BED_DUMP=$("$BED_PY" -c "print(max(1, round($BED_DUMP_S/$1)))")
+    BED_VTK=$("$BED_PY" -c "print(max(1, round($BED_VTK_S/$1)))")
 }
-paper_set_dt 1e-6 100
 
 # paper_options "$@": the options every paper Allrun takes; sets PAPER_END (fluidization
 # time, empty: the case's endTime) and PAPER_REST (the arguments it did not know);
@@ -53,8 +52,8 @@ paper_report() {
     while [ $# -gt 1 ]; do runs+=(--run "$1" "$2"); shift 2; done
     local tend W_A
     tend=$(sed -n 's/^endTime *\([0-9.eE+-]*\);.*/\1/p' "${runs[2]}/system/controlDict")
-    W_A=$("$BED_PY" -c "print($BED_N*2500*3.14159265358979*1e-9/6*9.81*(1-1.205/2500)/($BED_LX*$BED_LY))")
-    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem_post/report.py" "${runs[@]}" --out "$out" \
-        --dt "$BED_DT" --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --t-fluidize "$BED_TSETTLE" --weight-per-area "$W_A" --zmax 0.25 \
+    W_A=$(bed_weight_per_area "${runs[2]}")
+    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/post/report.py" "${runs[@]}" --out "$out" \
+        --dt "$BED_DT" --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --t-fluidize "$BED_TSETTLE" --weight-per-area "$W_A" --zmax "$("$BED_PY" -c "print(min($BED_LZ, 0.25*$BED_LZ/0.8))")" \
         --snapshots $("$BED_PY" -c "t0=$BED_TSETTLE;T=$tend;print(*[round(t0+f*T,3) for f in (0,0.05,0.1,0.25,0.5,1.0)])")
 }

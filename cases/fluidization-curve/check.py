@@ -24,8 +24,8 @@ import math
 import os
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+from cfddem.case import casekit as ck
 
 np2 = "--np2" in sys.argv
 

@@ -16,8 +16,8 @@ import os
 import shutil
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+from cfddem.case import casekit as ck
 
 BED = dict(N=1000, Lx=0.008, Ly=0.008, H=0.1)
 short, np2 = "--short" in sys.argv, "--np2" in sys.argv

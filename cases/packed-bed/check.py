@@ -3,8 +3,8 @@
 import os
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+from cfddem.case import casekit as ck
 
 case = os.path.join(here, "bed")
 chk = ck.Checks()

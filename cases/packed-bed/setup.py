@@ -5,8 +5,8 @@ enters at superficial velocities 0.1, 0.2, 0.3 m/s.   usage: setup.py [--short]"
 import os
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+from cfddem.case import casekit as ck
 
 short = "--short" in sys.argv
 levels = ((0.1, 0.01), (0.3, 0.01)) if short else ((0.1, 0.02), (0.2, 0.02), (0.3, 0.02))

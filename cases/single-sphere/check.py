@@ -3,8 +3,8 @@
 import math
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from cfddem.case import casekit as ck
 
 here = os.path.dirname(os.path.abspath(__file__))
 R = 0.0005

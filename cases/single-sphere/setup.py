@@ -12,8 +12,8 @@ usage: setup.py [--short]      (--short: the test's shorter runs)
 import math
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from cfddem.case import casekit as ck
 
 short = "--short" in sys.argv
 here = os.path.dirname(os.path.abspath(__file__))

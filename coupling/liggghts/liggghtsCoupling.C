@@ -44,7 +44,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     {
         "demScript", "couplingInterval", "voidage", "drag", "modelType",
         "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
-        "gasVelocity", "guard", "allowDemOutsideMesh"
+        "gasVelocity", "guard", "allowDemOutsideMesh", "allowDemInsideMesh"
     };
     static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
@@ -211,30 +211,54 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
             << " differs from couple_every " << dem_->coupleEvery()
             << " of fix couple/cfd in " << script << exit(FatalIOError);
     }
-    // the CFD mesh must contain the DEM domain (else particles leave the gas unnoticed)
+    // the DEM domain must be the CFD mesh's box: particles beyond the mesh get no gas force,
+    // and where the mesh reaches beyond the DEM walls the gas bypasses the bed
     {
         double lo[3], hi[3];
         dem_->box(lo, hi);
         const boundBox& bb = mesh.bounds();
         const scalar tol = 1e-9*mag(bb.span());
-        bool inside = true;
+        bool inside = true, fills = true;
         for (direction d = 0; d < 3; ++d)
         {
             inside = inside && lo[d] >= bb.min()[d] - tol && hi[d] <= bb.max()[d] + tol;
+            fills = fills && lo[d] <= bb.min()[d] + tol && hi[d] >= bb.max()[d] - tol;
         }
+        const auto domain = [&]()
+        {
+            OStringStream os;
+            os << "(" << lo[0] << " " << lo[1] << " " << lo[2] << ") (" << hi[0] << " " << hi[1]
+               << " " << hi[2] << ")";
+            return os.str();
+        };
         if (!inside && dict.getOrDefault<Switch>("allowDemOutsideMesh", false))
         {
             WarningInFunction
-                << "the DEM domain of " << script << " reaches beyond the CFD mesh " << bb
+                << "the DEM domain " << domain().c_str() << " of " << script << " reaches beyond the CFD mesh " << bb
                 << " (allowDemOutsideMesh true): particles there get no gas force" << endl;
         }
         else if (!inside)
         {
             FatalIOErrorInFunction(dict)
-                << "Entry 'demScript': the DEM domain (" << lo[0] << " " << lo[1] << " " << lo[2]
-                << ") (" << hi[0] << " " << hi[1] << " " << hi[2] << ") of " << script
+                << "Entry 'demScript': the DEM domain " << domain().c_str() << " of " << script
                 << " is not inside the CFD mesh " << bb << " (constant/polyMesh);"
                 << " set allowDemOutsideMesh true if that is meant"
+                << exit(FatalIOError);
+        }
+        if (!fills && dict.getOrDefault<Switch>("allowDemInsideMesh", false))
+        {
+            WarningInFunction
+                << "the DEM domain " << domain().c_str() << " of " << script << " is smaller than the CFD mesh " << bb
+                << " (allowDemInsideMesh true): the gas flows past the particles' walls" << endl;
+        }
+        else if (!fills)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'demScript': the DEM domain " << domain().c_str() << " of " << script
+                << " does not fill the CFD mesh " << bb << " (constant/polyMesh): the gas would"
+                << " bypass the bed between the DEM walls and the mesh's. Make the DEM box"
+                << " (create_box / read_restart) and the mesh the same, or set allowDemInsideMesh"
+                << " true if that is meant"
                 << exit(FatalIOError);
         }
     }

@@ -22,8 +22,8 @@ import time
 import resource
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(root, "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(root, "tools"))
+from cfddem.case import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
 steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000

@@ -29,7 +29,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from cfddem_post.plots import read_csv  # noqa: E402
+from cfddem.post.plots import read_csv  # noqa: E402
 import numpy as np  # noqa: E402
 
 BUDGET = {"dp": 0.05, "height": 0.05, "lacey": 0.05}
@@ -137,7 +137,7 @@ def run_one(name, run, env, tgas):
     ts = float(env["BED_TSETTLE"])
     # the coupled run's steps count on from the end of the settling (at BED_SETTLE_DT)
     dt = SETTINGS[name][0]
-    mon = [os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3"), os.path.join(ROOT, "tools/cfddem_post/monitor.py"), run,
+    mon = [os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3"), os.path.join(ROOT, "tools/cfddem/post/monitor.py"), run,
            "--t-start", str(ts), "--step0", str(round(ts / float(env["BED_SETTLE_DT"]))), "--dt", str(dt),
            "--t-gas", str(ts), "--t-end", str(ts + tgas), "--block", *env["BED_BLOCK"].split(),
            "--box", "0", env["BED_LX"], "0", env["BED_LY"], "0", env["BED_LZ"], "--gas-column", str(col)]

@@ -46,8 +46,8 @@ import numpy as np
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from cfddem_post import plots                      # noqa: E402
-from cfddem_post.report import mixing_time          # noqa: E402
+from cfddem.post import plots                      # noqa: E402
+from cfddem.post.report import mixing_time          # noqa: E402
 
 RESULTS = os.path.join(ROOT, "tests", "benchmarks", "results")
 CSV = os.path.join(RESULTS, "wet-regime.csv")

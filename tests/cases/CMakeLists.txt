@@ -7,3 +7,11 @@ cfddem_add_test(cases_agglomerates LABEL cases TIMEOUT 60
 # the default case's short form: settling, dry and wet coupled runs at once (2 cores)
 cfddem_add_test(cases_quickstart_short LABEL cases TIMEOUT 2400 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_quickstart.py)
+# a user's own study: the quickstart copied outside the repository, caseParameters changed
+# (bed, gas velocity, particles, liquid per layer), run short; and the set-up mistakes that
+# must stop it (typo, hand-made mesh or inlet that disagree, too few Lacey samples, a DEM box
+# narrower than the mesh)
+cfddem_add_test(cases_user_case LABEL cases TIMEOUT 900
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_user_case.py run)
+cfddem_add_test(cases_user_case_mismatch LABEL cases TIMEOUT 900
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_user_case.py mismatch)

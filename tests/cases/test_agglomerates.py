@@ -1,4 +1,4 @@
-"""Liquid-bridge agglomerates (tools/cfddem_post/agglomerates.py) on synthetic bridge graphs
+"""Liquid-bridge agglomerates (tools/cfddem/post/agglomerates.py) on synthetic bridge graphs
 with hand-counted components: chains joined by a link listed once, a ring listed once per
 pair, a star listed from both sides, a pair, isolated particles, a partner id missing
 from the dump, an overflowed partner list, walls, a dry dump; the same snapshot built in
@@ -14,9 +14,9 @@ import numpy as np
 root = os.environ.get("CFDDEM_ROOT", "../..")
 work = os.environ.get("CFDDEM_TEST_WORK", ".")
 sys.path.insert(0, os.path.join(root, "tools"))
-from cfddem_post import agglomerates as ag  # noqa: E402
-from cfddem_post.agglomerates import components, bridge_pairs, agglomerate_stats  # noqa: E402
-from cfddem_post.dumps import Snapshot, read_dump  # noqa: E402
+from cfddem.post import agglomerates as ag  # noqa: E402
+from cfddem.post.agglomerates import components, bridge_pairs, agglomerate_stats  # noqa: E402
+from cfddem.post.dumps import Snapshot, read_dump  # noqa: E402
 
 failures = []
 checks = 0
@@ -340,7 +340,7 @@ check("25,000-particle chain in random order: one component, < 1 s",
       lab.max() == 0 and t_chain < 1.0, "%.3f s" % t_chain)
 
 # -------------------------------------------------------------------------------- plots
-from cfddem_post import plots  # noqa: E402
+from cfddem.post import plots  # noqa: E402
 small, _ = lattice_bed(nx=32, ny=4, nz=40, keep=0.45, seed=2)
 sparse, _ = lattice_bed(nx=32, ny=4, nz=40, keep=0.25, seed=3)
 drysmall = Snapshot(0, small.box, BASE, small.data[:, :len(BASE)].copy())

@@ -4,7 +4,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", "../.."), "tools"))
-from cfddem_post.lacey import lacey_index, lacey_from_counts, LaceyError  # noqa: E402
+from cfddem.post.lacey import lacey_index, lacey_from_counts, LaceyError  # noqa: E402
 
 failures = []
 

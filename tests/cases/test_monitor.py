@@ -48,7 +48,7 @@ with open(os.path.join(pdir, "surfaceFieldValue.dat"), "w") as f:
         t = k * 1e-3
         f.write("%g %g\n" % (t, 400.0 if t < 0.03 - 1e-12 else 520.0))
 
-cmd = [sys.executable, os.path.join(root, "tools", "cfddem_post", "monitor.py"), case,
+cmd = [sys.executable, os.path.join(root, "tools", "cfddem", "post", "monitor.py"), case,
        "--t-start", "0.5", "--t-end", "0.6", "--block", "0.008", "0.008", "0.008",
        "--box", "0", str(Lx), "0", str(Ly), "0", "0.04",
        "--t-gas", "0.5", "--rho-gas", "1.2", "--gas-column", "0.1"]
@@ -91,13 +91,13 @@ if len(rows) == 2:
           abs(float(rows[0]["bed_height"]) - h) < 1e-6, rows[0]["bed_height"])
 # the report: mixing time rule (hand values), PNGs and summary written
 sys.path.insert(0, os.path.join(root, "tools"))
-from cfddem_post.report import mixing_time  # noqa: E402
+from cfddem.post.report import mixing_time  # noqa: E402
 check("mixing time: last crossing above 0.8", mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, 0.7, 0.85, 0.9]) == 3.0,
       mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, 0.7, 0.85, 0.9]))
 check("mixing time: not reached when the end is below 0.8",
       mixing_time([0, 1, 2], [0.1, 0.9, 0.7]) is None, "None")
 out = os.path.join(work, "report")
-p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem_post", "report.py"),
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
                     "--run", "dry", case, "--out", out, "--t-start", "0.5", "--snapshots", "0.5", "0.55"],
                    capture_output=True, text=True)
 print(p.stdout, p.stderr)

@@ -19,7 +19,7 @@ import numpy as np
 root = os.environ["CFDDEM_ROOT"]
 work = os.environ.get("CFDDEM_TEST_WORK", os.getcwd())
 sys.path.insert(0, os.path.join(root, "tools"))
-from cfddem_post.plots import read_csv  # noqa: E402
+from cfddem.post.plots import read_csv  # noqa: E402
 
 case = os.path.join(work, "quickstart")
 if os.environ.get("CFDDEM_REUSE_RUN"):

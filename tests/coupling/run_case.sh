@@ -7,7 +7,7 @@ rm -rf "$CFDDEM_TEST_WORK/$name"
 mkdir -p "$CFDDEM_TEST_WORK/cases"
 rm -rf "$CFDDEM_TEST_WORK/cases/$name"
 cp -r "$CFDDEM_ROOT/cases/$name" "$CFDDEM_TEST_WORK/cases/$name"
-# the case scripts find etc/ and coupling/tools two levels up
+# the case scripts find etc/ and tools/ (cfddem.case) two levels up
 ln -sfn "$CFDDEM_ROOT/etc" "$CFDDEM_TEST_WORK/etc"
 ln -sfn "$CFDDEM_ROOT/coupling" "$CFDDEM_TEST_WORK/coupling"
 exec "$CFDDEM_TEST_WORK/cases/$name/Allrun" "$@"

@@ -3,8 +3,8 @@ its first step with a message naming the file and the entry; the well-formed
 case runs.  Both the solver's and the model's keys are accepted."""
 import os
 import sys
-sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "tools"))
+from cfddem.case import casekit as ck
 
 chk = ck.Checks()
 lo, hi, n = (0, 0, 0), (0.02, 0.02, 0.04), (5, 5, 10)

@@ -9,8 +9,8 @@ import math
 import os
 import re
 import sys
-sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "tools"))
+from cfddem.case import casekit as ck
 
 nprocs = int(sys.argv[1]) if len(sys.argv) > 1 else 1
 chk = ck.Checks()

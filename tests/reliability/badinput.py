@@ -18,8 +18,8 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "tools"))
+from cfddem.case import casekit as ck
 
 LO, HI, NCELL = (0, 0, 0), (0.01, 0.01, 0.02), (2, 2, 4)
 DT, N = 1e-5, 10

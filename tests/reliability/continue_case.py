@@ -27,8 +27,8 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "tools"))
+from cfddem.case import casekit as ck
 
 ROOT = os.environ["CFDDEM_ROOT"]
 chk = ck.Checks()

@@ -7,8 +7,8 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "tools"))
+from cfddem.case import casekit as ck
 
 chk = ck.Checks()
 # wall-clock limit of one solver run [s]; CFDDEM_TIMEOUT_SCALE stretches every limit on a

@@ -29,8 +29,8 @@ import shutil
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "coupling", "tools"))
-import casekit as ck
+sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "tools"))
+from cfddem.case import casekit as ck
 
 chk = ck.Checks()
 

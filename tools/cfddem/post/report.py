@@ -15,10 +15,10 @@ import os
 import sys
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from cfddem_post import plots                         # noqa: E402
-from cfddem_post.dumps import read_dump, dump_files   # noqa: E402
-from cfddem_post import agglomerates as agg            # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.post import plots                         # noqa: E402
+from cfddem.post.dumps import read_dump, dump_files   # noqa: E402
+from cfddem.post import agglomerates as agg            # noqa: E402
 
 
 def mixing_time(t, M, threshold=0.8):
@@ -90,6 +90,14 @@ def main(argv=None):
         for k in agg.CONTRACT_KEYS:
             v = np.asarray(d.get(k, [np.nan]))
             summary[label][k + "_final"] = finite_or_none(v[-1]) if len(v) else None
+        # every input of the run (written by the case's Allrun: bedcase.sh bed_record)
+        inputs = os.path.join(case, "inputs.json")
+        if os.path.exists(inputs):
+            with open(inputs) as f:
+                summary[label]["inputs"] = json.load(f)
+        summary[label]["weight_per_area_Pa"] = a.weight_per_area
+        summary[label]["time_base"] = "t: simulated time from the start of the settling; the gas starts at t_gas_start_s"
+        summary[label]["t_gas_start_s"] = t_fl
     hl = {"lacey": [(0.8, "M = 0.8")]}
     if a.weight_per_area:
         hl["dp_bed"] = [(a.weight_per_area, "W/A")]

@@ -224,8 +224,8 @@ def agglomerate_stats(snap):
 
 
 def main(argv=None):
-    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    from cfddem_post.dumps import read_dump
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+    from cfddem.post.dumps import read_dump
     for path in (argv if argv is not None else sys.argv[1:]):
         for snap in read_dump(path):
             print(json.dumps(dict(file=path, step=snap.step, particles=len(snap),

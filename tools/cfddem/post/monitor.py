@@ -17,15 +17,15 @@ import sys
 import time
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from cfddem_post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
-from cfddem_post.lacey import lacey_index, LaceyError        # noqa: E402
-from cfddem_post.bed import bed_height, mean_kinetic_energy  # noqa: E402
-from cfddem_post.agglomerates import agglomerate_stats, CONTRACT_KEYS  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
+from cfddem.post.lacey import lacey_index, LaceyError        # noqa: E402
+from cfddem.post.bed import bed_height, mean_kinetic_energy  # noqa: E402
+from cfddem.post.agglomerates import agglomerate_stats, CONTRACT_KEYS  # noqa: E402
 
 # agglomerate columns (wet runs whose dumps carry the bridge partners; empty otherwise):
 # agglomerates of >= 2 and >= 10 particles, the largest one's share of the bed, the mean
-# agglomerate size by particle (cfddem_post/agglomerates.py)
+# agglomerate size by particle (cfddem/post/agglomerates.py)
 COLUMNS = ["t", "lacey", "lacey_samples", "particles_per_sample", "bed_height",
            "mean_ke", "particles", "dp_bed", "bridges"] + list(CONTRACT_KEYS)
 
