@@ -57,6 +57,11 @@ public:
     //- Select from couplingProperties' `couplingModel` entry
     static autoPtr<couplingModel> New(const dictionary& dict, const fvMesh& mesh);
 
+    //- True for a keyword of a CFDEMcoupling couplingProperties that no model
+    //  here reads (voidFractionModel, twoWayMPIProps, ...); such a file is
+    //  converted by `cfddem import-cfdem <case>` (coupling/tools/import_cfdem.py)
+    static bool cfdemKey(const word& key);
+
     virtual ~couplingModel() = default;
 
     //- Advance the particle phase over the current CFD step and set

@@ -55,6 +55,10 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
                 << "Unknown entry '" << e.keyword() << "' in " << d.name()
                 << " (couplingModel liggghts); known entries: "
                 << flatOutput(modelKeys) << " and, for the solver, " << flatOutput(solverKeys)
+                << (cfdemKey(e.keyword())
+                    ? ". This looks like a CFDEMcoupling couplingProperties: convert it"
+                      " with `cfddem import-cfdem <case>`"
+                    : "")
                 << exit(FatalIOError);
         }
     }
