@@ -1,0 +1,166 @@
+"""CFDEMcoupling migration (tests/cases/cfdem-settling): the un-imported CFDEM case is
+refused by cfdDemFoam with a pointer to `cfddem import-cfdem`; the import writes our
+couplingProperties (original kept as .cfdem); the imported case runs and the sphere
+settles at the terminal velocity of the Di Felice drag, solved here by bisection.
+Import variants a CFDEM user meets (bigParticle, couple_every != couplingInterval, a
+smoothing model, Archimedes with model B) fail naming the file and the entry and write
+nothing; Archimedes/gradPForce with model A are accepted with a note."""
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+root = os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(os.path.abspath(__file__)), "../.."))
+sys.path.insert(0, os.path.join(root, "coupling", "tools"))
+import casekit as ck
+
+chk = ck.Checks()
+src = os.path.join(root, "tests", "cases", "cfdem-settling")
+cfddem = os.path.join(root, "cfddem")
+
+
+def fresh(name):
+    d = os.path.join(ck.work_dir(name), "cfdem-settling")
+    shutil.copytree(src, d)
+    return d
+
+
+def edit(path, old, new):
+    s = open(path).read()
+    assert old in s, (path, old)
+    open(path, "w").write(s.replace(old, new))
+
+
+def import_case(case):
+    p = subprocess.run([cfddem, "import-cfdem", case], capture_output=True, text=True)
+    return p.returncode, p.stdout + p.stderr
+
+
+def foam_entries(path):
+    """top-level 'key value;' lines of a flat dictionary"""
+    out = {}
+    for line in open(path):
+        m = re.match(r'^(\w+)\s+("?[^";]*"?)\s*;', line)
+        if m:
+            out[m.group(1)] = m.group(2).strip('"')
+    return out
+
+
+# 1. cfdDemFoam on the CFDEM file as it is: stopped before the first step, hint to import
+case = fresh("raw")
+cfd = os.path.join(case, "CFD")
+ck.run(["blockMesh"], cfd, "log.blockMesh")
+rc, out = ck.run([ck.build_bin("cfdDemFoam")], cfd, "log.cfdDemFoam", check=False)
+print("[raw CFDEM file] exit", rc, [l.strip() for l in out.splitlines() if "import-cfdem" in l][:1])
+chk.true("un-imported CFDEM case: cfdDemFoam exits non-zero", rc != 0, f"(exit {rc})")
+chk.true("un-imported CFDEM case: the message says to run cfddem import-cfdem",
+         "cfddem import-cfdem" in out and "CFDEMcoupling" in out)
+chk.true("un-imported CFDEM case: stopped before LIGGGHTS started",
+         not os.path.exists(os.path.join(cfd, "log.liggghts")))
+# ... and with couplingModel liggghts added by hand: the unknown-entry check gives the hint
+cp = os.path.join(cfd, "constant", "couplingProperties")
+edit(cp, "modelType B;", "couplingModel liggghts;\nmodelType B;")
+rc, out = ck.run([ck.build_bin("cfdDemFoam")], cfd, "log.cfdDemFoam2", check=False)
+chk.true("CFDEM file + couplingModel liggghts: refused, unknown entry named, hint to import",
+         rc != 0 and "Unknown entry 'voidFractionModel'" in out and "cfddem import-cfdem" in out,
+         f"(exit {rc})")
+
+# 2. the import
+case = fresh("run")
+cfd = os.path.join(case, "CFD")
+cp = os.path.join(cfd, "constant", "couplingProperties")
+original = open(cp).read()
+rc, out = import_case(cfd)
+print(out)
+chk.true("import: exit 0", rc == 0, f"(exit {rc})")
+chk.true("import: the original kept as couplingProperties.cfdem",
+         os.path.isfile(cp + ".cfdem") and open(cp + ".cfdem").read() == original)
+got = foam_entries(cp)
+want = {"couplingModel": "liggghts", "demScript": "../DEM/in.liggghts_run", "couplingInterval": "50",
+        "modelType": "B", "voidage": "divided", "drag": "DiFelice", "alphaMin": "0.3"}
+chk.true("import: the new couplingProperties holds exactly the mapped entries", got == want,
+         f"({got})")
+chk.true("import: a note for each dropped CFDEM selector (locate, IO, averaging, clock, turbulence)",
+         all(f"entry '{k}'" in out for k in ("locateModel", "IOModel", "averagingModel", "clockModel",
+                                             "turbulenceModelType")))
+rc2, out2 = import_case(cfd)
+chk.true("import again: refused (couplingProperties.cfdem exists)", rc2 != 0 and ".cfdem exists" in out2)
+
+# 3. the imported case runs; the sphere reaches the Di Felice terminal velocity
+ck.run(["blockMesh"], cfd, "log.blockMesh")
+rc, out = ck.run([ck.build_bin("cfdDemFoam")], cfd, "log.cfdDemFoam")
+print([l for l in out.splitlines() if "cfdDem timing" in l][0])
+rows = ck.read_table(os.path.join(case, "DEM", "velocity.txt"), by_step=True)
+dt = 5e-6                                            # timestep of DEM/in.liggghts_run
+R, rho_p = 5e-5, 2500.0                              # set group all diameter 0.0001 density 2500
+rho_f, nu = 1.205, 1.49377593360996e-05              # CFD/constant/transportProperties
+mu = rho_f * nu
+Vp = 4 / 3 * math.pi * R ** 3
+eps = 1 - Vp / 0.01 ** 3                             # the sphere's cell (1 cm cubes)
+
+
+def difelice(ur):
+    """Di Felice (1994): total fluid force on a sphere at slip ur and voidage eps"""
+    Re = 2 * R * rho_f * eps * ur / mu
+    cd = (0.63 + 4.8 / math.sqrt(Re)) ** 2
+    chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(Re)) ** 2 / 2)
+    return 0.5 * cd * rho_f * math.pi * R ** 2 * (eps * ur) ** 2 * eps ** (-chi - 1)
+
+
+# terminal velocity: drag = weight - buoyancy (model B gives no buoyancy: +0.03 % in air)
+lo, hi = 1e-6, 10.0
+for _ in range(200):
+    mid = 0.5 * (lo + hi)
+    if difelice(mid) > (rho_p - rho_f) * Vp * ck.G:
+        hi = mid
+    else:
+        lo = mid
+u_t = 0.5 * (lo + hi)
+t_end = rows[-1][0] * dt
+late = [r for r in rows if r[0] * dt >= t_end - 0.05 - 1e-12]
+v_late = sum(-r[2] for r in late) / len(late)
+v_prev = [-r[2] for r in rows if abs(r[0] * dt - (t_end - 0.1)) < 1e-9][0]
+z0, z1 = rows[0][1], rows[-1][1]
+print(f"settling: v over the last 0.05 s {v_late:.6f} m/s, Di Felice terminal velocity {u_t:.6f} m/s "
+      f"(Re {2 * R * rho_f * eps * u_t / mu:.2f}, Stokes {rho_p * 4 * R * R * ck.G / (18 * mu):.4f} m/s), "
+      f"fell {z0 - z1:.4f} m in {t_end:.2f} s")
+chk.rel("settling velocity over the last 0.05 s vs the Di Felice terminal velocity", v_late, u_t, 0.01)
+chk.below("|v(end) - v(end - 0.1 s)| / v(end): terminal reached", abs(-rows[-1][2] - v_prev) / v_late, 0.002)
+chk.true("the drag matters (terminal velocity < 20 % of free fall g t)", u_t < 0.2 * ck.G * t_end)
+
+# 4. import variants: refused, naming file and entry, nothing written; or accepted with a note
+variants = [
+    ("bigParticle", [("CFD/constant/couplingProperties", "voidFractionModel divided;",
+                      "voidFractionModel bigParticle;")],
+     "couplingProperties: entry 'voidFractionModel'", "bigParticle"),
+    ("couple_every mismatch", [("DEM/in.liggghts_run", "couple_every 50 mpi", "couple_every 40 mpi")],
+     "in.liggghts_run: entry 'fix cfd all couple/cfd couple_every 40 mpi'", "couplingInterval 50"),
+    ("smoothing", [("CFD/constant/couplingProperties", "smoothingModel off;",
+                    "smoothingModel constDiffSmoothing;")],
+     "couplingProperties: entry 'smoothingModel'", "constDiffSmoothing not supported"),
+    ("Archimedes with B", [("CFD/constant/couplingProperties", "//Archimedes", "Archimedes")],
+     "couplingProperties: entry 'forceModels'", "Archimedes with modelType B"),
+    ("Archimedes and gradPForce with A", [("CFD/constant/couplingProperties", "//Archimedes", "Archimedes"),
+                                          ("CFD/constant/couplingProperties", "/* gradPForce", "gradPForce /*"),
+                                          ("CFD/constant/couplingProperties", "modelType B;", 'modelType "A";')],
+     None, "in model A the buoyancy"),
+]
+for tag, edits, where, what in variants:
+    case = fresh("variant-" + re.sub(r"\W+", "-", tag))
+    for f, old, new in edits:
+        edit(os.path.join(case, f), old, new)
+    cp = os.path.join(case, "CFD", "constant", "couplingProperties")
+    before = open(cp).read()
+    rc, out = import_case(os.path.join(case, "CFD"))
+    lines = [l for l in out.splitlines() if what in l and ("error" in l) == (where is not None)]
+    print(f"[{tag}] exit {rc}: {lines[0] if lines else out[-300:]}")
+    if where is None:
+        chk.true(f"{tag}: imported, with a note", rc == 0 and lines and "note" in lines[0])
+        chk.true(f"{tag}: modelType A written", foam_entries(cp).get("modelType") == "A")
+        continue
+    chk.true(f"{tag}: non-zero exit", rc != 0, f"(exit {rc})")
+    chk.true(f"{tag}: the error names the file and the entry", any(where in l and "error" in l for l in lines))
+    chk.true(f"{tag}: nothing written", open(cp).read() == before and not os.path.exists(cp + ".cfdem"))
+chk.done()
