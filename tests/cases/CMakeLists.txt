@@ -15,3 +15,7 @@ cfddem_add_test(cases_user_case LABEL cases TIMEOUT 900
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_user_case.py run)
 cfddem_add_test(cases_user_case_mismatch LABEL cases TIMEOUT 900
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_user_case.py mismatch)
+# CFDEMcoupling migration: cfddem import-cfdem on a CFDEM-style settling case, the run
+# against the Di Felice terminal velocity, refused variants (tests/cases/cfdem-settling)
+cfddem_add_test(cases_cfdem_import LABEL cases TIMEOUT 300
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cfdem_import.py)
