@@ -499,8 +499,15 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     tmp<volVectorField> tgradp;
     if (modelType_ == form::A)
     {
-        const vector g = mesh_.foundObject<uniformDimensionedVectorField>("g")
-          ? mesh_.lookupObject<uniformDimensionedVectorField>("g").value() : vector::zero;
+        // the solver's g (constant/g): OpenFOAM v1912 registers it on the Time, not the mesh
+        const objectRegistry& db = mesh_.time();
+        if (!db.foundObject<uniformDimensionedVectorField>("g"))
+        {
+            FatalErrorInFunction
+                << "modelType A needs gravity g (constant/g) registered by the solver; not found"
+                << exit(FatalError);
+        }
+        const vector g = db.lookupObject<uniformDimensionedVectorField>("g").value();
         tgradp = particlePressureGradient(p, Ksl, voidfraction, g);
     }
 

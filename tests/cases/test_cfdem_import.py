@@ -130,6 +130,47 @@ chk.rel("settling velocity over the last 0.05 s vs the Di Felice terminal veloci
 chk.below("|v(end) - v(end - 0.1 s)| / v(end): terminal reached", abs(-rows[-1][2] - v_prev) / v_late, 0.002)
 chk.true("the drag matters (terminal velocity < 20 % of free fall g t)", u_t < 0.2 * ck.G * t_end)
 
+# 3b. model A in water (buoyancy 40 % of the weight): the particles' pressure-gradient force
+# must be the buoyancy once, with the solver's g (a g of zero in the face pressures would
+# double it: the sphere would settle at 0.066 instead of 0.134 m/s)
+case = fresh("water-A")
+cfd = os.path.join(case, "CFD")
+cp = os.path.join(cfd, "constant", "couplingProperties")
+edit(cp, "//Archimedes", "Archimedes")
+edit(cp, "/* gradPForce", "gradPForce /*")
+edit(cp, "modelType B;", 'modelType "A";')
+tp = os.path.join(cfd, "constant", "transportProperties")
+edit(tp, "1.49377593360996e-05;", "1e-06;")
+edit(tp, "1.205;", "1000;")
+edit(os.path.join(case, "DEM", "in.liggghts_run"), "diameter 0.0001 density 2500", "diameter 0.001 density 2500")
+rc, out = import_case(cfd)
+chk.true("water, model A: imported", rc == 0, out[-300:])
+ck.run(["blockMesh"], cfd, "log.blockMesh")
+ck.run([ck.build_bin("cfdDemFoam")], cfd, "log.cfdDemFoam")
+rows_w = ck.read_table(os.path.join(case, "DEM", "velocity.txt"), by_step=True)
+R_w, rho_w, mu_w = 5e-4, 1000.0, 1e-3
+Vp_w = 4 / 3 * math.pi * R_w ** 3
+eps_w = 1 - Vp_w / 0.01 ** 3
+
+
+def difelice_w(ur):
+    Re = 2 * R_w * rho_w * eps_w * ur / mu_w
+    cd = (0.63 + 4.8 / math.sqrt(Re)) ** 2
+    chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(Re)) ** 2 / 2)
+    return 0.5 * cd * rho_w * math.pi * R_w ** 2 * (eps_w * ur) ** 2 * eps_w ** (-chi - 1)
+
+
+lo, hi = 1e-6, 10.0
+for _ in range(200):
+    mid = 0.5 * (lo + hi)
+    lo, hi = (lo, mid) if difelice_w(mid) > (2500.0 - rho_w) * Vp_w * ck.G else (mid, hi)
+u_w = 0.5 * (lo + hi)
+t_w = rows_w[-1][0] * dt
+late_w = [-r[2] for r in rows_w if r[0] * dt >= t_w - 0.05 - 1e-12]
+v_w = sum(late_w) / len(late_w)
+print(f"water, model A: v over the last 0.05 s {v_w:.5f} m/s, Di Felice with buoyancy {u_w:.5f} m/s")
+chk.rel("water, model A: settling velocity vs the Di Felice balance with buoyancy once", v_w, u_w, 0.01)
+
 # 4. import variants: refused, naming file and entry, nothing written; or accepted with a note
 variants = [
     ("bigParticle", [("CFD/constant/couplingProperties", "voidFractionModel divided;",

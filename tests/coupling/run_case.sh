@@ -9,5 +9,5 @@ rm -rf "$CFDDEM_TEST_WORK/cases/$name"
 cp -r "$CFDDEM_ROOT/cases/$name" "$CFDDEM_TEST_WORK/cases/$name"
 # the case scripts find etc/ and tools/ (cfddem.case) two levels up
 ln -sfn "$CFDDEM_ROOT/etc" "$CFDDEM_TEST_WORK/etc"
-ln -sfn "$CFDDEM_ROOT/coupling" "$CFDDEM_TEST_WORK/coupling"
+ln -sfn "$CFDDEM_ROOT/tools" "$CFDDEM_TEST_WORK/tools"
 exec "$CFDDEM_TEST_WORK/cases/$name/Allrun" "$@"

@@ -10,6 +10,7 @@
         particles outside the mesh
 \*---------------------------------------------------------------------------*/
 #include "fvCFD.H"
+#include "uniformDimensionedFields.H"
 #include "couplingModel.H"
 #include "liggghtsCoupling.H"
 #include "OFstream.H"
@@ -20,6 +21,13 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
+    // g where the solver registers it (on the Time), for model A's face pressures: zero,
+    // because the driver's fixed p has no hydrostatic part (the gas column's weight)
+    uniformDimensionedVectorField gDriver
+    (
+        IOobject("g", runTime.constant(), runTime, IOobject::NO_READ, IOobject::NO_WRITE),
+        dimensionedVector("g", dimAcceleration, Zero)
+    );
 
     IOdictionary couplingProperties
     (
