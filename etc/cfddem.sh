@@ -1,6 +1,6 @@
 # Source this file:  . etc/cfddem.sh
 # OpenFOAM (Debian's v1912) finds its etc files through WM_PROJECT_DIR; the project's
-# binaries (cfdDemFoam, liggghts-mikami) are put on PATH; mpirun is usable as root.
+# binaries (cfdDemFoam, liggghts-mikami) are put on PATH.
 _cfddem_repo=$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")/.." && pwd)
 export WM_PROJECT=OpenFOAM
 export WM_PROJECT_VERSION=v1912
@@ -10,11 +10,9 @@ export CFDDEM_ROOT=$_cfddem_repo
 export CFDDEM_BUILD=${CFDDEM_BUILD:-$_cfddem_repo/build}
 case ":$PATH:" in *":$CFDDEM_BUILD/bin:"*) ;; *) export PATH=$CFDDEM_BUILD/bin:$PATH ;; esac
 export CFDDEM_PLUGIN=$CFDDEM_BUILD/lib/libliggghts_mikami.so
-# Open MPI as root (containers, CI): allowed explicitly, and oversubscription on small machines
-if [ "$(id -u)" = 0 ]; then
-    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-fi
-export OMPI_MCA_rmaps_base_oversubscribe=1
+# Open MPI's shared-memory transport without single-copy (CMA is often not permitted in
+# containers; harmless elsewhere). Run-as-root and oversubscription are not set here: the
+# test suite and the benchmarks set them for themselves (./cfddem test, ./cfddem bench).
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 export CFDDEM_PYTHON=/usr/bin/python3   # Debian's python with numpy/matplotlib
 unset _cfddem_repo

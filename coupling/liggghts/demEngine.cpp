@@ -68,7 +68,25 @@ namespace
                 inError = errorShown = true;
             }
             if (inError) std::fprintf(stderr, "    %.*s\n", int(eol), pending.c_str());
+            static bool oneRankError = false;   // error->one's message: "ERROR on proc N: ... (file:line)"
+            if (pending.compare(0, 13, "ERROR on proc") == 0) oneRankError = true;
+            const std::string text = pending.substr(0, eol);
+            const std::size_t open = text.rfind(" (");
+            const bool complete = oneRankError && !text.empty() && text.back() == ')'
+                && open != std::string::npos && text.find(':', open) != std::string::npos;
             pending.erase(0, eol + 1);
+            // error->one() goes on to MPI_Abort, whose banner would bury the message; on a
+            // single rank nothing else needs stopping: once the message is complete, end
+            // here with the same status
+            int ranks = 0, mpiUp = 0;
+            MPI_Initialized(&mpiUp);
+            if (complete && mpiUp) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+            if (complete && ranks == 1)
+            {
+                std::fflush(stdout);
+                std::fflush(stderr);
+                std::_Exit(1);
+            }
         }
         std::fflush(stderr);
         return ssize_t(size);

@@ -125,6 +125,9 @@ TABLE = [
     ("LIGGGHTS error on one rank (error->one: seed not a prime)", False,
      sub(DEM, "fix integr all nve/sphere", "displace_atoms all random 2e-5 2e-5 2e-5 1234 units box\nfix integr all nve/sphere"),
      DEM, r"ERROR on proc 0: Random number generation.*prime.*seed used was 1234"),
+    ("restart file missing (error->one)", False,
+     sub(DEM, "region domain block 0 0.01 0 0.01 0 0.02 units box", "read_restart nowhere/settled.restart"),
+     DEM, r"ERROR on proc 0: Cannot open restart file nowhere/settled.restart"),
     ("script lacks atom_modify map array", False, sub(DEM, "atom_modify map array\n", ""), DEM, r"atom_modify map array"),
     ("script lacks the couple/cfd/force fix", False, sub(DEM, "fix cfd2 all couple/cfd/force\n", ""), DEM, r"couple/cfd/force"),
     ("couple_every differs from couplingInterval", False, sub(DEM, f"couple_every {N} mpi", "couple_every 5 mpi"), CP, r"'couplingInterval' 10 differs from couple_every 5"),
@@ -210,10 +213,12 @@ def serial():
         m = re.search(rx, flat)
         named = fname is None or fname in flat
         stepped = "cfdDem timing" in out
-        ok = rc not in (0, "timeout") and m is not None and named and not stepped
+        # one message: in a serial run no MPI_ABORT banner buries it (error->one)
+        banner = "MPI_ABORT" in out or "ORTE_ERROR_LOG" in out
+        ok = rc not in (0, "timeout") and m is not None and named and not stepped and not banner
         msg = m.group(0) if m else "(no match)"
         print(f"{'ok  ' if ok else 'FAIL'} {i:2d} {name}: exit {rc}, {sec:.1f} s, message /{rx}/ -> '{msg[:110]}'"
-              + ("" if named else f"; file '{fname}' not named"))
+              + ("" if named else f"; file '{fname}' not named") + ("; MPI_ABORT banner" if banner else ""))
         if not ok:
             print("     output tail: " + flat[-1500:])
         chk.failed += not ok
