@@ -80,13 +80,21 @@ int main(int argc, char *argv[])
 
         // no particle left (all left the domain): write this time and end here
         const bool ended = coupling->ended();
-        if (runTime.writeTime() || ended)
+        // the last step is always a checkpoint, also when endTime is not a multiple of
+        // writeInterval (a run can then be continued or extended from its end)
+        const bool lastStep =
+            runTime.value() + 0.5*runTime.deltaTValue() >= runTime.endTime().value();
+        if (runTime.writeTime() || ended || lastStep)
         {
             pPa = rho*p;
         }
         if (ended)
         {
             runTime.writeAndEnd();
+        }
+        else if (lastStep && !runTime.writeTime())
+        {
+            runTime.writeNow();
         }
         else
         {

@@ -194,6 +194,16 @@ PAR
     : > "$run/$(basename "$run").foam"
 }
 
+# bed_prepared <folder> <variant>...: after --prepare, how to run the prepared folders by hand
+bed_prepared() {
+    local dir=$1; shift
+    echo "[prepare] run folders ready, each a complete case (mesh, DEM/in.fluidize and its parameters, the settled bed):"
+    for v in "$@"; do echo "    $dir/$v"; done
+    echo "[prepare] by hand, in one of them:  cfdDemFoam > log.cfdDemFoam 2>&1"
+    echo "[prepare]   or in parallel:         decomposePar && mpirun -np 2 cfdDemFoam -parallel > log.cfdDemFoam 2>&1"
+    echo "[prepare]   the particles: DEM/post/dump*.liggghts (LIGGGHTS dumps), DEM/post/particles_*.vtk (ParaView)"
+}
+
 # bed_checkpoint <rundir>: the latest complete checkpoint of a run folder, as "time step"
 # (time folder with liggghts.restart and cfdDemState, or with cfdDemState of an emptied bed);
 # "0 <settled step>" when there is none

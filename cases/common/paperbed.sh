@@ -32,6 +32,7 @@ paper_options() {
             --dt)  [ $# -ge 2 ] || bed_die "--dt needs a DEM time step [s]"; dt=$2; shift 2 ;;
             --ci)  [ $# -ge 2 ] || bed_die "--ci needs a couplingInterval"; ci=$2; shift 2 ;;
             --continue) BED_CONTINUE=1; shift ;;
+            --prepare) BED_PREPARE=1; shift ;;
             *) PAPER_REST+=("$1"); shift ;;
         esac
     done

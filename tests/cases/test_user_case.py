@@ -127,6 +127,14 @@ def test_run(work):
     check(inp["nParticles"] == 2500 and inp["gasVelocity"] == 1.2 and inp["bedSize"] == "0.016 0.008 0.2"
           and inp["liquidContent"] == "1e-4 1e-3" and inp["cells"] == "4 2 50",
           "summary.json records the inputs of the run")
+    # the by-hand route of the user guide: --prepare, then cfdDemFoam in the run folder
+    p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "dry", "--prepare")
+    check(p.returncode == 0 and "by hand" in p.stdout, "./Allrun --prepare makes the run folder and says how to run it")
+    run = os.path.join(case, "run", "dry")
+    q = subprocess.run(["cfdDemFoam"], cwd=run, env=env, capture_output=True, text=True, timeout=300)
+    dumps = glob.glob(os.path.join(run, "DEM", "post", "dump*.liggghts"))
+    check(q.returncode == 0 and os.path.isdir(os.path.join(run, "0.01")) and dumps,
+          "cfdDemFoam by hand in the prepared folder runs to its end (0.01 s of gas) and dumps particles")
 
 
 def expect_error(case, env, what, *needles):
