@@ -30,6 +30,7 @@
 BED_COMMON=$CFDDEM_ROOT/cases/common
 BED_PY=${CFDDEM_PYTHON:-/usr/bin/python3}
 BED_D=${BED_D:-0.001} BED_RHO=${BED_RHO:-2500}
+BED_DEM=${BED_DEM:-$BED_COMMON/DEM}    # the DEM scripts (bed_params: the case's own DEM/ when it has one)
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
@@ -39,6 +40,15 @@ bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 # couplingInterval of constant/couplingProperties. An error names the file and the entry.
 bed_params() {
     local out
+    # the DEM scripts: the case's own DEM/ (a copy of cases/common/DEM to edit), else the shared ones
+    if [ -f "$1/DEM/in.fluidize" ]; then BED_DEM=$1/DEM; else BED_DEM=$BED_COMMON/DEM; fi
+    echo "[case] DEM scripts: $BED_DEM"
+    # settled beds: shared by the repository's own cases (cases/common/settled), else kept
+    # in the case (a copied case, or one with its own DEM scripts)
+    case "$(cd "$1" && pwd)/" in
+        "$(cd "$CFDDEM_ROOT/cases" && pwd)"/*) [ "$BED_DEM" = "$BED_COMMON/DEM" ] || BED_SETTLED_ROOT=${BED_SETTLED_ROOT:-$1/settled} ;;
+        *) BED_SETTLED_ROOT=${BED_SETTLED_ROOT:-$1/settled} ;;
+    esac
     out=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" shell "$1") || exit 2
     eval "$out"
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" generate "$1" || exit 2
@@ -109,8 +119,9 @@ bed_settle() {
     local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
     # the key: every input of the settling, and the scripts it reads (an edited script settles again)
     local scripts
-    scripts=$(cat "$BED_COMMON/DEM/in.settle" "$BED_COMMON/DEM/materials.liggghts" \
-              "$BED_COMMON/DEM/${BED_SETTLE_CONTACT:-contact.liggghts}" | md5sum | cut -c1-12)
+    scripts=$(cat "$BED_DEM/in.settle" "$BED_DEM/materials.liggghts" \
+              "$BED_DEM/${BED_SETTLE_CONTACT:-contact.liggghts}" | md5sum | cut -c1-12) \
+        || bed_die "cannot read the DEM scripts in $BED_DEM"
     local key="N=$BED_N d=$BED_D rho=$BED_RHO Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet) scripts=$scripts"
     local contact=${BED_SETTLE_CONTACT:-contact.liggghts} ov gp wl bw
     read -r ov gp wl bw <<<"$(bed_conventions)"
@@ -121,7 +132,7 @@ bed_settle() {
     fi
     echo "[settle] $BED_N spheres, $BED_TSETTLE s with no gas (LIGGGHTS alone), log $dir/log.settle"
     rm -f "$dir/settled.restart" "$dir/settled.key"
-    (cd "$BED_COMMON/DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
+    (cd "$BED_DEM" && liggghts-mikami -in in.settle -log "$dir/log.settle" -echo none \
         -var N "$BED_N" -var diameter "$BED_D" -var density "$BED_RHO" \
         -var particleVolume "$("$BED_PY" -c "import math; print('%.7g' % (math.pi/6*$BED_D**3))")" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
         -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" \
@@ -158,7 +169,7 @@ bed_prepare() {
     rm -rf "$run"; mkdir -p "$run/DEM/post"
     cp -r "$case/0" "$case/constant" "$case/system" "$run/"
     [ -f "$case/caseParameters" ] && cp "$case/caseParameters" "$run/"
-    cp "$BED_COMMON"/DEM/*.liggghts "$BED_COMMON/DEM/in.fluidize" "$run/DEM/"
+    cp "$BED_DEM"/*.liggghts "$BED_DEM/in.fluidize" "$run/DEM/"
     local ci
     if [ -n "${BED_CI:-}" ]; then
         # another DEM dt / couplingInterval than the case's: the CFD step follows (dt x ci)
@@ -265,15 +276,26 @@ bed_start() {
     fi
 }
 
+# bed_monitor <rundir> <label> <t_end> [pid] [resume step]: the particle dumps of a run as
+# rows of <rundir>/postProcessing/particles.csv, with progress lines; following the solver
+# process <pid> while it runs, or (no pid) the dumps there are, once: a run made by hand
+bed_monitor() {
+    local run=$1 label=$2 tend=$3 pid=${4:-} resume=${5:-} col
+    # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
+    col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*$BED_D**3/6/($BED_LX*$BED_LY))")
+    # shellcheck disable=SC2086
+    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/post/monitor.py" "$run" --label "$label" \
+        --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
+        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --density "$BED_RHO" --rho-gas "$(bed_gas_density "$run")" \
+        ${pid:+--pid "$pid" --poll 5} ${resume:+--resume-step "$resume"}
+}
+
 # bed_run <rundir> <label> <t_end> [resume step]: cfdDemFoam in <rundir> with the monitor
 # printing progress (t_end: simulated end time including settling, for the ETA); with a
 # resume step (bed_continue) the run continues its checkpoint and the monitor its
 # particles.csv (rows up to that step kept, later ones made anew); returns the solver's status
 bed_run() {
     local run=$1 label=$2 tend=$3 resume=${4:-}
-    local col
-    # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
-    col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*$BED_D**3/6/($BED_LX*$BED_LY))")
     # BED_NP > 1: in parallel (the run folder decomposed: processor*/)
     local solver=(cfdDemFoam)
     [ "${BED_NP:-1}" -gt 1 ] && solver=(mpirun -np "$BED_NP" cfdDemFoam -parallel)
@@ -284,11 +306,7 @@ bed_run() {
         (cd "$run" && exec "${solver[@]}" > log.cfdDemFoam 2>&1) &
     fi
     local pid=$!
-    # shellcheck disable=SC2086
-    "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/post/monitor.py" "$run" --label "$label" \
-        --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
-        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --density "$BED_RHO" --rho-gas "$(bed_gas_density "$run")" --pid "$pid" --poll 5 \
-        ${resume:+--resume-step "$resume"} || true
+    bed_monitor "$run" "$label" "$tend" "$pid" "$resume" || true
     local rc=0
     wait "$pid" || rc=$?
     if [ $rc -ne 0 ]; then

@@ -135,6 +135,13 @@ def test_run(work):
     dumps = glob.glob(os.path.join(run, "DEM", "post", "dump*.liggghts"))
     check(q.returncode == 0 and os.path.isdir(os.path.join(run, "0.01")) and dumps,
           "cfdDemFoam by hand in the prepared folder runs to its end (0.01 s of gas) and dumps particles")
+    # ... and its post-processing: --report reads the dumps there are
+    os.remove(os.path.join(case, "results", "summary.json"))
+    p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "dry", "--report")
+    d = read_csv(os.path.join(run, "postProcessing", "particles.csv")) if p.returncode == 0 else {"t": []}
+    check(p.returncode == 0 and len(d["t"]) == len(dumps) and os.path.exists(os.path.join(case, "results", "summary.json")),
+          "./Allrun --report: particles.csv has a row per dump (%d of %d) and summary.json is written"
+          % (len(d["t"]), len(dumps)))
 
 
 def expect_error(case, env, what, *needles):

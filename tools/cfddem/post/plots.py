@@ -191,8 +191,9 @@ def read_csv(path):
             for k in (rows[0].keys() if rows else [])}
 
 
-def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=None):
-    """runs: list of (label, dict of arrays with key 't'); one panel per column."""
+def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=None, t_gas=None):
+    """runs: list of (label, dict of arrays with key 't'); one panel per column; t_gas: the
+    time the gas is switched on, marked on every panel"""
     fig, axes = plt.subplots(len(columns), 1, figsize=(7, 2.2 * len(columns)), dpi=120,
                              sharex=True, squeeze=False)
     for ax, col in zip(axes[:, 0], columns):
@@ -202,6 +203,8 @@ def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=Non
         if hlines and col in hlines:
             for y, lab in hlines[col]:
                 ax.axhline(y, color="k", ls="--", lw=0.8, label=lab)
+        if t_gas is not None:
+            ax.axvline(t_gas, color="0.4", ls=":", lw=1.0, label="gas on")
         ax.set_ylabel((ylabels or {}).get(col, col))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="best")

@@ -43,6 +43,11 @@ def time_average(t, y, t_from):
     return float(np.mean(y[sel])) if sel.any() else float("nan")
 
 
+# the one time base of the plots and particles.csv: simulated time from the start of the
+# settling (OpenFOAM's time folders count gas time: t - t_gas)
+TIME_LABEL = "time since the start of settling [s] (gas from the dotted line)"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--run", nargs=2, action="append", metavar=("LABEL", "CASE"), required=True)
@@ -105,15 +110,16 @@ def main(argv=None):
                       os.path.join(a.out, "time-series.png"),
                       ylabels={"lacey": "Lacey index M", "dp_bed": "bed dP [Pa]",
                                "bed_height": "bed height [m]", "mean_ke": "mean KE [J]"},
-                      hlines=hl)
+                      hlines=hl, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
     if "bridges" in runs[0][1]:
         plots.time_series(runs, ["bridges"], os.path.join(a.out, "bridges.png"),
-                          ylabels={"bridges": "live liquid bridges"})
+                          ylabels={"bridges": "live liquid bridges"}, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
     wet = [(label, d) for label, d in runs if np.isfinite(d.get("agglomerates", [np.nan])).any()]
     if wet:
         plots.time_series(wet, list(agg.CONTRACT_KEYS), os.path.join(a.out, "agglomerates.png"),
                           ylabels={"agglomerates": "agglomerates (>= 2)", "agglomerates_10": "agglomerates (>= 10)",
-                                   "largest_agglomerate_share": "largest / bed", "mean_agglomerate_size": "mean size (by particle)"})
+                                   "largest_agglomerate_share": "largest / bed", "mean_agglomerate_size": "mean size (by particle)"},
+                          xlabel=TIME_LABEL, t_gas=a.t_fluidize)
 
     for label, case in a.run:
         files = dump_files(os.path.join(case, a.dumps))
