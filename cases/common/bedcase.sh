@@ -34,6 +34,25 @@ BED_DEM=${BED_DEM:-$BED_COMMON/DEM}    # the DEM scripts (bed_params: the case's
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
+# An Allrun that stops (an error, Ctrl-C, kill) takes the solvers and monitors it started in
+# the background with it, instead of leaving them running
+bed_kill_tree() {
+    local p
+    for p in $(ps -o pid= --ppid "$1" 2>/dev/null); do
+        bed_kill_tree "$p"
+        kill -TERM "$p" 2>/dev/null || true
+    done
+}
+bed_cleanup() {
+    local rc=$?
+    trap - EXIT INT TERM
+    bed_kill_tree $$
+    exit $rc
+}
+trap bed_cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
 # bed_params <case>: read and check <case>/caseParameters (tools/cfddem/case/parameters.py),
 # set the BED_* variables from it and write (or check) the case files that repeat a value:
 # system/blockMeshDict, 0/U, endTime/deltaT/writeInterval of system/controlDict, the

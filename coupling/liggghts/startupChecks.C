@@ -23,7 +23,6 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
     double rhoLo = 0, rhoHi = 0;
     dem_->densityRange(rhoLo, rhoHi);
 
-    const scalar dxMin = Foam::cbrt(gMin(mesh_.V()));
     const scalar VcMin = gMin(mesh_.V());
     const scalar VpMax = 4.0/3.0*constant::mathematical::pi*pow3(rMax);
 
@@ -44,24 +43,32 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
         WarningInFunction << "coupling time / relaxation time " << ratio << " > 0.005" << endl;
     }
 
-    // 2. fluid CFL (cell size cbrt(V))
-    scalar Umax = gMax(mag(U.primitiveField())());
+    // 2. fluid CFL per direction: the largest velocity component over the smallest cell
+    //    extent in that direction (cbrt(V) would hide a flat cell: 2 x 10 x 2 mm)
+    vector Umax(Zero);
+    for (const vector& u : U.primitiveField()) Umax = max(Umax, cmptMag(u));
     forAll(U.boundaryField(), patchi)
     {
-        if (U.boundaryField()[patchi].size())
-        {
-            Umax = max(Umax, max(mag(U.boundaryField()[patchi])));
-        }
+        for (const vector& u : U.boundaryField()[patchi]) Umax = max(Umax, cmptMag(u));
     }
-    reduce(Umax, maxOp<scalar>());
-    const scalar CoF = Umax*dt/dxMin;
-    Info<< "cfdDem check: fluid CFL " << Umax << " m/s x " << dt << " s / " << dxMin
-        << " m = " << CoF << " (limit 1)" << nl;
+    reduce(Umax, maxOp<vector>());
+    vector dxCell(GREAT, GREAT, GREAT);
+    const pointField& pts = mesh_.points();
+    forAll(mesh_.cells(), celli)
+    {
+        const boundBox cb(pts, mesh_.cellPoints()[celli], false);
+        dxCell = min(dxCell, cb.span());
+    }
+    reduce(dxCell, minOp<vector>());
+    const vector CoDir(Umax.x()*dt/dxCell.x(), Umax.y()*dt/dxCell.y(), Umax.z()*dt/dxCell.z());
+    const scalar CoF = cmptMax(CoDir);
+    Info<< "cfdDem check: fluid CFL per direction (x y z) " << CoDir << ": velocity " << Umax
+        << " m/s x " << dt << " s / smallest cell extent " << dxCell << " m (limit 1)" << nl;
     if (CoF > 1) WarningInFunction << "fluid CFL " << CoF << " > 1" << endl;
 
     // 3. particle CFL
-    const scalar CoP = vMax*dt/dxMin;
-    Info<< "cfdDem check: particle CFL " << vMax << " m/s x " << dt << " s / " << dxMin
+    const scalar CoP = vMax*dt/cmptMin(dxCell);
+    Info<< "cfdDem check: particle CFL " << vMax << " m/s x " << dt << " s / smallest cell extent " << cmptMin(dxCell)
         << " m = " << CoP << " (limit 1)" << nl;
     if (CoP > 1) WarningInFunction << "particle CFL " << CoP << " > 1" << endl;
 

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Speed versus error of a bed case over its numerical settings (issue 6).
 
 Every setting starts from the same settled bed (cases/common/settled/) and runs the dry

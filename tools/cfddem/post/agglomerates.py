@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Agglomerates of a wet run: connected sets of particles joined by live liquid bridges.
 
 An agglomerate is a connected set of >= 2 particles joined by live particle-particle

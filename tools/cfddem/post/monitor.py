@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Watch a running cfdDem case: turn each new LIGGGHTS dump into a row of
 postProcessing/particles.csv (Lacey index, bed height, kinetic energy, ...), join the
 pressure drop the solver writes, and print progress (simulated time, wall time, ETA,
@@ -39,6 +39,17 @@ def live_bridges(snap):
         return float("nan")
 
 
+def gravity(case):
+    """|g| [m/s2] from the case's constant/g (value (gx gy gz)); 9.81 when the case has none"""
+    path = os.path.join(case, "constant", "g")
+    try:
+        with open(path) as f:
+            m = re.search(r"^\s*value\s*\(([^)]*)\)", f.read(), re.M)
+        return math.sqrt(sum(float(v) ** 2 for v in m.group(1).split()))
+    except (OSError, AttributeError, ValueError):
+        return 9.81
+
+
 def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
     """(t, dp_bed [Pa]) from the solver's `inletPressure` function object (surfaceFieldValue,
     areaAverage of the kinematic p on the inlet; the outlet is at p = 0):
@@ -69,7 +80,8 @@ def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
                 except ValueError:
                     continue
                 samples[t] = p
-    return [(t + t_offset, rho_gas * p - rho_gas * 9.81 * gas_column) for t, p in sorted(samples.items())]
+    g = gravity(case)
+    return [(t + t_offset, rho_gas * p - rho_gas * g * gas_column) for t, p in sorted(samples.items())]
 
 
 def interval_mean(series, t0, t1):

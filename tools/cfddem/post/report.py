@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """After a run (or several): PNG plots of the time series with the runs on the same axes,
 front-view snapshots coloured by layer, and the mixing time, into OUT/.
 
