@@ -156,8 +156,19 @@ bed_settle() {
         -var particleVolume "$("$BED_PY" -c "import math; print('%.7g' % (math.pi/6*$BED_D**3))")" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
         -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" \
         -var contact "$contact" -var phi "${BED_SETTLE_PHI:-0}" -var phi2 "${BED_SETTLE_PHI2:-${BED_SETTLE_PHI:-0}}" -var mikamiOverlap "$ov" -var mikamiGap "$gp" \
-        -var mikamiWall "$wl" -var liquidByWeight "$bw" > "$dir/screen.settle" 2>&1) \
-        || bed_die "settling failed, see $dir/log.settle"
+        -var mikamiWall "$wl" -var liquidByWeight "$bw" > "$dir/screen.settle" 2>&1) &
+    local pid=$! nsteps last="" step
+    nsteps=$("$BED_PY" -c "print(round($BED_TSETTLE/$(bed_settle_dt)))")
+    # progress from the log's thermo lines (step atoms ke zmean zmax cpu), every 15 s
+    while kill -0 "$pid" 2>/dev/null; do
+        sleep 15 & wait $! 2>/dev/null || true
+        step=$(awk '$1 ~ /^[0-9]+$/ && NF >= 6 {s = $1} END {print s}' "$dir/log.settle" 2>/dev/null)
+        if [ -n "$step" ] && [ "$step" != "$last" ]; then
+            echo "[settle] DEM step $step of $nsteps ($("$BED_PY" -c "print(round(100*$step/$nsteps))") %)"
+            last=$step
+        fi
+    done
+    wait "$pid" || bed_die "settling failed, see $dir/log.settle"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
     echo "$key" > "$dir/settled.key"
