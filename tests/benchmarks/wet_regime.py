@@ -55,10 +55,22 @@ COLUMNS = ["phi", "convention", "settling", "mixing_time_s", "lacey_final", "dp_
            "largest_agglomerate_share", "agglomerates", "cpu_s", "regime", "liquid_volume_fraction",
            "gas_time_s", "settled_height_mm", "particles_end", "lacey_final_sd"]
 
-# the quickstart's bed (cases/quickstart/Allrun, --short settling)
-BED = dict(BED_N="4000", BED_LX="0.032", BED_LY="0.008", BED_LZ="0.2", BED_DT="2e-6", BED_TSETTLE="0.15",
-           BED_BLOCK="0.004 0.008 0.004", BED_DUMP="5000", BED_VTK="50000")
-W_A = 4000 * 2500 * math.pi * 1e-9 / 6 * 9.81 * (1 - 1.205 / 2500) / (0.032 * 0.008)
+# the quickstart's bed, from its caseParameters, with the --short settling (0.15 s) and
+# fewer VTK files (every 0.1 s: output only)
+def _quickstart_bed():
+    from cfddem.case import parameters
+    p = parameters.load(os.path.join(ROOT, "cases", "quickstart"))
+    sh = dict(line.split("=", 1) for line in parameters.shell(p).splitlines())
+    keys = ("BED_N", "BED_D", "BED_RHO", "BED_LX", "BED_LY", "BED_LZ", "BED_DT", "BED_BLOCK", "BED_DUMP")
+    bed = {k: sh[k].strip("'") for k in keys}
+    bed.update(BED_TSETTLE="0.15", BED_VTK=str(round(0.1 / p["demTimeStep"])))
+    rho_gas = 1.205                                     # cases/quickstart/constant/transportProperties
+    w_a = (p["nParticles"] * p["particleDensity"] * math.pi * p["particleDiameter"] ** 3 / 6 * 9.81
+           * (1 - rho_gas / p["particleDensity"]) / (p["bedSize"][0] * p["bedSize"][1]))
+    return bed, w_a
+
+
+BED, W_A = _quickstart_bed()
 # the readings, as cases/common/bedcase.sh's bed_convention names them (it sets the
 # contact file and the plugin keywords); group-code gives the liquid as mass fraction
 CONVENTIONS = ["printed", "no-overlap", "bounded-wall", "dry-walls", "group-code"]
