@@ -230,6 +230,24 @@ def figure(rows, path):
     plt.close(fig)
 
 
+def print_markdown(rows):
+    """the table's rows as a Markdown table, sorted by reading, settling and liquid content"""
+    print("| reading | phi | settled | M at the end (scatter) | dP / (W/A) | mean height [mm] | largest agglomerate "
+          "| agglomerates | CPU [s] | regime |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    order = {c: i for i, c in enumerate(["dry"] + CONVENTIONS)}
+    for r in sorted(rows, key=lambda r: (order.get(r["convention"], 99), r["settling"],
+                                         float(r["phi"]) if r["phi"] else 0.0)):
+        share = r["largest_agglomerate_share"]
+        share = "%.0f %%" % (100 * float(share)) if share else "-"
+        m = r["lacey_final"] or "-"
+        sd = r["lacey_final_sd"] or "-"
+        print(f"| {r['convention']} | {r['phi'] or '-'} | {r['settling']} | {m} ({sd}) | {r['dp_over_wa'] or '-'} "
+              f"| {r['bed_height_mm'] or '-'} | {share} | {r['agglomerates'] or '-'} | {r['cpu_s'] or '-'} | {r['regime']}"
+              + (f" ({r['particles_end']} of {BED['BED_N']} particles in the column at the last dump)"
+                 if r.get("particles_end") and int(float(r["particles_end"])) < int(BED["BED_N"]) else "") + " |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
@@ -241,7 +259,12 @@ def main(argv=None):
     ap.add_argument("--no-dry", action="store_true", help="reuse the dry reference of the table")
     ap.add_argument("--reclassify", action="store_true",
                     help="run nothing: evaluate every run of the table again from its folder in --work")
+    ap.add_argument("--markdown", action="store_true",
+                    help="run nothing: print the table as Markdown (docs/paper.md), one row per run")
     a = ap.parse_args(argv)
+    if a.markdown:
+        print_markdown(read_rows())
+        return 0
     os.makedirs(a.work, exist_ok=True)
     if a.reclassify:
         tasks = [(r["convention"], r["phi"], r["settling"]) for r in read_rows()]
