@@ -46,8 +46,8 @@ import numpy as np
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from cfddem_post import plots                      # noqa: E402
-from cfddem_post.report import mixing_time          # noqa: E402
+from cfddem.post import plots                      # noqa: E402
+from cfddem.post.report import mixing_time          # noqa: E402
 
 RESULTS = os.path.join(ROOT, "tests", "benchmarks", "results")
 CSV = os.path.join(RESULTS, "wet-regime.csv")
@@ -55,10 +55,22 @@ COLUMNS = ["phi", "convention", "settling", "mixing_time_s", "lacey_final", "dp_
            "largest_agglomerate_share", "agglomerates", "cpu_s", "regime", "liquid_volume_fraction",
            "gas_time_s", "settled_height_mm", "particles_end", "lacey_final_sd"]
 
-# the quickstart's bed (cases/quickstart/Allrun, --short settling)
-BED = dict(BED_N="4000", BED_LX="0.032", BED_LY="0.008", BED_LZ="0.2", BED_DT="2e-6", BED_TSETTLE="0.15",
-           BED_BLOCK="0.004 0.008 0.004", BED_DUMP="5000", BED_VTK="50000")
-W_A = 4000 * 2500 * math.pi * 1e-9 / 6 * 9.81 * (1 - 1.205 / 2500) / (0.032 * 0.008)
+# the quickstart's bed, from its caseParameters, with the --short settling (0.15 s) and
+# fewer VTK files (every 0.1 s: output only)
+def _quickstart_bed():
+    from cfddem.case import parameters
+    p = parameters.load(os.path.join(ROOT, "cases", "quickstart"))
+    sh = dict(line.split("=", 1) for line in parameters.shell(p).splitlines())
+    keys = ("BED_N", "BED_D", "BED_RHO", "BED_LX", "BED_LY", "BED_LZ", "BED_DT", "BED_BLOCK", "BED_DUMP")
+    bed = {k: sh[k].strip("'") for k in keys}
+    bed.update(BED_TSETTLE="0.15", BED_VTK=str(round(0.1 / p["demTimeStep"])))
+    rho_gas = 1.205                                     # cases/quickstart/constant/transportProperties
+    w_a = (p["nParticles"] * p["particleDensity"] * math.pi * p["particleDiameter"] ** 3 / 6 * 9.81
+           * (1 - rho_gas / p["particleDensity"]) / (p["bedSize"][0] * p["bedSize"][1]))
+    return bed, w_a
+
+
+BED, W_A = _quickstart_bed()
 # the readings, as cases/common/bedcase.sh's bed_convention names them (it sets the
 # contact file and the plugin keywords); group-code gives the liquid as mass fraction
 CONVENTIONS = ["printed", "no-overlap", "bounded-wall", "dry-walls", "group-code"]
@@ -218,6 +230,24 @@ def figure(rows, path):
     plt.close(fig)
 
 
+def print_markdown(rows):
+    """the table's rows as a Markdown table, sorted by reading, settling and liquid content"""
+    print("| reading | phi | settled | M at the end (scatter) | dP / (W/A) | mean height [mm] | largest agglomerate "
+          "| agglomerates | CPU [s] | regime |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    order = {c: i for i, c in enumerate(["dry"] + CONVENTIONS)}
+    for r in sorted(rows, key=lambda r: (order.get(r["convention"], 99), r["settling"],
+                                         float(r["phi"]) if r["phi"] else 0.0)):
+        share = r["largest_agglomerate_share"]
+        share = "%.0f %%" % (100 * float(share)) if share else "-"
+        m = r["lacey_final"] or "-"
+        sd = r["lacey_final_sd"] or "-"
+        print(f"| {r['convention']} | {r['phi'] or '-'} | {r['settling']} | {m} ({sd}) | {r['dp_over_wa'] or '-'} "
+              f"| {r['bed_height_mm'] or '-'} | {share} | {r['agglomerates'] or '-'} | {r['cpu_s'] or '-'} | {r['regime']}"
+              + (f" ({r['particles_end']} of {BED['BED_N']} particles in the column at the last dump)"
+                 if r.get("particles_end") and int(float(r["particles_end"])) < int(BED["BED_N"]) else "") + " |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
@@ -229,7 +259,12 @@ def main(argv=None):
     ap.add_argument("--no-dry", action="store_true", help="reuse the dry reference of the table")
     ap.add_argument("--reclassify", action="store_true",
                     help="run nothing: evaluate every run of the table again from its folder in --work")
+    ap.add_argument("--markdown", action="store_true",
+                    help="run nothing: print the table as Markdown (docs/paper.md), one row per run")
     a = ap.parse_args(argv)
+    if a.markdown:
+        print_markdown(read_rows())
+        return 0
     os.makedirs(a.work, exist_ok=True)
     if a.reclassify:
         tasks = [(r["convention"], r["phi"], r["settling"]) for r in read_rows()]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Watch a running cfdDem case: turn each new LIGGGHTS dump into a row of
 postProcessing/particles.csv (Lacey index, bed height, kinetic energy, ...), join the
 pressure drop the solver writes, and print progress (simulated time, wall time, ETA,
@@ -17,15 +17,15 @@ import sys
 import time
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from cfddem_post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
-from cfddem_post.lacey import lacey_index, LaceyError        # noqa: E402
-from cfddem_post.bed import bed_height, mean_kinetic_energy  # noqa: E402
-from cfddem_post.agglomerates import agglomerate_stats, CONTRACT_KEYS  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.post.dumps import read_dump, dump_files, TruncatedDump         # noqa: E402
+from cfddem.post.lacey import lacey_index, LaceyError        # noqa: E402
+from cfddem.post.bed import bed_height, mean_kinetic_energy  # noqa: E402
+from cfddem.post.agglomerates import agglomerate_stats, CONTRACT_KEYS  # noqa: E402
 
 # agglomerate columns (wet runs whose dumps carry the bridge partners; empty otherwise):
 # agglomerates of >= 2 and >= 10 particles, the largest one's share of the bed, the mean
-# agglomerate size by particle (cfddem_post/agglomerates.py)
+# agglomerate size by particle (cfddem/post/agglomerates.py)
 COLUMNS = ["t", "lacey", "lacey_samples", "particles_per_sample", "bed_height",
            "mean_ke", "particles", "dp_bed", "bridges"] + list(CONTRACT_KEYS)
 
@@ -37,6 +37,17 @@ def live_bridges(snap):
         return float(np.sum(snap.col("f_liquidBridges[1]")) / 2 + np.sum(snap.col("f_liquidBridges[2]")))
     except KeyError:
         return float("nan")
+
+
+def gravity(case):
+    """|g| [m/s2] from the case's constant/g (value (gx gy gz)); 9.81 when the case has none"""
+    path = os.path.join(case, "constant", "g")
+    try:
+        with open(path) as f:
+            m = re.search(r"^\s*value\s*\(([^)]*)\)", f.read(), re.M)
+        return math.sqrt(sum(float(v) ** 2 for v in m.group(1).split()))
+    except (OSError, AttributeError, ValueError):
+        return 9.81
 
 
 def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
@@ -69,7 +80,8 @@ def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
                 except ValueError:
                     continue
                 samples[t] = p
-    return [(t + t_offset, rho_gas * p - rho_gas * 9.81 * gas_column) for t, p in sorted(samples.items())]
+    g = gravity(case)
+    return [(t + t_offset, rho_gas * p - rho_gas * g * gas_column) for t, p in sorted(samples.items())]
 
 
 def interval_mean(series, t0, t1):

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """After a run (or several): PNG plots of the time series with the runs on the same axes,
 front-view snapshots coloured by layer, and the mixing time, into OUT/.
 
@@ -15,10 +15,10 @@ import os
 import sys
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from cfddem_post import plots                         # noqa: E402
-from cfddem_post.dumps import read_dump, dump_files   # noqa: E402
-from cfddem_post import agglomerates as agg            # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.post import plots                         # noqa: E402
+from cfddem.post.dumps import read_dump, dump_files   # noqa: E402
+from cfddem.post import agglomerates as agg            # noqa: E402
 
 
 def mixing_time(t, M, threshold=0.8):
@@ -41,6 +41,11 @@ def time_average(t, y, t_from):
     t, y = np.asarray(t), np.asarray(y)
     sel = (t >= t_from) & np.isfinite(y)
     return float(np.mean(y[sel])) if sel.any() else float("nan")
+
+
+# the one time base of the plots and particles.csv: simulated time from the start of the
+# settling (OpenFOAM's time folders count gas time: t - t_gas)
+TIME_LABEL = "time since the start of settling [s] (gas from the dotted line)"
 
 
 def main(argv=None):
@@ -90,6 +95,14 @@ def main(argv=None):
         for k in agg.CONTRACT_KEYS:
             v = np.asarray(d.get(k, [np.nan]))
             summary[label][k + "_final"] = finite_or_none(v[-1]) if len(v) else None
+        # every input of the run (written by the case's Allrun: bedcase.sh bed_record)
+        inputs = os.path.join(case, "inputs.json")
+        if os.path.exists(inputs):
+            with open(inputs) as f:
+                summary[label]["inputs"] = json.load(f)
+        summary[label]["weight_per_area_Pa"] = a.weight_per_area
+        summary[label]["time_base"] = "t: simulated time from the start of the settling; the gas starts at t_gas_start_s"
+        summary[label]["t_gas_start_s"] = t_fl
     hl = {"lacey": [(0.8, "M = 0.8")]}
     if a.weight_per_area:
         hl["dp_bed"] = [(a.weight_per_area, "W/A")]
@@ -97,15 +110,16 @@ def main(argv=None):
                       os.path.join(a.out, "time-series.png"),
                       ylabels={"lacey": "Lacey index M", "dp_bed": "bed dP [Pa]",
                                "bed_height": "bed height [m]", "mean_ke": "mean KE [J]"},
-                      hlines=hl)
+                      hlines=hl, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
     if "bridges" in runs[0][1]:
         plots.time_series(runs, ["bridges"], os.path.join(a.out, "bridges.png"),
-                          ylabels={"bridges": "live liquid bridges"})
+                          ylabels={"bridges": "live liquid bridges"}, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
     wet = [(label, d) for label, d in runs if np.isfinite(d.get("agglomerates", [np.nan])).any()]
     if wet:
         plots.time_series(wet, list(agg.CONTRACT_KEYS), os.path.join(a.out, "agglomerates.png"),
                           ylabels={"agglomerates": "agglomerates (>= 2)", "agglomerates_10": "agglomerates (>= 10)",
-                                   "largest_agglomerate_share": "largest / bed", "mean_agglomerate_size": "mean size (by particle)"})
+                                   "largest_agglomerate_share": "largest / bed", "mean_agglomerate_size": "mean size (by particle)"},
+                          xlabel=TIME_LABEL, t_gas=a.t_fluidize)
 
     for label, case in a.run:
         files = dump_files(os.path.join(case, a.dumps))
