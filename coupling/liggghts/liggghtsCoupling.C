@@ -44,7 +44,8 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     {
         "demScript", "couplingInterval", "voidage", "drag", "modelType",
         "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
-        "gasVelocity", "guard", "allowDemOutsideMesh", "allowDemInsideMesh"
+        "gasVelocity", "guard", "allowDemOutsideMesh", "allowDemInsideMesh",
+        "smoothingLength", "particleVoidage"
     };
     static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
@@ -88,6 +89,17 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     }
     gasFeedback_ = d.getOrDefault<Switch>("gasFeedback", true);
 
+    const word pv(d.getOrDefault<word>("particleVoidage", "cell"));
+    if (pv == "cell") epsAtParticle_ = false;
+    else if (pv == "cellPoint") epsAtParticle_ = true;
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'particleVoidage' must be cell (the voidage of the particle's cell) or cellPoint "
+            << "(interpolated to the particle's position), not '" << pv << "'" << exit(FatalIOError);
+    }
+    smoothingLength_ = d.getCheckOrDefault<scalar>("smoothingLength", 0, [](scalar l){ return l >= 0; });
+
     const word gv(d.getOrDefault<word>("gasVelocity", "phi"));
     if (gv == "phi") fluxVelocity_ = true;
     else if (gv == "U") fluxVelocity_ = false;
@@ -123,6 +135,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     guard_(dict, mesh)
 {
     readSettings();
+    smoothing_.reset(new diffusionSmoothing(mesh, smoothingLength_));
     voidage_ = voidageModel::New(dict, mesh);
     drag_ = dragModel::New(dict, rhoF_, rhoF_*nuF_);
 
@@ -137,7 +150,11 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
         << ", alphaMin " << alphaMin_
         << ", interpolation " << (interpolation_ == interpolationType::cell ? "cell" : "cellPoint")
         << ", gasVelocity " << (fluxVelocity_ ? "phi" : "U")
-        << ", gasFeedback " << (gasFeedback_ ? "true" : "false (one-way)") << nl;
+        << ", gasFeedback " << (gasFeedback_ ? "true" : "false (one-way)") << nl
+        << "    particleVoidage " << (epsAtParticle_ ? "cellPoint" : "cell") << ", smoothingLength "
+        << smoothingLength_ << " m"
+        << (smoothing_->active() ? " (" + Foam::name(smoothing_->steps()) + " diffusion steps)" : std::string(" (off)"))
+        << nl;
 
     const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
     Info<< "    LIGGGHTS output and errors: " << demLog << nl;
@@ -484,7 +501,27 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     // voidage, eqs. (7)-(8)
     const scalarField& V = mesh_.V();
     voidage_->solidVolume(P_, locate_, Vs_);
+    if (smoothing_->active())
+    {
+        scalarField alphaS(Vs_/V);                 // the solid fraction, spread over smoothingLength
+        smoothing_->smooth(alphaS);
+        Vs_ = alphaS*V;
+    }
     const scalarField eps(max(1 - Vs_/V, alphaMin_));
+    // eps at the particles: the cell value, or interpolated to the particle's position
+    autoPtr<volScalarField> epsField;
+    autoPtr<interpolationCellPoint<scalar>> epsI;
+    if (epsAtParticle_)
+    {
+        epsField.reset(new volScalarField
+        (
+            IOobject("epsParticles", mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+            mesh_, dimensionedScalar("one", dimless, 1.0), "zeroGradient"
+        ));
+        epsField->primitiveFieldRef() = eps;
+        epsField->correctBoundaryConditions();
+        epsI.reset(new interpolationCellPoint<scalar>(epsField()));
+    }
     auto t3 = steadyClock::now();
     time_.voidage += seconds(t2, t3);
 
@@ -526,13 +563,14 @@ void Foam::cfdDem::liggghtsCoupling::exchange
         if (c < 0) continue;
         const vector ui = UI.valid() ? UI->interpolate(P_.position(i), c) : Ugas[c];
         const vector Ur = ui - P_.velocity(i);
-        scalar b = drag_->beta(eps[c], mag(Ur), P_.radius(i));      // model B, eq. (9)
-        if (modelType_ == form::A) b *= eps[c];                      // drag alone: f0 eps^-chi
+        const scalar epsi = epsI.valid() ? max(epsI->interpolate(P_.position(i), c), alphaMin_) : eps[c];
+        scalar b = drag_->beta(epsi, mag(Ur), P_.radius(i));        // model B, eq. (9)
+        if (modelType_ == form::A) b *= epsi;                        // drag alone: f0 eps^-chi
         if (!std::isfinite(b) || !std::isfinite(ui.x() + ui.y() + ui.z()))
         {
             FatalErrorInFunction
                 << "non-finite drag for particle " << i + 1 << " at " << P_.position(i)
-                << " in cell " << c << ": eps " << eps[c] << " gas velocity " << ui
+                << " in cell " << c << ": eps " << epsi << " gas velocity " << ui
                 << " particle velocity " << P_.velocity(i) << exit(FatalError);
         }
         beta_[i] = b;
@@ -547,6 +585,18 @@ void Foam::cfdDem::liggghtsCoupling::exchange
         sumBetaSlip[c] += b*Ur;
         fSum += b*Ur;
         fMag += b*mag(Ur);
+    }
+
+    // the momentum exchange spread like the solid volume: per volume, conservatively, so
+    // that sum_c Ksl (U - Us) V stays sum_i beta_i (u_i - v_i)
+    if (smoothing_->active())
+    {
+        scalarField b(sumBeta/V);
+        vectorField bs(sumBetaSlip/V);
+        smoothing_->smooth(b);
+        smoothing_->smooth(bs);
+        sumBeta = b*V;
+        sumBetaSlip = bs*V;
     }
 
     // gas side: Ksl [kg/m3/s], Us with Ksl (U - Us) V = sum beta_i (u_i - v_i) per cell

@@ -23,6 +23,7 @@
 #include "voidageModel.H"
 #include "dragModel.H"
 #include "couplingGuard.H"
+#include "diffusionSmoothing.H"
 #include <memory>
 #include <chrono>
 
@@ -54,6 +55,8 @@ private:
     interpolationType interpolation_;
     bool fluxVelocity_;                    // gas velocity from reconstruct(phi)/eps
     bool gasFeedback_;
+    bool epsAtParticle_ = false;           // particleVoidage cellPoint: eps interpolated to the particle
+    scalar smoothingLength_ = 0;           // [m], the diffusion filter's length; 0 = off
     scalar rhoF_, nuF_;
 
     std::unique_ptr<::cfdDemLiggghts::demEngine> dem_;
@@ -61,6 +64,7 @@ private:
     autoPtr<voidageModel> voidage_;
     autoPtr<dragModel> drag_;
     couplingGuard guard_;                  // blow-up precursors, every interval
+    autoPtr<diffusionSmoothing> smoothing_;// solid fraction and momentum exchange over smoothingLength
     scalar rhoParticle_ = 0;               // smallest particle density [kg/m3]
 
     particleCloud P_;

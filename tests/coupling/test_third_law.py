@@ -3,7 +3,8 @@ particles equals the gas source int Ksl (U - Us) dV (computed by the driver
 from the fields) to round-off; for couple/cfd/force also against the force
 LIGGGHTS itself applied (its fix's f_cfd2 sum, printed by the DEM script).
 Model A and B, cell-valued and cellPoint-interpolated gas velocity, centre and
-divided voidage, non-uniform gas, particles with different velocities."""
+divided voidage, the smoothed solid fraction and momentum exchange (smoothingLength,
+particleVoidage cellPoint), non-uniform gas, particles with different velocities."""
 import math
 import os
 import sys
@@ -18,13 +19,17 @@ variants = [
     ("A", "cell", "divided", "couple/cfd/force"),
     ("B", "cellPoint", "divided", "couple/cfd/force"),
     ("A", "cellPoint", "centre", "couple/cfd/force/implicit"),
+    # smoothed solid fraction and momentum exchange (over 6 mm, 1.5 cells), eps at the particle
+    ("B", "cellPoint", "divided", "couple/cfd/force", 0.006),
+    ("A", "cellPoint", "divided", "couple/cfd/force/implicit", 0.006),
 ]
-for model, interp, voidage, fix in variants:
-    tag = f"{model}-{interp}-{voidage}-{fix.split('/')[-1]}"
+for model, interp, voidage, fix, *smooth in variants:
+    tag = f"{model}-{interp}-{voidage}-{fix.split('/')[-1]}" + (f"-smooth{smooth[0]:g}" if smooth else "")
     case = ck.work_dir(f"thirdlaw-{tag}")
+    extra = dict(smoothingLength=smooth[0], particleVoidage="cellPoint") if smooth else {}
     ck.box_case(case, lo, hi, n, U_in=(0, 0, 1.0), deltaT=dt * N, endTime=K * dt * N,
                 coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage=voidage,
-                              modelType=model, interpolation=interp, alphaMin=0.05))
+                              modelType=model, interpolation=interp, alphaMin=0.05, **extra))
     # non-uniform interstitial gas velocity (held fixed by the driver)
     cells = []
     for k in range(n[2]):

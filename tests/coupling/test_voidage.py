@@ -45,11 +45,13 @@ def divided_reference(P, lo, hi, n):
     return [1 - v / Vc for v in Vs], whole
 
 
-for voidage in ("centre", "divided"):
-    case = ck.work_dir(f"voidage-{voidage}-np{nprocs}")
+for voidage, smooth in (("centre", 0), ("divided", 0), ("divided", 0.006)):
+    tag = voidage + (f"-smoothed{smooth:g}" if smooth else "")
+    case = ck.work_dir(f"voidage-{tag}-np{nprocs}")
+    extra = dict(smoothingLength=smooth) if smooth else {}
     ck.box_case(case, lo, hi, n, deltaT=dt * N, endTime=2 * dt * N,
                 coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage=voidage,
-                              alphaMin=0.01, allowDemOutsideMesh="true"))
+                              alphaMin=0.01, allowDemOutsideMesh="true", **extra))
     # lattice of 3 mm spheres, centres 0.5 mm from the walls (cut by them), one outside
     dem = ck.dem_header((-0.01, -0.01, -0.01), (0.03, 0.03, 0.03), dt, N, gravity=False,
                         pre="processors 1 1 *\n" if nprocs > 1 else "")
@@ -74,13 +76,17 @@ dump pos all custom 1000 atoms.dump id x y z radius
     Vref = inside * 4.0 / 3.0 * math.pi * R ** 3
     rows = ck.read_table(f"{case}/coupling.dat")
     last = rows[-1]
-    print(f"[{voidage}, np {nprocs}] {created} particles created, {inside} inside the mesh")
-    chk.rel(f"{voidage} np{nprocs}: solid volume on the mesh sum((1-eps)V) [m3]", last[1], Vref, 1e-12)
-    chk.below(f"{voidage} np{nprocs}: cells clipped (min eps must exceed alphaMin 0.01)", 0.01 - last[5], 0)
-    chk.true(f"{voidage} np{nprocs}: particle outside the mesh reported", int(last[10]) == 1,
+    print(f"[{tag}, np {nprocs}] {created} particles created, {inside} inside the mesh")
+    chk.rel(f"{tag} np{nprocs}: solid volume on the mesh sum((1-eps)V) [m3]", last[1], Vref, 1e-12)
+    chk.below(f"{tag} np{nprocs}: cells clipped (min eps must exceed alphaMin 0.01)", 0.01 - last[5], 0)
+    chk.true(f"{tag} np{nprocs}: particle outside the mesh reported", int(last[10]) == 1,
              f"(lost = {int(last[10])}, expected 1)")
-    chk.true(f"{voidage} np{nprocs}: warning printed", "outside the CFD mesh" in log)
-    if voidage == "divided" and nprocs == 1:
+    chk.true(f"{tag} np{nprocs}: warning printed", "outside the CFD mesh" in log)
+    if smooth and nprocs == 1:
+        # the filter spreads: the densest cell holds less than without it, none goes negative
+        eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
+        chk.true(f"{tag} np{nprocs}: eps in (0, 1] everywhere", eps is None or all(0 < e <= 1 for e in eps))
+    if voidage == "divided" and nprocs == 1 and not smooth:
         eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
         if chk.true("divided np1: the written voidfraction has a value per cell", eps is not None):
             ref, whole = divided_reference(ck.read_dump(f"{case}/atoms.dump"), lo, hi, n)
@@ -88,4 +94,40 @@ dump pos all custom 1000 atoms.dump id x y z radius
             print(f"[divided] {whole} particles wholly inside one cell, the others cut by faces or walls")
             chk.below("divided np1: largest |eps - eps from the 29 sub-points evaluated here| over the cells",
                       err, 1e-12)
+
+# The filter's length: one particle (centre voidage: its volume in one cell) at the centre of
+# a 42 mm cube of 2 mm cells, smoothingLength 4 mm. The discrete diffusion on a uniform grid
+# grows the variance of the distribution by exactly 2 tau = smoothingLength^2 in each
+# direction, and keeps its total and (the walls symmetric about it) its mean; the walls, 5.25
+# lengths away, take about 2e-5 of the variance.
+if nprocs == 1:
+    L, ell = 0.042, 0.004
+    nc = (21, 21, 21)
+    case = ck.work_dir("voidage-smoothing-length")
+    ck.box_case(case, (0, 0, 0), (L, L, L), nc, deltaT=dt * N, endTime=dt * N,
+                coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre",
+                              alphaMin=0.01, smoothingLength=ell))
+    dem = ck.dem_header((0, 0, 0), (L, L, L), dt, N, gravity=False)
+    dem += f"""create_atoms 1 single 0.021 0.021 0.021 units box
+set group all diameter 0.001 density 2500
+"""
+    ck.write(f"{case}/in.liggghts", dem)
+    ck.run(["blockMesh"], case, "log.blockMesh")
+    ck.run([ck.build_bin("couplingDriver")], case, "log.driver")
+    eps = ck.read_internal_field(f"{case}/{dt * N:g}/voidfraction")
+    h = L / nc[0]
+    Vc = h ** 3
+    mass = mean = None
+    if chk.true("smoothing length: voidfraction written per cell", eps is not None and len(eps) == 21 ** 3):
+        a = [(1 - e) * Vc for e in eps]
+        xyz = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h)
+               for k in range(nc[2]) for j in range(nc[1]) for i in range(nc[0])]
+        mass = sum(a)
+        mean = [sum(w * p[d] for w, p in zip(a, xyz)) / mass for d in range(3)]
+        var = [sum(w * (p[d] - mean[d]) ** 2 for w, p in zip(a, xyz)) / mass for d in range(3)]
+        chk.rel("smoothing length: solid volume kept", mass, math.pi / 6 * 1e-9, 1e-12)
+        for d, c0 in enumerate((0.021, 0.021, 0.021)):
+            chk.below(f"smoothing length: mean position {'xyz'[d]} kept [m]", abs(mean[d] - c0), 1e-12)
+            chk.rel(f"smoothing length: variance in {'xyz'[d]} = smoothingLength^2", var[d], ell ** 2, 1e-4)
+        chk.below("smoothing length: the particle's cell holds less than a third of it", max(a) / mass, 1 / 3)
 chk.done()

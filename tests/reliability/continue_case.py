@@ -48,11 +48,14 @@ def make(name):
     c = os.path.join(work, name)
     shutil.rmtree(c, ignore_errors=True)
     shutil.copytree(f"{ROOT}/cases/quickstart", c, ignore=shutil.ignore_patterns("run", "results"))
+    # the checkpoint interval is a study parameter (caseParameters: Allrun writes controlDict's)
+    cp = open(f"{c}/caseParameters").read()
+    cp, n1 = re.subn(r"(?m)^writeInterval\s+[^;]+;", f"writeInterval   {WRITE};", cp)
     cd = open(f"{c}/system/controlDict").read()
-    cd, n1 = re.subn(r"(?m)^writeInterval\s+[^;]+;", f"writeInterval   {WRITE};", cd)
     cd, n2 = re.subn(r"(?m)^writePrecision\s+\d+;", "writePrecision  17;", cd)
     if n1 != 1 or n2 != 1:
-        raise SystemExit(f"{c}/system/controlDict: no writeInterval / writePrecision entry to set")
+        raise SystemExit(f"{c}: no writeInterval (caseParameters) / writePrecision (system/controlDict) entry to set")
+    open(f"{c}/caseParameters", "w").write(cp)
     open(f"{c}/system/controlDict", "w").write(cd)
     return c
 
