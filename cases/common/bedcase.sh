@@ -145,8 +145,17 @@ bed_settle() {
     local contact=${BED_SETTLE_CONTACT:-contact.liggghts} ov gp wl bw
     read -r ov gp wl bw <<<"$(bed_conventions)"
     mkdir -p "$dir"
+    # one settling at a time per folder: two cases sharing a settled bed (the paper's dry
+    # and wet cases) started together wait for each other instead of writing the same files
+    local lockfd
+    exec {lockfd}>"$dir/settle.lock"
+    if ! flock -n "$lockfd"; then
+        echo "[settle] waiting for another Allrun settling the same bed in $dir"
+        flock "$lockfd"
+    fi
     if [ -f "$dir/settled.restart" ] && [ "$(cat "$dir/settled.key" 2>/dev/null)" = "$key" ]; then
         echo "[settle] reusing $dir/settled.restart ($key)"
+        exec {lockfd}>&-
         return 0
     fi
     echo "[settle] $BED_N spheres, $BED_TSETTLE s with no gas (LIGGGHTS alone), log $dir/log.settle"
@@ -172,6 +181,7 @@ bed_settle() {
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
     echo "$key" > "$dir/settled.key"
+    exec {lockfd}>&-
 }
 
 # bed_record <rundir> <variant> <phi> <phi2> <convention> <gas time>: every input of one

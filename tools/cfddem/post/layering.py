@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Face layering: does the bed's time-averaged structure carry the mesh's imprint?
+
+With each particle's drag taken from the cell holding its centre, particles gather or
+thin out at the cell faces; the time-averaged particle-centre density n(z) then has a
+component at the cell period. This measures it from LIGGGHTS dumps:
+
+    n(z)   histogram of particle centres in bins of dz = cell / 16 over the dense bed
+           (from one cell above the inlet to `top` x the mean bed height), averaged over
+           the dumps of the window, divided by its mean (a fraction, 1 = uniform)
+    A(P)   amplitude of the Fourier component of n(z) at period P, over a whole number
+           of periods: sqrt(a^2 + b^2), a = 2 <n cos(2 pi z / P)>, ...
+    layering amplitude   A(cell height)
+    noise  the mean of A at incommensurate periods 0.6 ... 0.9 and 1.15 ... 1.4 x the cell
+           height (no reason to be there but the finite sample)
+
+    layering.py RUN --cell 0.004 [--t0 T] [--top 0.8] [--dt DT --t-start T0 --step0 S0]
+prints one line: amplitude, noise, ratio; `measure()` returns them for scripts.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.post.dumps import read_dump, dump_files    # noqa: E402
+
+
+def fourier_amplitude(z, n, period):
+    """amplitude of n(z)'s component at `period` over the whole periods inside z's range"""
+    span = z[-1] - z[0]
+    whole = math.floor(span / period + 1e-9) * period
+    keep = z <= z[0] + whole + 1e-12
+    zz, nn = z[keep] - z[0], n[keep] - n[keep].mean()
+    w = 2 * math.pi / period
+    return float(math.hypot(2 * np.mean(nn * np.cos(w * zz)), 2 * np.mean(nn * np.sin(w * zz))))
+
+
+def measure(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts"):
+    """(amplitude at the cell period, noise, number of dumps) over the dumps from DEM step
+    t_first_step on; n(z) referred to the inlet at z = 0"""
+    files = [f for f in dump_files(os.path.join(run, dumps))
+             if int(''.join(ch for ch in os.path.basename(f) if ch.isdigit()) or 0) >= t_first_step]
+    if not files:
+        raise SystemExit(f"layering: no dumps in {run}/{dumps} from step {t_first_step}")
+    zs = [s.xyz()[:, 2] for f in files for s in read_dump(f)]
+    h = np.mean([np.mean(z) for z in zs]) * 2                  # mean bed height: twice the mean centre
+    z0, z1 = cell, max(top * h, 3 * cell)
+    dz = cell / 16
+    edges = np.arange(z0, z1 + 1e-12, dz)
+    counts = np.zeros(len(edges) - 1)
+    for z in zs:
+        counts += np.histogram(z, bins=edges)[0]
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    n = counts / counts.mean()
+    amp = fourier_amplitude(centres, n, cell)
+    noise = float(np.mean([fourier_amplitude(centres, n, f * cell)
+                           for f in (0.6, 0.7, 0.8, 0.9, 1.15, 1.25, 1.4)]))
+    return amp, noise, len(files)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--cell", type=float, required=True, help="cell height [m]")
+    ap.add_argument("--from-step", type=int, default=0, help="first DEM step of the window")
+    ap.add_argument("--top", type=float, default=0.8, help="top of the window / mean bed height")
+    a = ap.parse_args(argv)
+    amp, noise, nd = measure(a.run, a.cell, a.from_step, a.top)
+    print(f"layering amplitude {amp:.4f} at the cell period {a.cell:g} m, noise {noise:.4f}, "
+          f"ratio {amp / noise if noise > 0 else float('inf'):.2f} ({nd} dumps)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
