@@ -52,10 +52,24 @@ def _tokens(text, path):
             i = j + 2
         else:
             m = _TOKEN.match(text, i)
-            out.append((m.group(0), line))
-            line += m.group(0).count("\n")
-            i = m.end()
+            if m is None:
+                raise DictError(f"{path}:{line}: unterminated string")
+            tok = m.group(0)
+            if not tok.startswith('"'):
+                # a word ends where a comment starts (value;//comment is common)
+                for mark in ("//", "/*"):
+                    k = tok.find(mark)
+                    if k > 0:
+                        tok = tok[:k]
+            out.append((tok, line))
+            line += tok.count("\n")
+            i += len(tok)
     return out
+
+
+def tokens(text, path):
+    """the (token, line) pairs of a dictionary file's text, comments removed"""
+    return _tokens(text, path)
 
 
 def _parse_block(toks, pos, path, closing):

@@ -16,6 +16,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.case import foamdict  # noqa: E402
+
 
 class ParseError(Exception):
     pass
@@ -23,48 +26,21 @@ class ParseError(Exception):
 
 # ---------------------------------------------------------------- dictionary reader
 
-_TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"|[{}()\[\];]|[^\s{}()\[\];"]+')
-
-
 def tokenize(text, path):
-    """(kind, value, line) with kind word / string / punct; comments removed."""
-    out, i, line, n = [], 0, 1, len(text)
-    while i < n:
-        c = text[i]
-        if c == "\n":
-            line += 1
-            i += 1
-        elif c.isspace():
-            i += 1
-        elif text.startswith("//", i):
-            j = text.find("\n", i)
-            i = n if j < 0 else j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            if j < 0:
-                raise ParseError(f"{path}:{line}: unterminated /* comment")
-            line += text.count("\n", i, j)
-            i = j + 2
+    """(kind, value, line) with kind word / string / punct; comments removed
+    (foamdict's tokens, classified)."""
+    try:
+        toks = foamdict.tokens(text, path)
+    except foamdict.DictError as e:
+        raise ParseError(str(e))
+    out = []
+    for tok, line in toks:
+        if tok.startswith('"'):
+            out.append(("string", tok[1:-1], line))
+        elif tok in "{}()[];":
+            out.append(("punct", tok, line))
         else:
-            m = _TOKEN.match(text, i)
-            tok = m.group(0)
-            if tok.startswith('"'):
-                if len(tok) < 2 or not tok.endswith('"'):
-                    raise ParseError(f"{path}:{line}: unterminated string")
-                out.append(("string", tok[1:-1], line))
-            elif tok in "{}()[];":
-                out.append(("punct", tok, line))
-            else:
-                # a word ends where a comment starts (value;//comment is common)
-                for mark in ("//", "/*"):
-                    k = tok.find(mark)
-                    if k > 0:
-                        tok = tok[:k]
-                out.append(("word", tok, line))
-                i += len(tok)
-                continue
-            line += tok.count("\n")
-            i = m.end()
+            out.append(("word", tok, line))
     return out
 
 
