@@ -76,7 +76,7 @@ def main():
     c.true("wall model hertz: stops listing the supported combinations",
            "cohesion mikami is not compiled for model hertz" in log)
 
-    # contact angle > 0 warns (physics.md item 3)
+    # contact angle > 0 warns: as printed, eq. (17)'s theta^2 term makes the force grow with the angle
     lines, _ = collision_script(theta=(20.0,))
     _, log = L.run(lines, "theta")
     c.true("contactAngle 20 deg: warning about eq. (17)", "WARNING" in log and "contactAngle > 0" in log)

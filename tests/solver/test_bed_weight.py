@@ -2,8 +2,8 @@
 """The consistency argument of the two momentum forms, run on the paper's bed
 (cases/templates/bed-64x8x800): a bed of the paper's particles (d = 1 mm,
 2500 kg/m3) at eps = 0.4, 44 mm high (11 cells), held fixed
-(prescribedBedSurface, Di Felice Ksl) at the minimum fluidisation velocity of
-physics.md, U_mf = 0.581 m/s (fixed-bed Di Felice force balance), where the gas
+(prescribedBedSurface, Di Felice Ksl) at the minimum fluidisation velocity
+U_mf = 0.581 m/s (fixed-bed Di Felice force balance), where the gas
 carries the bed's buoyant weight.  The pressure drop across the bed must be
 
     dP = W/A + gas weight = (1 - eps)(rho_p - rho) g H + rho [eps] g H
@@ -11,7 +11,8 @@ carries the bed's buoyant weight.  The pressure drop across the bed must be
 for model B (-grad p, Ksl from eq. (9) as the total force) and model A
 (-eps grad p, Ksl = eps x eq. (9)), to 0.5 %.  The literal pairing of the
 printed eqs. (8) and (9) (-eps grad p with eq. (9) as the drag) is run too:
-it gives W/(eps A), the inconsistency physics.md item 5 describes."""
+it gives W/(eps A): eq. (9) is the total fluid force, and pairing it with
+-eps grad p counts the buoyancy twice (openfoam-solver/README.md)."""
 import numpy as np
 import solvertest as st
 import foamio

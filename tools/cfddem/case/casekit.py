@@ -15,7 +15,7 @@ HEADER = """FoamFile
 }}
 """
 
-# the paper's gas and particles (physics.md)
+# the paper's gas and particles (its Table I)
 RHO_F = 1.205
 MU_F = 1.8e-5
 RHO_P = 2500.0

@@ -1,4 +1,4 @@
-"""The Lacey mixing index (physics.md section 5).
+"""The Lacey mixing index (Lacey 1954; as the seed paper uses it).
 
     M = (s0^2 - s^2) / (s0^2 - sR^2)
 
