@@ -1,5 +1,5 @@
 // Unit test of src/mikami_bridge.h (eqs. 14-22) against values computed by hand
-// from the paper's equations: physics.md sections 3 and 4 (4 digits) and the
+// from the paper's equations, evaluated by hand (4 digits), and the
 // independent evaluation tests/plugin/mikami_reference.py (6 digits).
 #include "mikami_bridge.h"
 
@@ -22,7 +22,7 @@ int main()
     const double R = 0.5e-3, gamma = 0.073;
     const double Vp = 4.0/3.0*M_PI*R*R*R;
 
-    // seed scaling V^ = V/(pi R^3), particle-particle (physics.md section 3)
+    // seed scaling V^ = V/(pi R^3), particle-particle (eqs. (14)-(18) by hand)
     for (int k = 0; k < 2; ++k)
     {
         const double phi = k == 0 ? 1e-3 : 1e-2;
@@ -40,7 +40,7 @@ int main()
     check("pp seed V^=1.333e-3 f^(0.05)", bridge(particleParticle, 4.0/3.0*1e-3, 0.0).force(0.05), 0.342088, 1e-5);
     check("pp seed V^=1.333e-2 f^(0.10)", bridge(particleParticle, 4.0/3.0*1e-2, 0.0).force(0.10), 0.653002, 1e-5);
 
-    // original scaling V^ = V/R^3 (physics.md section 4 table, F/(pi R gamma))
+    // original scaling V^ = V/R^3 (Mikami et al. 1998, F/(pi R gamma), by hand)
     const double VR3[] = { 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2 };
     const double DR[]  = { 0.0, 0.01, 0.05, 0.0, 0.05, 0.10 };
     const double F[]   = { 1.8917, 1.2502, 0.2658, 1.8225, 0.9967, 0.5575 };
@@ -71,8 +71,8 @@ int main()
     }
     check("pw V^=1e-3: h^_c", bridge(particleWall, 1e-3, 0.0).hc, 0.104165, 1e-5);
     check("pw V^=1e-2: h^_c", bridge(particleWall, 1e-2, 0.0).hc, 0.217632, 1e-5);
-    // physics.md item 4: pw contact force ~3.9 x 2 pi R gamma at V^ = 1e-3 (vs 2 for a sphere-plate)
-    check("pw V^=1e-3: f^(0)/2 (physics.md: about 3.9)", bridge(particleWall, 1e-3, 0.0).force(0.0)/2.0, 3.9, 0.02);
+    // eq. (21) as printed: pw contact force ~3.9 x 2 pi R gamma at V^ = 1e-3 (vs 2 for a sphere-plate)
+    check("pw V^=1e-3: f^(0)/2 (by hand: about 3.9)", bridge(particleWall, 1e-3, 0.0).force(0.0)/2.0, 3.9, 0.02);
     check("pw seed phi=1e-3: rupture energy / (pi gamma R^2)",
           bridge(particleWall, scaledVolume(1e-3*Vp, R, SEED), 0.0).ruptureEnergy(), 0.1426657, 1e-5);
 
