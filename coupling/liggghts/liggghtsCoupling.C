@@ -2,6 +2,7 @@
 #include "demEngine.h"
 #include "addToRunTimeSelectionTable.H"
 #include "interpolationCellPoint.H"
+#include "cellPointWeight.H"
 #include "fvcGrad.H"
 #include "particlePressureGradient.H"
 #include "uniformDimensionedFields.H"
@@ -561,9 +562,12 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     {
         const label c = P_.cell[i];
         if (c < 0) continue;
-        const vector ui = UI.valid() ? UI->interpolate(P_.position(i), c) : Ugas[c];
+        // the particle's tet and weights, found once for both interpolated fields
+        autoPtr<cellPointWeight> w;
+        if (UI.valid() || epsI.valid()) w.reset(new cellPointWeight(mesh_, P_.position(i), c));
+        const vector ui = UI.valid() ? UI->interpolate(w()) : Ugas[c];
         const vector Ur = ui - P_.velocity(i);
-        const scalar epsi = epsI.valid() ? max(epsI->interpolate(P_.position(i), c), alphaMin_) : eps[c];
+        const scalar epsi = epsI.valid() ? max(epsI->interpolate(w()), alphaMin_) : eps[c];
         scalar b = drag_->beta(epsi, mag(Ur), P_.radius(i));        // model B, eq. (9)
         if (modelType_ == form::A) b *= epsi;                        // drag alone: f0 eps^-chi
         if (!std::isfinite(b) || !std::isfinite(ui.x() + ui.y() + ui.z()))
