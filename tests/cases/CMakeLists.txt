@@ -19,3 +19,6 @@ cfddem_add_test(cases_user_case_mismatch LABEL cases TIMEOUT 900
 # against the Di Felice terminal velocity, refused variants (tests/cases/cfdem-settling)
 cfddem_add_test(cases_cfdem_import LABEL cases TIMEOUT 300
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cfdem_import.py)
+# the face-layering measure on profiles and dumps with a known answer
+cfddem_add_test(cases_layering LABEL cases TIMEOUT 60
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.py)

@@ -32,7 +32,7 @@ def fourier_amplitude(z, n, period):
     """amplitude of n(z)'s component at `period` over the whole periods inside z's range"""
     span = z[-1] - z[0]
     whole = math.floor(span / period + 1e-9) * period
-    keep = z <= z[0] + whole + 1e-12
+    keep = z < z[0] + whole - 1e-9 * period        # whole periods, the end excluded
     zz, nn = z[keep] - z[0], n[keep] - n[keep].mean()
     w = 2 * math.pi / period
     return float(math.hypot(2 * np.mean(nn * np.cos(w * zz)), 2 * np.mean(nn * np.sin(w * zz))))
