@@ -14,8 +14,8 @@ component at the cell period. This measures it from LIGGGHTS dumps:
     noise  the mean of A at incommensurate periods 0.6 ... 0.9 and 1.15 ... 1.4 x the cell
            height (no reason to be there but the finite sample)
 
-    layering.py RUN --cell 0.004 [--t0 T] [--top 0.8] [--dt DT --t-start T0 --step0 S0]
-prints one line: amplitude, noise, ratio; `measure()` returns them for scripts.
+    layering.py [LABEL=]RUN ... --cell 0.004 [--from-step S] [--top 0.8] [--csv F] [--plot F.png]
+prints a line per run: amplitude, noise, ratio; `measure()` returns them for scripts.
 """
 import argparse
 import math
@@ -41,6 +41,12 @@ def fourier_amplitude(z, n, period):
 def measure(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts"):
     """(amplitude at the cell period, noise, number of dumps) over the dumps from DEM step
     t_first_step on; n(z) referred to the inlet at z = 0"""
+    amp, noise, nd, _, _ = measure_profile(run, cell, t_first_step, top, dumps)
+    return amp, noise, nd
+
+
+def measure_profile(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts"):
+    """measure() and the profile itself: (amp, noise, dumps, z of the bins, n(z))"""
     files = [f for f in dump_files(os.path.join(run, dumps))
              if int(''.join(ch for ch in os.path.basename(f) if ch.isdigit()) or 0) >= t_first_step]
     if not files:
@@ -58,19 +64,46 @@ def measure(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts")
     amp = fourier_amplitude(centres, n, cell)
     noise = float(np.mean([fourier_amplitude(centres, n, f * cell)
                            for f in (0.6, 0.7, 0.8, 0.9, 1.15, 1.25, 1.4)]))
-    return amp, noise, len(files)
+    return amp, noise, len(files), centres, n
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run")
+    ap.add_argument("run", nargs="+", help="run folders (LABEL=FOLDER to name one)")
     ap.add_argument("--cell", type=float, required=True, help="cell height [m]")
     ap.add_argument("--from-step", type=int, default=0, help="first DEM step of the window")
     ap.add_argument("--top", type=float, default=0.8, help="top of the window / mean bed height")
+    ap.add_argument("--csv", help="write the profiles n(z) of every run here")
+    ap.add_argument("--plot", help="plot the profiles, the cell faces marked, here (PNG)")
     a = ap.parse_args(argv)
-    amp, noise, nd = measure(a.run, a.cell, a.from_step, a.top)
-    print(f"layering amplitude {amp:.4f} at the cell period {a.cell:g} m, noise {noise:.4f}, "
-          f"ratio {amp / noise if noise > 0 else float('inf'):.2f} ({nd} dumps)")
+    out = []
+    for spec in a.run:
+        label, _, run = spec.rpartition("=")
+        label = label or os.path.basename(os.path.abspath(run))
+        amp, noise, nd, z, n = measure_profile(run, a.cell, a.from_step, a.top)
+        out.append((label, amp, noise, z, n))
+        print(f"{label}: layering amplitude {amp:.4f} at the cell period {a.cell:g} m, noise {noise:.4f}, "
+              f"ratio {amp / noise if noise > 0 else float('inf'):.2f} ({nd} dumps)")
+    if a.csv:
+        with open(a.csv, "w") as f:
+            f.write("run,z_m,n_over_mean,layering_amplitude,noise\n")
+            for label, amp, noise, z, n in out:
+                for zz, nn in zip(z, n):
+                    f.write(f"{label},{zz:.6g},{nn:.5g},{amp:.5g},{noise:.5g}\n")
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 3.2), dpi=120)
+        for label, amp, noise, z, n in out:
+            ax.plot(z * 1e3, n, lw=1.0, label=f"{label}: amplitude {amp:.3f} (noise {noise:.3f})")
+        for k in range(1, int(max(z) / a.cell) + 1):
+            ax.axvline(k * a.cell * 1e3, color="0.85", lw=0.6, zorder=0)
+        ax.set_xlabel("height [mm] (grey: cell faces)")
+        ax.set_ylabel("particle-centre density / mean")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(a.plot)
     return 0
 
 
