@@ -101,23 +101,26 @@ Vp = 4 / 3 * math.pi * R ** 3
 eps = 1 - Vp / 0.01 ** 3                             # the sphere's cell (1 cm cubes)
 
 
-def difelice(ur):
-    """Di Felice (1994): total fluid force on a sphere at slip ur and voidage eps"""
+def difelice(ur, R, rho_f, mu, eps):
+    """Di Felice (1994): total fluid force on a sphere of radius R at slip ur and voidage eps"""
     Re = 2 * R * rho_f * eps * ur / mu
     cd = (0.63 + 4.8 / math.sqrt(Re)) ** 2
     chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(Re)) ** 2 / 2)
     return 0.5 * cd * rho_f * math.pi * R ** 2 * (eps * ur) ** 2 * eps ** (-chi - 1)
 
 
+def terminal_velocity(R, rho_p, rho_f, mu, eps):
+    """the slip at which the Di Felice force carries the weight less the buoyancy (bisection)"""
+    Vp = 4 / 3 * math.pi * R ** 3
+    lo, hi = 1e-6, 10.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if difelice(mid, R, rho_f, mu, eps) > (rho_p - rho_f) * Vp * ck.G else (mid, hi)
+    return 0.5 * (lo + hi)
+
+
 # terminal velocity: drag = weight - buoyancy (model B gives no buoyancy: +0.03 % in air)
-lo, hi = 1e-6, 10.0
-for _ in range(200):
-    mid = 0.5 * (lo + hi)
-    if difelice(mid) > (rho_p - rho_f) * Vp * ck.G:
-        hi = mid
-    else:
-        lo = mid
-u_t = 0.5 * (lo + hi)
+u_t = terminal_velocity(R, rho_p, rho_f, mu, eps)
 t_end = rows[-1][0] * dt
 late = [r for r in rows if r[0] * dt >= t_end - 0.05 - 1e-12]
 v_late = sum(-r[2] for r in late) / len(late)
@@ -149,22 +152,8 @@ ck.run(["blockMesh"], cfd, "log.blockMesh")
 ck.run([ck.build_bin("cfdDemFoam")], cfd, "log.cfdDemFoam")
 rows_w = ck.read_table(os.path.join(case, "DEM", "velocity.txt"), by_step=True)
 R_w, rho_w, mu_w = 5e-4, 1000.0, 1e-3
-Vp_w = 4 / 3 * math.pi * R_w ** 3
-eps_w = 1 - Vp_w / 0.01 ** 3
-
-
-def difelice_w(ur):
-    Re = 2 * R_w * rho_w * eps_w * ur / mu_w
-    cd = (0.63 + 4.8 / math.sqrt(Re)) ** 2
-    chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(Re)) ** 2 / 2)
-    return 0.5 * cd * rho_w * math.pi * R_w ** 2 * (eps_w * ur) ** 2 * eps_w ** (-chi - 1)
-
-
-lo, hi = 1e-6, 10.0
-for _ in range(200):
-    mid = 0.5 * (lo + hi)
-    lo, hi = (lo, mid) if difelice_w(mid) > (2500.0 - rho_w) * Vp_w * ck.G else (mid, hi)
-u_w = 0.5 * (lo + hi)
+eps_w = 1 - 4 / 3 * math.pi * R_w ** 3 / 0.01 ** 3
+u_w = terminal_velocity(R_w, 2500.0, rho_w, mu_w, eps_w)
 t_w = rows_w[-1][0] * dt
 late_w = [-r[2] for r in rows_w if r[0] * dt >= t_w - 0.05 - 1e-12]
 v_w = sum(late_w) / len(late_w)
