@@ -103,6 +103,14 @@ bool Foam::cfdDem::particleLocator::detectLattice()
         cellAt_.clear();
         for (auto& c : coord_) c.clear();
     }
+    else
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            const auto& c = coord_[d];
+            invSpacing_[d] = double(c.size() - 1)/(c.back() - c.front());
+        }
+    }
     return ok;
 }
 
@@ -114,8 +122,7 @@ Foam::label Foam::cfdDem::particleLocator::findInLattice(const point& p) const
         const auto& c = coord_[d];
         if (!(p[d] >= c.front() && p[d] <= c.back())) return -1;    // also NaN
         // the interval [c[k], c[k+1]) holding p; the top plane belongs to the last one
-        std::size_t k = std::upper_bound(c.begin(), c.end(), p[d]) - c.begin();
-        ijk[d] = std::min(k, c.size() - 1) - 1;
+        ijk[d] = interval(c, invSpacing_[d], p[d]);
     }
     return cellAt_[ijk[0] + (coord_[0].size() - 1)*(ijk[1] + (coord_[1].size() - 1)*ijk[2])];
 }
@@ -143,8 +150,7 @@ bool Foam::cfdDem::particleLocator::insideOneBox(const point& c, scalar r) const
         const scalar lo = c[d] - r, hi = c[d] + r;
         if (!(lo >= x.front() && hi < x.back())) return false;      // also NaN
         // the same interval [x[k], x[k+1]) as findInLattice for both ends
-        const auto k = std::upper_bound(x.begin(), x.end(), lo);
-        if (hi >= *k) return false;
+        if (hi >= x[interval(x, invSpacing_[d], lo) + 1]) return false;
     }
     return true;
 }

@@ -35,6 +35,26 @@ class particleLocator
     // structured lattice (empty when the mesh is not one)
     std::vector<double> coord_[3];  // lattice planes per direction, ascending
     std::vector<label> cellAt_;     // cell of lattice box (i, j, k), -1: none here
+    double invSpacing_[3] = {0, 0, 0};  // intervals / extent: the first guess of an interval
+
+    //- The interval [c[k], c[k+1]) of the lattice planes c holding x (the top plane: the
+    //  last interval), for x in [c.front(), c.back()]: guessed from the mean spacing and
+    //  corrected against the planes, the same k as a binary search, without one
+    static std::size_t interval(const std::vector<double>& c, double inv, double x)
+    {
+        const long last = long(c.size()) - 2;
+        long k = long((x - c.front())*inv);
+        k = k < 0 ? 0 : (k > last ? last : k);
+        if (x < c[k])
+        {
+            do { --k; } while (k > 0 && x < c[k]);
+        }
+        else
+        {
+            while (k < last && x >= c[k + 1]) ++k;
+        }
+        return std::size_t(k);
+    }
 
     //- Detect a rectilinear lattice of box cells, fill coord_ and cellAt_
     bool detectLattice();
