@@ -562,12 +562,17 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     {
         const label c = P_.cell[i];
         if (c < 0) continue;
-        // the particle's tet and weights, found once for both interpolated fields
-        autoPtr<cellPointWeight> w;
-        if (UI.valid() || epsI.valid()) w.reset(new cellPointWeight(mesh_, P_.position(i), c));
-        const vector ui = UI.valid() ? UI->interpolate(w()) : Ugas[c];
+        // gas velocity and eps at the particle: the cell values, or interpolated with the
+        // particle's tet and weights found once for both
+        vector ui = Ugas[c];
+        scalar epsi = eps[c];
+        if (UI.valid() || epsI.valid())
+        {
+            const cellPointWeight w(mesh_, P_.position(i), c);
+            if (UI.valid()) ui = UI->interpolate(w);
+            if (epsI.valid()) epsi = max(epsI->interpolate(w), alphaMin_);
+        }
         const vector Ur = ui - P_.velocity(i);
-        const scalar epsi = epsI.valid() ? max(epsI->interpolate(w()), alphaMin_) : eps[c];
         scalar b = drag_->beta(epsi, mag(Ur), P_.radius(i));        // model B, eq. (9)
         if (modelType_ == form::A) b *= epsi;                        // drag alone: f0 eps^-chi
         if (!std::isfinite(b) || !std::isfinite(ui.x() + ui.y() + ui.z()))
