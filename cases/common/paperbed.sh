@@ -55,6 +55,6 @@ paper_report() {
     tend=$(sed -n 's/^endTime *\([0-9.eE+-]*\);.*/\1/p' "${runs[2]}/system/controlDict")
     W_A=$(bed_weight_per_area "${runs[2]}")
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/post/report.py" "${runs[@]}" --out "$out" \
-        --dt "$BED_DT" --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --t-fluidize "$BED_TSETTLE" --weight-per-area "$W_A" --zmax "$("$BED_PY" -c "print(min($BED_LZ, 0.25*$BED_LZ/0.8))")" \
+        --dt "$BED_DT" --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --t-fluidize "$BED_TSETTLE" --weight-per-area "$W_A" --zmax "$("$BED_PY" -c "print(0.25*$BED_LZ/0.8)")" \
         --snapshots $("$BED_PY" -c "t0=$BED_TSETTLE;T=$tend;print(*[round(t0+f*T,3) for f in (0,0.05,0.1,0.25,0.5,1.0)])")
 }
