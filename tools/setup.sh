@@ -16,7 +16,7 @@ die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
 # ---------------------------------------------------------------- 1. packages
 packages=(liggghts libliggghts-dev openfoam libopenfoam openmpi-bin libopenmpi-dev
           build-essential cmake pkg-config python3 python3-numpy python3-matplotlib
-          ca-certificates xz-utils dpkg-dev)
+          ca-certificates xz-utils dpkg-dev procps)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
