@@ -46,7 +46,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
         "demScript", "couplingInterval", "voidage", "drag", "modelType",
         "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
         "gasVelocity", "guard", "allowDemOutsideMesh", "allowDemInsideMesh",
-        "smoothingLength", "particleVoidage"
+        "smoothingLength", "particleVoidage", "averageFrom"
     };
     static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
@@ -100,6 +100,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
             << "(interpolated to the particle's position), not '" << pv << "'" << exit(FatalIOError);
     }
     smoothingLength_ = d.getCheckOrDefault<scalar>("smoothingLength", 0, [](scalar l){ return l >= 0; });
+    averageFrom_ = d.getCheckOrDefault<scalar>("averageFrom", 0, [](scalar t){ return t >= 0; });
 
     const word gv(d.getOrDefault<word>("gasVelocity", "phi"));
     if (gv == "phi") fluxVelocity_ = true;
@@ -196,6 +197,10 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
             << "Entry 'demScript': " << e.what() << exit(FatalIOError);
     }
     if (fromCheckpoint) checkRestartStep(dict, script, state);
+    averages_.reset(new particleAverages(mesh, averageFrom_, fromCheckpoint ? state.getOrDefault<scalar>("averagingTime", 0) : 0));
+    Info<< "    time averages (solidFractionMean, particleVelocityMean) from t = " << averageFrom_ << " s"
+        << (averages_->averagingTime() > 0 ? ", continued after " + Foam::name(averages_->averagingTime()) + " s" : std::string())
+        << nl;
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();
@@ -502,6 +507,8 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     // voidage, eqs. (7)-(8)
     const scalarField& V = mesh_.V();
     voidage_->solidVolume(P_, locate_, Vs_);
+    // the time averages take the voidage model's solid volume, before any smoothing
+    if (started_ && averages_.valid()) averages_->add(Vs_, P_, mesh_.time().deltaTValue());
     if (smoothing_->active())
     {
         scalarField alphaS(Vs_/V);                 // the solid fraction, spread over smoothingLength
@@ -799,9 +806,17 @@ void Foam::cfdDem::liggghtsCoupling::writeCheckpoint(const word& timeName) const
     {
         OFstream os(stateFile(timeName));
         IOobject::writeBanner(os);
-        os  << "// written by cfdDemFoam (couplingModel liggghts) with each checkpoint" << nl
+        // a FoamFile header: OpenFOAM's utilities (postProcess, foamToVTK) read the time folder
+        os  << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
+            << "    location    \"" << timeName << "\";\n    object      cfdDemState;\n}\n"
+            << "// written by cfdDemFoam (couplingModel liggghts) with each checkpoint" << nl
             << "demStep     " << label(dem_->step()) << ";" << nl
             << "particles   " << n << ";" << nl;
+        if (averages_.valid())
+        {
+            os.precision(15);
+            os << "averagingTime " << averages_->averagingTime() << ";" << nl;
+        }
         if (emptiedAt_ >= 0) os << "bedEmptiedAt " << Time::timeName(emptiedAt_) << ";" << nl;
         os.flush();
         if (!os.good())

@@ -24,6 +24,7 @@
 #include "dragModel.H"
 #include "couplingGuard.H"
 #include "diffusionSmoothing.H"
+#include "particleAverages.H"
 #include <memory>
 #include <chrono>
 
@@ -57,6 +58,7 @@ private:
     bool gasFeedback_;
     bool epsAtParticle_ = false;           // particleVoidage cellPoint: eps interpolated to the particle
     scalar smoothingLength_ = 0;           // [m], the diffusion filter's length; 0 = off
+    scalar averageFrom_ = 0;               // [s] the time averages (particleAverages) start here
     scalar rhoF_, nuF_;
 
     std::unique_ptr<::cfdDemLiggghts::demEngine> dem_;
@@ -66,6 +68,7 @@ private:
     couplingGuard guard_;                  // blow-up precursors, every interval
     autoPtr<diffusionSmoothing> smoothing_;// solid fraction and momentum exchange over smoothingLength
     scalar rhoParticle_ = 0;               // smallest particle density [kg/m3]
+    autoPtr<particleAverages> averages_;   // solidFractionMean, particleVelocityMean
 
     particleCloud P_;
     labelList seed_;                       // last cell of each particle

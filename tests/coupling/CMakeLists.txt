@@ -17,6 +17,11 @@ cfddem_add_test(coupling_voidage_conservation_np2 LABEL coupling TIMEOUT 120 PRO
 # Newton's third law every interval, model A/B, cell/cellPoint, centre/divided, explicit/implicit
 cfddem_add_test(coupling_third_law LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_third_law.py)
+# time averages (solidFractionMean, particleVelocityMean) against translated spheres, serial and np 2
+cfddem_add_test(coupling_averages LABEL coupling TIMEOUT 180
+    COMMAND ${_py} ${_dir}/test_averages.py 1)
+cfddem_add_test(coupling_averages_np2 LABEL coupling TIMEOUT 180 PROCESSORS 2
+    COMMAND ${_py} ${_dir}/test_averages.py 2)
 # single sphere: hovering at the terminal velocity, settling against the ODE (cases/single-sphere)
 cfddem_add_test(coupling_single_sphere LABEL coupling TIMEOUT 300
     COMMAND ${_dir}/run_case.sh single-sphere --short)

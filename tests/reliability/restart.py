@@ -169,6 +169,13 @@ def compare(c, label):
     for f in [d + "0.02/" + f for d in FIELD_DIRS for f in ("U", "p", "voidfraction", "Ksl")]:
         chk.true(f"{label}: {f} identical (writePrecision 17)", numbers(f"{full}/{f}") == numbers(f"{c}/{f}"))
         chk.true(f"{label}: {f} finite", not re.search(r"\b(nan|inf)\b", open(f"{c}/{f}").read(), re.I))
+    # the time averages go on from the checkpoint's means and averagingTime: the running
+    # sums are rebuilt from fields written at writePrecision 17, so equal to round-off
+    for f in [d + "0.02/" + f for d in FIELD_DIRS for f in ("solidFractionMean", "particleVelocityMean", "particleFractionMean")]:
+        a = [float(w) for w in numbers(f"{full}/{f}")]
+        b = [float(w) for w in numbers(f"{c}/{f}")]
+        d = max(abs(p - q) for p, q in zip(a, b)) / max(max(abs(p) for p in a), 1e-300) if a and len(a) == len(b) else float("inf")
+        chk.below(f"{label}: {f} continued = uninterrupted (max |difference| / max |value|)", d, 1e-12)
     ta, tb = thermo(full, int(T2 / DT)), thermo(c, int(T2 / DT))
     print(f"{label}: kinetic energy, 2 x live bridges at step {int(T2 / DT)}: {ta} vs {tb}")
     chk.true(f"{label}: kinetic energy and live-bridge count at 0.02 s identical", ta is not None and ta == tb)
