@@ -141,7 +141,11 @@ bed_settle() {
     scripts=$(cat "$BED_DEM/in.settle" "$BED_DEM/materials.liggghts" \
               "$BED_DEM/${BED_SETTLE_CONTACT:-contact.liggghts}" | md5sum | cut -c1-12) \
         || bed_die "cannot read the DEM scripts in $BED_DEM"
-    local key="N=$BED_N d=$BED_D rho=$BED_RHO Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet) scripts=$scripts"
+    # the contact of the case's own particles (caseParameters: normalStiffness, restitution,
+    # friction -> kn, gn, mu), else materials.liggghts' (the paper's)
+    local mat=()
+    [ -n "${BED_KN:-}" ] && mat=(-var kn "$BED_KN" -var gn "$BED_GN" -var mu "$BED_MU")
+    local key="N=$BED_N d=$BED_D rho=$BED_RHO Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet)${BED_KN:+ kn=$BED_KN gn=$BED_GN mu=$BED_MU} scripts=$scripts"
     local contact=${BED_SETTLE_CONTACT:-contact.liggghts} ov gp wl bw
     read -r ov gp wl bw <<<"$(bed_conventions)"
     mkdir -p "$dir"
@@ -164,7 +168,7 @@ bed_settle() {
         -var N "$BED_N" -var diameter "$BED_D" -var density "$BED_RHO" \
         -var particleVolume "$("$BED_PY" -c "import math; print('%.7g' % (math.pi/6*$BED_D**3))")" -var Lx "$BED_LX" -var Ly "$BED_LY" -var Lz "$BED_LZ" \
         -var tsettle "$BED_TSETTLE" -var dt "$(bed_settle_dt)" -var seed "$seed" -var restart "$dir/settled.restart" \
-        -var contact "$contact" -var phi "${BED_SETTLE_PHI:-0}" -var phi2 "${BED_SETTLE_PHI2:-${BED_SETTLE_PHI:-0}}" -var mikamiOverlap "$ov" -var mikamiGap "$gp" \
+        -var contact "$contact" -var phi "${BED_SETTLE_PHI:-0}" -var phi2 "${BED_SETTLE_PHI2:-${BED_SETTLE_PHI:-0}}" -var mikamiOverlap "$ov" -var mikamiGap "$gp" "${mat[@]}" \
         -var mikamiWall "$wl" -var liquidByWeight "$bw" > "$dir/screen.settle" 2>&1) &
     local pid=$! nsteps last="" step
     nsteps=$("$BED_PY" -c "print(round($BED_TSETTLE/$(bed_settle_dt)))")
@@ -238,6 +242,11 @@ variable mikamiGap        string $(bed_conventions | cut -d' ' -f2)
 variable mikamiWall       string $(bed_conventions | cut -d' ' -f3)
 variable liquidByWeight   equal $(bed_conventions | cut -d' ' -f4)
 PAR
+    if [ -n "${BED_KN:-}" ]; then
+        # the case's own contact (materials.liggghts keeps an index variable given before)
+        printf 'variable kn               index %s\nvariable gn               index %s\nvariable mu               index %s\n' \
+            "$BED_KN" "$BED_GN" "$BED_MU" >> "$run/DEM/run-parameters.liggghts"
+    fi
     [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
     (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
     # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.pvd (particles, written

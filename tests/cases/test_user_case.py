@@ -86,6 +86,9 @@ def test_run(work):
     set_entry(cp, "nParticles", "2500")
     set_entry(cp, "liquidContent", "(1e-4 1e-3)")
     set_entry(cp, "laceyBlock", "(0.004 0.008 0.003)")
+    # ... and its own contact: a softer, more dissipative material
+    with open(cp, "a") as f:
+        f.write("normalStiffness 600;\nrestitution 0.8;\nfriction 0.4;\n")
     env = user_env(work)
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet")
     print(p.stdout[-3000:], p.stderr[-3000:])
@@ -120,6 +123,15 @@ def test_run(work):
         log = f.read()
     check(re.search(r"liquidContent peratomtype 0\.0001 0\.001|liquidContent peratomtype 1e-4 1e-3", log) is not None,
           "LIGGGHTS got liquidContent per atom type 1e-4, 1e-3")
+    # the contact: gamma_n for e = 0.8 of a pair of these spheres (1 mm, 2500 kg/m3), by hand:
+    # m_eff = pi/6 d^3 rho / 2 = 6.5450e-7 kg, zeta = -ln 0.8 / sqrt(pi^2 + ln^2 0.8) = 0.070850,
+    # gamma_n = 2 zeta sqrt(600 / m_eff) = 4290.4 1/s (k_t = 2/7 k_n = 171.43 N/m)
+    check(re.search(r"variable kn +index 600\n", rp) and re.search(r"variable gn +index 4290\.4\n", rp)
+          and re.search(r"variable mu +index 0\.4\n", rp), "DEM run parameters carry kn 600, gn 4290.4 (e 0.8), mu 0.4")
+    check(re.search(r"gamman peratomtypepair 2 4290\.4 4290\.4", log) is not None
+          and re.search(r"kt peratomtypepair 2 171\.428", log) is not None
+          and re.search(r"coefficientFriction peratomtypepair 2 0\.4 ", log) is not None,
+          "LIGGGHTS got the case's gamman 4290.4, kt 171.43 and friction 0.4")
     # the report: every input in summary.json, strict JSON
     with open(os.path.join(case, "results", "summary.json")) as f:
         s = json.load(f, parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
@@ -178,11 +190,16 @@ def test_mismatch(work):
     case = copy_case(os.path.join(work, "U"))
     make_own(os.path.join(case, "0", "U"), "uniform (0 0 1.6)", "uniform (0 0 1.2)")
     expect_error(case, env, "hand-edited inlet velocity", "0/U", "gasVelocity", "caseParameters:")
-    # 4. too few Lacey samples for the bed
+    # 4. a time step too coarse for the case's contact (a stiff material: 2.3 steps per collision)
+    case = copy_case(os.path.join(work, "stiff"))
+    with open(os.path.join(case, "caseParameters"), "a") as f:
+        f.write("normalStiffness 3e5;\n")
+    expect_error(case, env, "DEM step too coarse for normalStiffness", "'demTimeStep'", "steps; at least 10")
+    # 5. too few Lacey samples for the bed
     case = copy_case(os.path.join(work, "lacey"))
     set_entry(os.path.join(case, "caseParameters"), "laceyBlock", "(0.016 0.008 0.016)")
     expect_error(case, env, "Lacey blocks too large", "'laceyBlock'", "use laceyBlock")
-    # 5. the solver's own check: a DEM box narrower than the mesh (a run folder edited by
+    # 6. the solver's own check: a DEM box narrower than the mesh (a run folder edited by
     #    hand after Allrun: the settled bed of a 16 mm bed under the 32 mm mesh)
     case = copy_case(os.path.join(work, "box"))
     cp = os.path.join(case, "caseParameters")

@@ -17,6 +17,9 @@ cfddem_add_test(coupling_voidage_conservation_np2 LABEL coupling TIMEOUT 120 PRO
 # Newton's third law every interval, model A/B, cell/cellPoint, centre/divided, explicit/implicit
 cfddem_add_test(coupling_third_law LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_third_law.py)
+# ... the smoothed variants under mpirun -np 2 (mesh and DEM cut differently)
+cfddem_add_test(coupling_third_law_np2 LABEL coupling TIMEOUT 120 PROCESSORS 2
+    COMMAND ${_py} ${_dir}/test_third_law.py 2)
 # time averages (solidFractionMean, particleVelocityMean) against translated spheres, serial and np 2
 cfddem_add_test(coupling_averages LABEL coupling TIMEOUT 180
     COMMAND ${_py} ${_dir}/test_averages.py 1)

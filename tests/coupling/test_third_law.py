@@ -11,6 +11,7 @@ import sys
 sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "tools"))
 from cfddem.case import casekit as ck
 
+nprocs = int(sys.argv[1]) if len(sys.argv) > 1 else 1
 chk = ck.Checks()
 lo, hi, n = (0, 0, 0), (0.02, 0.02, 0.04), (5, 5, 10)
 dt, N, K = 1e-5, 10, 4
@@ -23,9 +24,12 @@ variants = [
     ("B", "cellPoint", "divided", "couple/cfd/force", 0.006),
     ("A", "cellPoint", "divided", "couple/cfd/force/implicit", 0.006),
 ]
+if nprocs > 1:
+    # under mpirun: the smoothed variants (the filter's fluxes cross the processor faces)
+    variants = [v for v in variants if len(v) > 4]
 for model, interp, voidage, fix, *smooth in variants:
     tag = f"{model}-{interp}-{voidage}-{fix.split('/')[-1]}" + (f"-smooth{smooth[0]:g}" if smooth else "")
-    case = ck.work_dir(f"thirdlaw-{tag}")
+    case = ck.work_dir(f"thirdlaw-{tag}-np{nprocs}")
     extra = dict(smoothingLength=smooth[0], particleVoidage="cellPoint") if smooth else {}
     ck.box_case(case, lo, hi, n, U_in=(0, 0, 1.0), deltaT=dt * N, endTime=K * dt * N,
                 coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage=voidage,
@@ -41,7 +45,7 @@ for model, interp, voidage, fix, *smooth in variants:
         "internalField uniform (0 0 1.0);",
         "internalField nonuniform List<vector> %d (%s);" % (len(cells), " ".join("(%r %r %r)" % c for c in cells)))
     open(f"{case}/0/U", "w").write(txt)
-    dem = ck.dem_header(lo, hi, dt, N, force=fix, gravity=False)
+    dem = ck.dem_header(lo, hi, dt, N, force=fix, gravity=False, pre="processors 1 1 2\n" if nprocs > 1 else "")
     dem += """lattice sc 0.0037 origin 0.2 0.3 0.25
 region pts block 0.0003 0.0197 0.0003 0.0197 0.0003 0.0397 units box
 create_atoms 1 region pts units box
@@ -57,7 +61,14 @@ fix pr all print 1 "${sx} ${sy} ${sz}" file dragsum.dat screen no title "# sum o
 """
     ck.write(f"{case}/in.liggghts", dem)
     ck.run(["blockMesh"], case, "log.blockMesh")
-    ck.run([ck.build_bin("couplingDriver")], case, "log.driver")
+    cmd = [ck.build_bin("couplingDriver")]
+    if nprocs > 1:
+        # the mesh cut across x, the DEM across z: the two decompositions do not line up
+        ck.foam(f"{case}/system/decomposeParDict", "dictionary",
+                "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+        ck.run(["decomposePar", "-force"], case, "log.decomposePar")
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
+    ck.run(cmd, case, "log.driver")
     rows = ck.read_table(f"{case}/coupling.dat")
     dem_sum = ck.read_table(f"{case}/dragsum.dat")
     worst = worst_dem = 0.0

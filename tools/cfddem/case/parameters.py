@@ -121,8 +121,26 @@ SCHEMA = {
     "dumpInterval":     (_scalar, _positive, "positive [s]"),
     "vtkInterval":      (_scalar, _positive, "positive [s]"),
     "laceyBlock":       (lambda e: _vector(e, 3), _positive, "(dx dy dz), positive [m]"),
+    "normalStiffness":  (_scalar, _positive, "positive [N/m] (k_n of the linear spring)"),
+    "restitution":      (_scalar, lambda v: 0 < v <= 1, "the pair's coefficient of restitution, 0 < e <= 1"),
+    "friction":         (_scalar, _nonnegative, "the Coulomb friction coefficient, >= 0"),
 }
-OPTIONAL = {"settleTimeStep", "bridgeConvention", "liquidContent"}
+OPTIONAL = {"settleTimeStep", "bridgeConvention", "liquidContent", "normalStiffness", "restitution", "friction"}
+# the paper's contact (cases/common/DEM/materials.liggghts)
+MATERIAL_DEFAULTS = {"normalStiffness": 800.0, "restitution": 0.9, "friction": 0.3}
+
+
+def contact(p):
+    """k_n [N/m], gamma_n [1/s] (LIGGGHTS hooke/stiffness: per unit effective mass) for the
+    restitution e of a pair of the case's spheres, friction; the collision time [s]
+        zeta = -ln e / sqrt(pi^2 + ln^2 e),  gamma_n = 2 zeta sqrt(k_n / m_eff),  m_eff = m / 2
+        t_c = pi / sqrt(k_n / m_eff - gamma_n^2 / 4)"""
+    kn, e, mu = (p.get(k, MATERIAL_DEFAULTS[k]) for k in ("normalStiffness", "restitution", "friction"))
+    m_eff = math.pi / 6 * p["particleDiameter"] ** 3 * p["particleDensity"] / 2
+    zeta = -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
+    gn = 2 * zeta * math.sqrt(kn / m_eff)
+    tc = math.pi / math.sqrt(kn / m_eff - gn ** 2 / 4)
+    return kn, gn, mu, tc
 
 
 def load(case):
@@ -205,6 +223,15 @@ def _consistency(p):
                                  f"(demTimeStep x couplingInterval)")
     # the settling: whole steps
     steps(p, "settleTime", p["settleTimeStep"])
+    # a collision must span enough DEM steps (the paper: 90; below 10 the overlaps and the
+    # energy go wrong, and the guard stops the run)
+    tc = contact(p)[3]
+    for key in ("demTimeStep", "settleTimeStep"):
+        if key in E and tc / p[key] < 10:
+            raise ParameterError(f"{E[key].where()}: {p[key]:g} s resolves a collision ({tc:.3g} s for "
+                                 f"normalStiffness {contact(p)[0]:g} N/m and these spheres) with "
+                                 f"{tc / p[key]:.1f} steps; at least 10 are needed (20-50 usual): a "
+                                 f"smaller step, or a softer normalStiffness")
     # Lacey samples: blocks holding > 40 particles, at least 20 of them in the settled bed
     b = p["laceyBlock"]
     nblocks = math.floor(lx / b[0] + 1e-9) * math.floor(ly / b[1] + 1e-9) * math.floor(h_settled / b[2] + 1e-9)
@@ -427,6 +454,8 @@ def shell(p):
         "BED_CONVENTION": p.get("bridgeConvention", ""),
         "BED_PARAMETERS": os.path.abspath(p["_path"]),
     }
+    kn, gn, mu, _ = contact(p)
+    out.update({"BED_KN": "%.6g" % kn, "BED_GN": "%.5g" % gn, "BED_MU": "%.6g" % mu})
     return "\n".join(f"{k}={shlex.quote(v if isinstance(v, str) else '%.12g' % v)}" for k, v in out.items())
 
 

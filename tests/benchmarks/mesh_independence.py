@@ -1,0 +1,298 @@
+#!/usr/bin/python3
+"""Mesh independence of a bubbling bed's structure, with and without the smoothing
+(issue 17): the same bed on cells from 1.5 to 5 particle diameters, each once with cell
+values (each particle takes the eps and gas velocity of the cell holding its centre) and
+once with `smoothingLength` (2.5 d) and `particleVoidage cellPoint`, `interpolation
+cellPoint`.
+
+    mesh_independence.py --make  FOLDER   make the study's cases in FOLDER (copies of
+                                          cases/quickstart with docs/mesh-independence/
+                                          caseParameters.* and the couplingProperties lines)
+    mesh_independence.py --run   FOLDER   ... and run them, two at a time (nice)
+    mesh_independence.py FOLDER [--paper PAPERFOLDER] [--out docs/mesh-independence]
+                                          measure the runs there: one CSV, the figures
+
+What is measured, per run, over the gas time `WINDOW` (the start-up bubble excluded),
+from the particle dumps (every 0.01 s) and the inlet pressure (every CFD step), all on
+the same grid for every mesh:
+  layering_amplitude   the time-averaged particle-centre density n(z)'s component at the
+                       cell period, and the noise at incommensurate periods
+                       (tools/cfddem/post/layering.py)
+  solids fraction      across the width at two heights (16.4 and 31.2 mm, the heights of
+                       the published MRI profiles of this kind of bed), in 2 mm bins of x,
+                       a 4 mm band of z, over the whole depth: sum V_p / V_bin, time-averaged;
+                       wall_minus_centre: the two outer bins' mean minus the two central ones'
+  solids velocity      the particles' mean vz across the width at 20 mm height (same bins)
+  bed height           twice the mean centre height: mean and standard deviation over dumps
+  dP                   inlet pressure x rho: mean, standard deviation, the dominant frequency
+                       of its spectrum (Hann window, 0.5-30 Hz)
+and for the paper's bed (--paper) the Lacey mixing time (M > 0.8 to the end).
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem.post.dumps import read_dump, dump_files   # noqa: E402
+from cfddem.post import layering                       # noqa: E402
+
+HERE = os.path.join(ROOT, "docs", "mesh-independence")
+WINDOW = (0.2, 0.8)                 # [s of gas]
+HEIGHTS = (0.0164, 0.0312)          # [m] solids-fraction profiles
+VHEIGHT = 0.020                     # [m] solids-velocity profile
+BIN = 0.002                         # [m] x bins
+BAND = 0.004                        # [m] z band
+SMOOTH = "smoothingLength     {l};\nparticleVoidage     cellPoint;\ninterpolation       cellPoint;\n"
+
+# the study: label, cells (nx ny nz) of the 44 x 10 x 150 mm bed, smoothing, insertion seed
+BUBBLING = [
+    ("c18_off", (24, 1, 82), False, None), ("c18_on", (24, 1, 82), True, None),
+    ("c29_off", (15, 1, 50), False, None), ("c29_on", (15, 1, 50), True, None),
+    ("c55_off", (8, 1, 27), False, None), ("c55_on", (8, 1, 27), True, None),
+    ("c29_off_s2", (15, 1, 50), False, 32452843), ("c29_on_s2", (15, 1, 50), True, 32452843),
+]
+
+
+def make(folder):
+    os.makedirs(folder, exist_ok=True)
+    base = open(os.path.join(HERE, "caseParameters")).read()
+    for name, cells, smooth, seed in BUBBLING:
+        case = os.path.join(folder, name)
+        shutil.rmtree(case, ignore_errors=True)
+        shutil.copytree(os.path.join(ROOT, "cases", "quickstart"), case,
+                        ignore=shutil.ignore_patterns("run", "results", "settled"))
+        txt = "\n".join(f"cells ({cells[0]} {cells[1]} {cells[2]});" if l.startswith("cells ") else l
+                        for l in base.splitlines()) + "\n"
+        open(os.path.join(case, "caseParameters"), "w").write(txt)
+        if smooth:
+            with open(os.path.join(case, "constant", "couplingProperties"), "a") as f:
+                f.write(SMOOTH.format(l=0.003))
+        open(os.path.join(case, "seed"), "w").write(str(seed or ""))
+    print(f"mesh_independence: {len(BUBBLING)} cases in {folder}")
+
+
+def run(folder):
+    make(folder)
+    env = dict(os.environ)
+
+    def one(name):
+        case = os.path.join(folder, name)
+        seed = open(os.path.join(case, "seed")).read().strip()
+        e = dict(env, BED_SETTLED_ROOT=os.path.join(folder, "settled" + ("-" + seed if seed else "")))
+        if seed:
+            e["BED_SETTLE_SEED"] = seed
+        with open(os.path.join(folder, name + ".log"), "w") as log:
+            return subprocess.Popen(["nice", "-n", "10", "./Allrun", "--only", "dry"], cwd=case, env=e,
+                                    stdout=log, stderr=subprocess.STDOUT)
+    todo = [b[0] for b in BUBBLING]
+    running = []
+    while todo or running:
+        while todo and len(running) < 2:
+            running.append((todo[0], one(todo.pop(0))))
+        name, p = running.pop(0)
+        print(f"mesh_independence: {name} exit {p.wait()}", flush=True)
+
+
+# ---------------------------------------------------------------- measurements
+
+def gas_time_of(run_dir):
+    """DEM step -> gas time, from the run's inputs.json"""
+    inp = json.load(open(os.path.join(run_dir, "inputs.json")))
+    s0 = round(inp["settleTime"] / inp["settleTimeStep"])
+    dt = inp["demTimeStep"]
+    return lambda step: (step - s0) * dt, inp
+
+
+def dumps_in(run_dir, window):
+    t_of, _ = gas_time_of(run_dir)
+    files = dump_files(os.path.join(run_dir, "DEM", "post", "dump*.liggghts"))
+    out = []
+    for f in files:
+        for s in read_dump(f):
+            if window[0] - 1e-9 <= t_of(s.step) <= window[1] + 1e-9:
+                out.append(s)
+    return out
+
+
+def profiles(snaps, Lx, Ly, r):
+    """solids fraction at HEIGHTS and mean vz at VHEIGHT, per x bin, time-averaged"""
+    nb = int(round(Lx / BIN))
+    vp = 4 / 3 * math.pi * r ** 3
+    vbin = BIN * BAND * Ly
+    frac = {h: np.zeros(nb) for h in HEIGHTS}
+    vsum, vcnt = np.zeros(nb), np.zeros(nb)
+    for s in snaps:
+        x, z, vz = s.col("x"), s.col("z"), s.col("vz")
+        ib = np.clip((x / BIN).astype(int), 0, nb - 1)
+        for h in HEIGHTS:
+            m = np.abs(z - h) < BAND / 2
+            frac[h] += np.bincount(ib[m], minlength=nb) * vp / vbin
+        m = np.abs(z - VHEIGHT) < BAND / 2
+        vsum += np.bincount(ib[m], weights=vz[m], minlength=nb)
+        vcnt += np.bincount(ib[m], minlength=nb)
+    xc = (np.arange(nb) + 0.5) * BIN
+    return xc, {h: f / len(snaps) for h, f in frac.items()}, np.where(vcnt > 0, vsum / np.maximum(vcnt, 1), np.nan)
+
+
+def pressure(run_dir, rho, window):
+    f = os.path.join(run_dir, "postProcessing", "inletPressure", "0", "surfaceFieldValue.dat")
+    t, p = [], []
+    for line in open(f):
+        if line.startswith("#") or not line.strip():
+            continue
+        a, b = line.split()[:2]
+        t.append(float(a))
+        p.append(float(b) * rho)
+    t, p = np.array(t), np.array(p)
+    m = (t >= window[0]) & (t <= window[1])
+    t, p = t[m], p[m]
+    dt = np.median(np.diff(t))
+    q = (p - p.mean()) * np.hanning(len(p))
+    spec = np.abs(np.fft.rfft(q)) ** 2
+    freq = np.fft.rfftfreq(len(q), dt)
+    band = (freq >= 0.5) & (freq <= 30)
+    return p.mean(), p.std(), float(freq[band][np.argmax(spec[band])]), freq, spec
+
+
+def measure(run_dir, window, rho_gas=1.205):
+    t_of, inp = gas_time_of(run_dir)
+    Lx, Ly, Lz = (float(v) for v in inp["bedSize"].split())
+    nx, ny, nz = (int(v) for v in inp["cells"].split())
+    r = inp["particleDiameter"] / 2
+    snaps = dumps_in(run_dir, window)
+    if len(snaps) < 10:
+        raise SystemExit(f"mesh_independence: {run_dir}: {len(snaps)} dumps in the gas-time window {window}")
+    first_step = min(s.step for s in snaps)
+    dz = Lz / nz
+    amp, noise, nd = layering.measure(run_dir, dz, first_step)
+    xc, frac, vz = profiles(snaps, Lx, Ly, r)
+    H = np.array([2 * np.mean(s.col("z")) for s in snaps])
+    dp, dp_std, f_dom, freq, spec = pressure(run_dir, rho_gas, window)
+    out = dict(cell_dx_mm=1e3 * Lx / nx, cell_dz_mm=1e3 * dz, cell_over_d=dz / (2 * r), dumps=len(snaps),
+               layering_amplitude=amp, layering_noise=noise, bed_height_mm=1e3 * H.mean(),
+               bed_height_std_mm=1e3 * H.std(), dp_pa=dp, dp_std_pa=dp_std, dp_frequency_hz=f_dom)
+    for h in HEIGHTS:
+        f = frac[h]
+        out[f"alpha_s_{h * 1e3:g}mm_mean"] = float(f.mean())
+        out[f"alpha_s_{h * 1e3:g}mm_wall_minus_centre"] = float((f[0] + f[-1]) / 2 - f[len(f) // 2 - 1:len(f) // 2 + 1].mean())
+    n = len(vz)
+    out["vz_20mm_centre"] = float(np.nanmean(vz[n // 2 - 2:n // 2 + 2]))
+    out["vz_20mm_wall"] = float(np.nanmean([vz[0], vz[-1]]))
+    return out, dict(x=xc, frac=frac, vz=vz, freq=freq, spec=spec)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("folder")
+    ap.add_argument("--make", action="store_true")
+    ap.add_argument("--run", action="store_true")
+    ap.add_argument("--paper", help="folder of the paper-bed runs (p4_off, p4_on, p53_off, p53_on)")
+    ap.add_argument("--out", default=HERE)
+    a = ap.parse_args(argv)
+    if a.make:
+        return make(a.folder)
+    if a.run:
+        return run(a.folder)
+
+    rows, curves = [], {}
+    for name, cells, smooth, seed in BUBBLING:
+        rd = os.path.join(a.folder, name, "run", "dry")
+        if not os.path.isfile(os.path.join(rd, "inputs.json")):
+            print(f"mesh_independence: {name}: no run in {rd}, skipped")
+            continue
+        m, c = measure(rd, WINDOW)
+        m.update(bed="bubbling", run=name, smoothing=smooth, realisation=2 if seed else 1)
+        rows.append(m)
+        curves[name] = c
+        print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
+    if a.paper:
+        from cfddem.post.plots import read_csv
+        for name in ("p4_off", "p4_on", "p53_off", "p53_on"):
+            rd = os.path.join(a.paper, name, "run", "dry")
+            if not os.path.isfile(os.path.join(rd, "inputs.json")):
+                continue
+            _, inp = gas_time_of(rd)
+            win = (0.2, min(inp["gasTime"], 1.0))
+            m, c = measure(rd, win)
+            d = read_csv(os.path.join(rd, "postProcessing", "particles.csv"))
+            t0 = inp["settleTime"] if d["t"][0] > 0.5 * inp["settleTime"] else 0.0
+            t, M = np.array(d["t"]) - t0, np.array(d["lacey"])
+            above = M > 0.8
+            tm = next((t[i] for i in range(len(t)) if above[i:].all()), float("nan")) if above.any() else float("nan")
+            m.update(bed="paper", run=name, smoothing=name.endswith("_on"), realisation=1, mixing_time_s=tm,
+                     lacey_end=float(M[-1]))
+            rows.append(m)
+            curves[name] = c
+            print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
+    if not rows:
+        raise SystemExit("mesh_independence: no runs found")
+    os.makedirs(a.out, exist_ok=True)
+    keys = ["bed", "run", "smoothing", "realisation"] + [k for k in rows[0] if k not in ("bed", "run", "smoothing", "realisation")]
+    keys += sorted({k for r in rows for k in r} - set(keys))
+    with open(os.path.join(a.out, "mesh-independence.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    figures(rows, curves, a.out)
+
+
+def figures(rows, curves, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    bub = [r for r in rows if r["bed"] == "bubbling" and r["realisation"] == 1]
+    fig, axs = plt.subplots(2, 3, figsize=(13, 7))
+    style = {False: dict(ls="--", marker="o"), True: dict(ls="-", marker="s")}
+    lab = {False: "cell values", True: "smoothed (2.5 d)"}
+    for sm in (False, True):
+        rr = sorted([r for r in bub if r["smoothing"] == sm], key=lambda r: r["cell_over_d"])
+        x = [r["cell_over_d"] for r in rr]
+        axs[0, 0].plot(x, [r["layering_amplitude"] for r in rr], label=lab[sm], **style[sm])
+        axs[0, 0].plot(x, [r["layering_noise"] for r in rr], color="grey", lw=0.8, ls=style[sm]["ls"])
+        axs[0, 1].plot(x, [r["bed_height_mm"] for r in rr], label=lab[sm], **style[sm])
+        axs[0, 2].plot(x, [r["dp_frequency_hz"] for r in rr], label=lab[sm], **style[sm])
+    for r in rows:
+        if r["bed"] == "bubbling" and r["realisation"] == 2:
+            axs[0, 0].plot(r["cell_over_d"], r["layering_amplitude"], "x", color="k", ms=8)
+            axs[0, 1].plot(r["cell_over_d"], r["bed_height_mm"], "x", color="k", ms=8)
+            axs[0, 2].plot(r["cell_over_d"], r["dp_frequency_hz"], "x", color="k", ms=8)
+    axs[0, 0].set_ylabel("face-layering amplitude (grey: noise)")
+    axs[0, 1].set_ylabel("mean bed height [mm]")
+    axs[0, 2].set_ylabel("dominant dP frequency [Hz]")
+    for ax in axs[0]:
+        ax.set_xlabel("cell height / particle diameter")
+        ax.legend(fontsize=8)
+    axs[0, 0].set_title("x: second realisation", fontsize=8)
+    names = [r["run"] for r in bub]
+    for name in names:
+        c = curves[name]
+        r = next(r for r in bub if r["run"] == name)
+        kw = dict(ls="-" if r["smoothing"] else "--", label=f"{r['cell_over_d']:.1f} d, {lab[r['smoothing']]}")
+        axs[1, 0].plot(c["x"] * 1e3, c["frac"][HEIGHTS[0]], **kw)
+        axs[1, 1].plot(c["x"] * 1e3, c["frac"][HEIGHTS[1]], **kw)
+        axs[1, 2].plot(c["x"] * 1e3, c["vz"], **kw)
+    axs[1, 0].set_ylabel(f"solids fraction at {HEIGHTS[0] * 1e3:g} mm")
+    axs[1, 1].set_ylabel(f"solids fraction at {HEIGHTS[1] * 1e3:g} mm")
+    axs[1, 2].set_ylabel(f"mean particle vz at {VHEIGHT * 1e3:g} mm [m/s]")
+    for ax in axs[1]:
+        ax.set_xlabel("x [mm]")
+    axs[1, 2].legend(fontsize=6)
+    fig.suptitle(f"Pseudo-2D bubbling bed (1.2 mm, 1000 kg/m3, 44 x 10 mm, 0.6 m/s), time averages over "
+                 f"{WINDOW[0]}-{WINDOW[1]} s of gas", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "bubbling-bed.png"), dpi=110)
+    print(f"mesh_independence: {os.path.join(out, 'bubbling-bed.png')}")
+
+
+if __name__ == "__main__":
+    main()
