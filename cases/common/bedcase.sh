@@ -197,6 +197,8 @@ bed_record() {
         liquidContent="$3 $4" bridgeConvention="$5" bridgeKeywords="$( [ -n "$5" ] && bed_conventions)" \
         settleTime="$BED_TSETTLE" settleTimeStep="$(bed_settle_dt)" gasTime="$6" demTimeStep="$BED_DT" \
         couplingInterval="$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$1/constant/couplingProperties")" \
+        smoothingLength="$(sed -n 's/^ *smoothingLength *\([^;]*\);.*/\1/p' "$1/constant/couplingProperties")" \
+        normalStiffness="${BED_KN:-}" dampingNormal="${BED_GN:-}" friction="${BED_MU:-}" \
         dumpSteps="$BED_DUMP" vtkSteps="$BED_VTK" laceyBlock="$BED_BLOCK" \
         caseParameters="${BED_PARAMETERS:-}" settledBed="$(bed_settle_dir)" \
         || bed_die "could not write $1/inputs.json"

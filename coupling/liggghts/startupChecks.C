@@ -90,4 +90,20 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
     {
         WarningInFunction << "cell/particle volume " << VR << " < 1: sub-points are coarse" << endl;
     }
+
+    // 5. the drag a particle sees: cell values jump at the faces (the bed layers there)
+    const scalar cellOverD = cmptMax(dxCell)/(2*rMax);
+    if (smoothing_->active())
+    {
+        Info<< "cfdDem check: smoothingLength " << smoothingLength_ << " m = "
+            << smoothingLength_/(2*rMax) << " particle diameters, cells up to " << cellOverD
+            << " diameters" << nl;
+    }
+    else
+    {
+        Info<< "cfdDem check: drag from cell values (smoothingLength 0) on cells of up to "
+            << cellOverD << " particle diameters: the bed's time-averaged structure may show"
+            << " the cell faces (docs/models.md, Smoothing); smoothingLength " << 2.5*2*rMax
+            << " (2.5 d) with particleVoidage and interpolation cellPoint removes it" << nl;
+    }
 }

@@ -11,7 +11,8 @@ which checks every entry and writes or checks the files that repeat a value:
     0/U                        written (inlet = gasVelocity), or the user's own checked
     system/controlDict         endTime (gasTime), deltaT (demTimeStep x couplingInterval),
                                writeInterval: set in place, marked "from caseParameters"
-    constant/couplingProperties couplingInterval: set in place
+    constant/couplingProperties couplingInterval, smoothingLength, particleVoidage, interpolation:
+                               set in place (a case without the last three gets them appended)
     the DEM run parameters     passed by Allrun (DEM/run-parameters.liggghts, in.settle -var)
 
     parameters.py shell <case>       check, print the values as shell assignments (Allrun)
@@ -124,8 +125,18 @@ SCHEMA = {
     "normalStiffness":  (_scalar, _positive, "positive [N/m] (k_n of the linear spring)"),
     "restitution":      (_scalar, lambda v: 0 < v <= 1, "the pair's coefficient of restitution, 0 < e <= 1"),
     "friction":         (_scalar, _nonnegative, "the Coulomb friction coefficient, >= 0"),
+    "smoothingLength":  (_scalar, _nonnegative, ">= 0 [m] (0: each particle's drag from its cell's values)"),
 }
-OPTIONAL = {"settleTimeStep", "bridgeConvention", "liquidContent", "normalStiffness", "restitution", "friction"}
+OPTIONAL = {"settleTimeStep", "bridgeConvention", "liquidContent", "normalStiffness", "restitution", "friction",
+            "smoothingLength"}
+# the smoothing when caseParameters has no smoothingLength: in particle diameters (the
+# mesh-independence study, docs/mesh-independence/README.md)
+SMOOTHING_DIAMETERS = 2.5
+
+
+def smoothing_length(p):
+    """[m]: caseParameters' smoothingLength, else 2.5 particle diameters"""
+    return p.get("smoothingLength", SMOOTHING_DIAMETERS * p["particleDiameter"])
 # the paper's contact (cases/common/DEM/materials.liggghts)
 MATERIAL_DEFAULTS = {"normalStiffness": 800.0, "restitution": 0.9, "friction": 0.3}
 
@@ -372,14 +383,20 @@ def _mesh_box(path):
     return [min(q[k] for q in pts) for k in range(3)], [max(q[k] for q in pts) for k in range(3)]
 
 
-def _set_entries(path, edits):
+def _set_entries(path, edits, append=()):
     """set top-level `key value;` entries of an OpenFOAM dictionary in place, each with a
-    comment saying where it comes from; all or nothing"""
+    comment saying where it comes from; all or nothing.  Keys in `append` are added at the
+    end when the file has none (a case made before they were set from caseParameters)"""
     with open(path) as f:
         lines = f.read().split("\n")
     for key, value, why in edits:
         pat = re.compile(r"^" + re.escape(key) + r"(\s+)[^;]*;.*$")
         hits = [i for i, ln in enumerate(lines) if pat.match(ln)]
+        if not hits and key in append:
+            while lines and not lines[-1].strip():
+                lines.pop()
+            lines += [f"{key} x;", ""]
+            hits = [len(lines) - 2]
         if len(hits) != 1:
             raise ParameterError(f"{path}: expected one top-level '{key}' entry to set from {FILE} ({why}), "
                                  f"found {len(hits)}")
@@ -425,7 +442,15 @@ def generate(case, p):
     _set_entries(cd, [("endTime", f"{p['gasTime']:g}", "gasTime, the gas starts at t = 0 after settling"),
                       ("deltaT", f"{cfd:g}", "demTimeStep x couplingInterval"),
                       ("writeInterval", f"{p['writeInterval']:g}", "gas fields and checkpoints")])
-    _set_entries(cp, [("couplingInterval", f"{p['couplingInterval']}", "DEM steps per CFD step")])
+    # the drag a particle sees: smoothed and interpolated to it, or its cell's values
+    sl = smoothing_length(p)
+    at = "cellPoint" if sl > 0 else "cell"
+    why = "smoothingLength" if "smoothingLength" in p["_entries"] else f"{SMOOTHING_DIAMETERS:g} particle diameters"
+    _set_entries(cp, [("couplingInterval", f"{p['couplingInterval']}", "DEM steps per CFD step"),
+                      ("smoothingLength", "%.6g" % sl, why),
+                      ("particleVoidage", at, "smoothingLength > 0: eps at the particle" if sl > 0 else "smoothingLength 0"),
+                      ("interpolation", at, "smoothingLength > 0: gas velocity at the particle" if sl > 0 else "smoothingLength 0")],
+                 append=("smoothingLength", "particleVoidage", "interpolation"))
 
 
 def shell(p):

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""Face layering with the shipped defaults (issue 17, item 4): a short pseudo-2D bubbling
+bed made from cases/quickstart as a user would (its constant/couplingProperties as shipped,
+this bed in caseParameters) must show no component of the time-averaged particle-centre
+density n(z) at the cell period above THRESHOLD.
+
+The bed: 4,620 spheres of 1.2 mm, 1000 kg/m3 in a 22 x 10 mm column (150 mm tall for the
+random insertion), 3 mm cells (7 x 1 x 50), 0.6 m/s, DEM dt 4e-6 s (18 steps per
+collision), couplingInterval 25, settled 0.2 s, 0.5 s of gas, dumps every 5 ms; n(z) over
+gas time 0.15-0.5 s (71 dumps), in bins of 1/16 cell from one cell above the inlet to 0.8
+of the mean bed height (tools/cfddem/post/layering.py).
+
+    test_face_layering.py                 the shipped defaults: amplitude < THRESHOLD
+    test_face_layering.py --cell-values   the same bed with each particle's drag from its
+                                          cell (smoothingLength 0, particleVoidage and
+                                          interpolation cell): expected to FAIL (the
+                                          check that the test can fail)
+
+Measured: the shipped defaults (smoothingLength 2.5 d = 3 mm, cellPoint) amplitude 0.0028
+(noise 0.0036); cell values 0.098 (noise 0.018, 5.3 x). THRESHOLD 0.02 is 7 x the first
+and a fifth of the second. About 200 s of CPU (the smoothed run; cell values 150 s)."""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+root = os.environ["CFDDEM_ROOT"]
+sys.path.insert(0, os.path.join(root, "tools"))
+from cfddem.post import layering  # noqa: E402
+
+THRESHOLD = 0.02
+CELL = 0.003                    # [m] cell height (bedSize 0.15 / 50)
+PARAMETERS = {
+    "nParticles": "4620", "particleDiameter": "0.0012", "particleDensity": "1000",
+    "bedSize": "(0.022 0.01 0.15)", "cells": "(7 1 50)", "gasVelocity": "0.6",
+    "variants": "(dry)", "settleTime": "0.2", "gasTime": "0.5", "demTimeStep": "4e-6",
+    "couplingInterval": "25", "writeInterval": "0.5", "dumpInterval": "0.005",
+    "vtkInterval": "0.5", "laceyBlock": "(0.0025 0.01 0.0025)",
+}
+cell_values = "--cell-values" in sys.argv[1:]
+
+work = tempfile.mkdtemp(prefix="cfddem-face-layering-", dir=os.environ.get("CFDDEM_WORK"))
+case = os.path.join(work, "bed")
+shutil.copytree(os.path.join(root, "cases", "quickstart"), case,
+                ignore=shutil.ignore_patterns("run", "results", "settled"))
+cp = os.path.join(case, "caseParameters")
+s = open(cp).read()
+for k, v in PARAMETERS.items():
+    s, n = re.subn(r"(?m)^%s\s+[^;]*;" % k, "%s %s;" % (k, v), s)
+    assert n == 1, k
+open(cp, "w").write(s)
+props = os.path.join(case, "constant", "couplingProperties")
+shipped = open(props).read()
+settings = {k: (re.search(r"(?m)^%s\s+([^;]*);" % k, shipped) or [None, "(package default)"])[1]
+            for k in ("smoothingLength", "particleVoidage", "interpolation", "voidage")}
+print("shipped couplingProperties of cases/quickstart:", settings, flush=True)
+if cell_values:
+    txt = re.sub(r"(?m)^(smoothingLength|particleVoidage|interpolation)\s+[^;]*;.*\n", "", shipped)
+    open(props, "w").write(txt)
+    print("--cell-values: smoothingLength, particleVoidage, interpolation removed (cell values)")
+
+env = dict(os.environ, BED_SETTLED_ROOT=os.path.join(work, "settled"))
+p = subprocess.run(["./Allrun", "--only", "dry"], cwd=case, env=env, capture_output=True, text=True, timeout=1500)
+print(p.stdout[-1500:], p.stderr[-1500:])
+if p.returncode != 0:
+    raise SystemExit(f"FAIL: the bed did not run (exit {p.returncode}), see {case}")
+run = os.path.join(case, "run", "dry")
+# gas time 0.15 s: DEM step 0.2/4e-6 + 0.15/4e-6
+first = round(0.2 / 4e-6) + round(0.15 / 4e-6)
+amp, noise, nd = layering.measure(run, CELL, first)
+print(f"face layering over {nd} dumps: amplitude {amp:.4f} at the cell period {CELL * 1e3:g} mm, "
+      f"noise {noise:.4f} (ratio {amp / noise:.2f}); threshold {THRESHOLD}")
+ok = nd >= 70 and amp < THRESHOLD
+print(("PASS" if ok else "FAIL") + f"  layering amplitude {amp:.4f} < {THRESHOLD} over >= 70 dumps ({nd})")
+if ok:
+    shutil.rmtree(work, ignore_errors=True)
+sys.exit(0 if ok else 1)
