@@ -30,7 +30,6 @@ and for the paper's bed (--paper) the Lacey mixing time (M > 0.8 to the end).
 """
 import argparse
 import csv
-import glob
 import json
 import math
 import os
@@ -171,9 +170,9 @@ def measure(run_dir, window, rho_gas=1.205):
     snaps = dumps_in(run_dir, window)
     if len(snaps) < 10:
         raise SystemExit(f"mesh_independence: {run_dir}: {len(snaps)} dumps in the gas-time window {window}")
-    first_step = min(s.step for s in snaps)
+    first_step, last_step = min(s.step for s in snaps), max(s.step for s in snaps)
     dz = Lz / nz
-    amp, noise, nd = layering.measure(run_dir, dz, first_step)
+    amp, noise, nd = layering.measure(run_dir, dz, first_step, t_last_step=last_step)
     xc, frac, vz = profiles(snaps, Lx, Ly, r)
     H = np.array([2 * np.mean(s.col("z")) for s in snaps])
     dp, dp_std, f_dom, freq, spec = pressure(run_dir, rho_gas, window)
@@ -223,6 +222,12 @@ def main(argv=None):
             _, inp = gas_time_of(rd)
             win = (0.2, min(inp["gasTime"], 1.0))
             m, c = measure(rd, win)
+            t_of, _ = gas_time_of(rd)
+            s0 = round(inp["settleTime"] / inp["settleTimeStep"])
+            _, _, _, zb, nb = layering.measure_profile(rd, float(inp["bedSize"].split()[2]) / int(inp["cells"].split()[2]),
+                                                       s0 + round(win[0] / inp["demTimeStep"]),
+                                                       t_last_step=s0 + round(win[1] / inp["demTimeStep"]))
+            c["nz"] = (zb, nb)
             d = read_csv(os.path.join(rd, "postProcessing", "particles.csv"))
             t0 = inp["settleTime"] if d["t"][0] > 0.5 * inp["settleTime"] else 0.0
             t, M = np.array(d["t"]) - t0, np.array(d["lacey"])
@@ -230,6 +235,7 @@ def main(argv=None):
             tm = next((t[i] for i in range(len(t)) if above[i:].all()), float("nan")) if above.any() else float("nan")
             m.update(bed="paper", run=name, smoothing=name.endswith("_on"), realisation=1, mixing_time_s=tm,
                      lacey_end=float(M[-1]))
+            c["lacey"] = (t, M)
             rows.append(m)
             curves[name] = c
             print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
@@ -287,6 +293,32 @@ def figures(rows, curves, out):
     for ax in axs[1]:
         ax.set_xlabel("x [mm]")
     axs[1, 2].legend(fontsize=6)
+    paper = [r for r in rows if r["bed"] == "paper"]
+    if paper:
+        pf, pa = plt.subplots(1, 3, figsize=(13, 3.8))
+        for r in paper:
+            c = curves[r["run"]]
+            kw = dict(ls="-" if r["smoothing"] else "--",
+                      label=f"{r['cell_dz_mm']:.2g} mm cells, {lab[r['smoothing']]} (layering {r['layering_amplitude']:.3f})")
+            zb, nb = c["nz"]
+            pa[0].plot(np.asarray(zb) * 1e3, nb, **kw)
+            pa[1].plot(*c["lacey"], **kw)
+            pa[2].semilogy(c["freq"], c["spec"], **kw)
+        for z in np.arange(0, 0.045, paper[0]["cell_dz_mm"] * 1e-3):
+            pa[0].axvline(z * 1e3, color="grey", lw=0.4)
+        pa[0].set_xlabel("height z [mm] (grey: cell faces)")
+        pa[0].set_ylabel("time-averaged particle density / mean")
+        pa[1].set_xlabel("gas time [s]")
+        pa[1].set_ylabel("Lacey index M")
+        pa[1].axhline(0.8, color="grey", lw=0.6)
+        pa[2].set_xlim(0, 30)
+        pa[2].set_xlabel("frequency [Hz]")
+        pa[2].set_ylabel("dP power spectrum")
+        pa[0].legend(fontsize=7)
+        pf.suptitle("The paper's dry bed (25,000 x 1 mm, 64 x 8 mm, 1.6 m/s, DEM dt 5e-6 s): cell values against the smoothed drag", fontsize=10)
+        pf.tight_layout()
+        pf.savefig(os.path.join(out, "paper-bed.png"), dpi=110)
+        print(f"mesh_independence: {os.path.join(out, 'paper-bed.png')}")
     fig.suptitle(f"Pseudo-2D bubbling bed (1.2 mm, 1000 kg/m3, 44 x 10 mm, 0.6 m/s), time averages over "
                  f"{WINDOW[0]}-{WINDOW[1]} s of gas", fontsize=10)
     fig.tight_layout()

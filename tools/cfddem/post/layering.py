@@ -38,17 +38,19 @@ def fourier_amplitude(z, n, period):
     return float(math.hypot(2 * np.mean(nn * np.cos(w * zz)), 2 * np.mean(nn * np.sin(w * zz))))
 
 
-def measure(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts"):
+def measure(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts", t_last_step=None):
     """(amplitude at the cell period, noise, number of dumps) over the dumps from DEM step
-    t_first_step on; n(z) referred to the inlet at z = 0"""
-    amp, noise, nd, _, _ = measure_profile(run, cell, t_first_step, top, dumps)
+    t_first_step on (to t_last_step, if given); n(z) referred to the inlet at z = 0"""
+    amp, noise, nd, _, _ = measure_profile(run, cell, t_first_step, top, dumps, t_last_step)
     return amp, noise, nd
 
 
-def measure_profile(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts"):
+def measure_profile(run, cell, t_first_step=0, top=0.8, dumps="DEM/post/dump*.liggghts", t_last_step=None):
     """measure() and the profile itself: (amp, noise, dumps, z of the bins, n(z))"""
+    def step(f):
+        return int(''.join(ch for ch in os.path.basename(f) if ch.isdigit()) or 0)
     files = [f for f in dump_files(os.path.join(run, dumps))
-             if int(''.join(ch for ch in os.path.basename(f) if ch.isdigit()) or 0) >= t_first_step]
+             if step(f) >= t_first_step and (t_last_step is None or step(f) <= t_last_step)]
     if not files:
         raise SystemExit(f"layering: no dumps in {run}/{dumps} from step {t_first_step}")
     zs = [s.xyz()[:, 2] for f in files for s in read_dump(f)]
