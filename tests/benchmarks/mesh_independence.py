@@ -52,30 +52,29 @@ BIN = 0.002                         # [m] x bins
 BAND = 0.004                        # [m] z band
 SMOOTH = "smoothingLength     {l};\nparticleVoidage     cellPoint;\ninterpolation       cellPoint;\n"
 
-# the study: label, cells (nx ny nz) of the 44 x 10 x 150 mm bed, smoothing, insertion seed
+# the study: label, cells (nx ny nz) of the 44 x 10 x 150 mm bed, smoothing length [m]
+# (None: cell values, the paper's; else with particleVoidage and interpolation cellPoint)
+D = 0.0012
 BUBBLING = [
-    ("c18_off", (24, 1, 82), False, None), ("c18_on", (24, 1, 82), True, None),
-    ("c29_off", (15, 1, 50), False, None), ("c29_on", (15, 1, 50), True, None),
-    ("c55_off", (8, 1, 27), False, None), ("c55_on", (8, 1, 27), True, None),
-    ("c29_off_s2", (15, 1, 50), False, 32452843), ("c29_on_s2", (15, 1, 50), True, 32452843),
+    ("c20_off", (22, 1, 75), None), ("c20_l25d", (22, 1, 75), 2.5 * D),
+    ("c29_off", (15, 1, 50), None), ("c29_l25d", (15, 1, 50), 2.5 * D), ("c29_l1d", (15, 1, 50), 1.0 * D),
+    ("c18_l1d", (24, 1, 82), 1.0 * D),
 ]
 
 
 def make(folder):
     os.makedirs(folder, exist_ok=True)
     base = open(os.path.join(HERE, "caseParameters")).read()
-    for name, cells, smooth, seed in BUBBLING:
+    for name, cells, smooth in BUBBLING:
         case = os.path.join(folder, name)
         shutil.rmtree(case, ignore_errors=True)
         shutil.copytree(os.path.join(ROOT, "cases", "quickstart"), case,
                         ignore=shutil.ignore_patterns("run", "results", "settled"))
         txt = "\n".join(f"cells ({cells[0]} {cells[1]} {cells[2]});" if l.startswith("cells ") else l
                         for l in base.splitlines()) + "\n"
+        # the study sets the drag's settings in couplingProperties (caseParameters: none)
+        txt += f"smoothingLength {smooth or 0:g};\n"
         open(os.path.join(case, "caseParameters"), "w").write(txt)
-        if smooth:
-            with open(os.path.join(case, "constant", "couplingProperties"), "a") as f:
-                f.write(SMOOTH.format(l=0.003))
-        open(os.path.join(case, "seed"), "w").write(str(seed or ""))
     print(f"mesh_independence: {len(BUBBLING)} cases in {folder}")
 
 
@@ -85,10 +84,7 @@ def run(folder):
 
     def one(name):
         case = os.path.join(folder, name)
-        seed = open(os.path.join(case, "seed")).read().strip()
-        e = dict(env, BED_SETTLED_ROOT=os.path.join(folder, "settled" + ("-" + seed if seed else "")))
-        if seed:
-            e["BED_SETTLE_SEED"] = seed
+        e = dict(env, BED_SETTLED_ROOT=os.path.join(folder, "settled"))
         with open(os.path.join(folder, name + ".log"), "w") as log:
             return subprocess.Popen(["nice", "-n", "10", "./Allrun", "--only", "dry"], cwd=case, env=e,
                                     stdout=log, stderr=subprocess.STDOUT)
@@ -162,14 +158,18 @@ def pressure(run_dir, rho, window):
     return p.mean(), p.std(), float(freq[band][np.argmax(spec[band])]), freq, spec
 
 
+class Incomplete(Exception):
+    pass
+
+
 def measure(run_dir, window, rho_gas=1.205):
     t_of, inp = gas_time_of(run_dir)
     Lx, Ly, Lz = (float(v) for v in inp["bedSize"].split())
     nx, ny, nz = (int(v) for v in inp["cells"].split())
     r = inp["particleDiameter"] / 2
     snaps = dumps_in(run_dir, window)
-    if len(snaps) < 10:
-        raise SystemExit(f"mesh_independence: {run_dir}: {len(snaps)} dumps in the gas-time window {window}")
+    if not snaps or t_of(max(s.step for s in snaps)) < window[1] - 1e-6:
+        raise Incomplete(f"{run_dir}: the dumps do not reach gas time {window[1]} s (a run still going?)")
     first_step, last_step = min(s.step for s in snaps), max(s.step for s in snaps)
     dz = Lz / nz
     amp, noise, nd = layering.measure(run_dir, dz, first_step, t_last_step=last_step)
@@ -203,13 +203,17 @@ def main(argv=None):
         return run(a.folder)
 
     rows, curves = [], {}
-    for name, cells, smooth, seed in BUBBLING:
+    for name, cells, smooth in BUBBLING:
         rd = os.path.join(a.folder, name, "run", "dry")
         if not os.path.isfile(os.path.join(rd, "inputs.json")):
             print(f"mesh_independence: {name}: no run in {rd}, skipped")
             continue
-        m, c = measure(rd, WINDOW)
-        m.update(bed="bubbling", run=name, smoothing=smooth, realisation=2 if seed else 1)
+        try:
+            m, c = measure(rd, WINDOW)
+        except Incomplete as e:
+            print(f"mesh_independence: {name}: skipped: {e}")
+            continue
+        m.update(bed="bubbling", run=name, smoothing_d=(smooth or 0) / D)
         rows.append(m)
         curves[name] = c
         print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
@@ -221,8 +225,11 @@ def main(argv=None):
                 continue
             _, inp = gas_time_of(rd)
             win = (0.2, min(inp["gasTime"], 1.0))
-            m, c = measure(rd, win)
-            t_of, _ = gas_time_of(rd)
+            try:
+                m, c = measure(rd, win)
+            except Incomplete as e:
+                print(f"mesh_independence: {name}: skipped: {e}")
+                continue
             s0 = round(inp["settleTime"] / inp["settleTimeStep"])
             _, _, _, zb, nb = layering.measure_profile(rd, float(inp["bedSize"].split()[2]) / int(inp["cells"].split()[2]),
                                                        s0 + round(win[0] / inp["demTimeStep"]),
@@ -233,7 +240,7 @@ def main(argv=None):
             t, M = np.array(d["t"]) - t0, np.array(d["lacey"])
             above = M > 0.8
             tm = next((t[i] for i in range(len(t)) if above[i:].all()), float("nan")) if above.any() else float("nan")
-            m.update(bed="paper", run=name, smoothing=name.endswith("_on"), realisation=1, mixing_time_s=tm,
+            m.update(bed="paper", run=name, smoothing_d=1.0 if name.endswith("_on") else 0.0, mixing_time_s=tm,
                      lacey_end=float(M[-1]))
             c["lacey"] = (t, M)
             rows.append(m)
@@ -242,7 +249,7 @@ def main(argv=None):
     if not rows:
         raise SystemExit("mesh_independence: no runs found")
     os.makedirs(a.out, exist_ok=True)
-    keys = ["bed", "run", "smoothing", "realisation"] + [k for k in rows[0] if k not in ("bed", "run", "smoothing", "realisation")]
+    keys = ["bed", "run", "smoothing_d"] + [k for k in rows[0] if k not in ("bed", "run", "smoothing_d")]
     keys += sorted({k for r in rows for k in r} - set(keys))
     with open(os.path.join(a.out, "mesh-independence.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, keys)
@@ -256,34 +263,31 @@ def figures(rows, curves, out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    bub = [r for r in rows if r["bed"] == "bubbling" and r["realisation"] == 1]
-    fig, axs = plt.subplots(2, 3, figsize=(13, 7))
-    style = {False: dict(ls="--", marker="o"), True: dict(ls="-", marker="s")}
-    lab = {False: "cell values", True: "smoothed (2.5 d)"}
-    for sm in (False, True):
-        rr = sorted([r for r in bub if r["smoothing"] == sm], key=lambda r: r["cell_over_d"])
+    bub = [r for r in rows if r["bed"] == "bubbling"]
+    fig, axs = plt.subplots(2, 3, figsize=(13, 7.5))
+    styles = {0.0: dict(ls="--", marker="o", color="C3"), 1.0: dict(ls="-", marker="s", color="C0"),
+              2.5: dict(ls=":", marker="^", color="C2")}
+    lab = {0.0: "cell values", 1.0: "smoothed 1 d", 2.5: "smoothed 2.5 d"}
+    for sd in sorted({r["smoothing_d"] for r in bub}):
+        rr = sorted([r for r in bub if r["smoothing_d"] == sd], key=lambda r: r["cell_over_d"])
         x = [r["cell_over_d"] for r in rr]
-        axs[0, 0].plot(x, [r["layering_amplitude"] for r in rr], label=lab[sm], **style[sm])
-        axs[0, 0].plot(x, [r["layering_noise"] for r in rr], color="grey", lw=0.8, ls=style[sm]["ls"])
-        axs[0, 1].plot(x, [r["bed_height_mm"] for r in rr], label=lab[sm], **style[sm])
-        axs[0, 2].plot(x, [r["dp_frequency_hz"] for r in rr], label=lab[sm], **style[sm])
-    for r in rows:
-        if r["bed"] == "bubbling" and r["realisation"] == 2:
-            axs[0, 0].plot(r["cell_over_d"], r["layering_amplitude"], "x", color="k", ms=8)
-            axs[0, 1].plot(r["cell_over_d"], r["bed_height_mm"], "x", color="k", ms=8)
-            axs[0, 2].plot(r["cell_over_d"], r["dp_frequency_hz"], "x", color="k", ms=8)
-    axs[0, 0].set_ylabel("face-layering amplitude (grey: noise)")
-    axs[0, 1].set_ylabel("mean bed height [mm]")
-    axs[0, 2].set_ylabel("dominant dP frequency [Hz]")
+        st = styles.get(sd, dict(marker="x"))
+        axs[0, 0].plot(x, [r["layering_amplitude"] for r in rr], label=lab.get(sd, f"{sd:g} d"), **st)
+        axs[0, 0].plot(x, [r["layering_noise"] for r in rr], lw=0.8, ls=":", color=st.get("color"))
+        axs[0, 1].plot(x, [r["alpha_s_31.2mm_wall_minus_centre"] for r in rr], label=lab.get(sd), **st)
+        axs[0, 2].plot(x, [r["vz_20mm_centre"] - r["vz_20mm_wall"] for r in rr], label=lab.get(sd), **st)
+    axs[0, 0].set_ylabel("face-layering amplitude (dotted: noise)")
+    axs[0, 1].set_ylabel("solids fraction, wall - centre, at 31.2 mm")
+    axs[0, 2].set_ylabel("solids vz, centre - wall, at 20 mm [m/s]")
     for ax in axs[0]:
-        ax.set_xlabel("cell height / particle diameter")
+        ax.set_xlabel("cell size / particle diameter")
         ax.legend(fontsize=8)
-    axs[0, 0].set_title("x: second realisation", fontsize=8)
-    names = [r["run"] for r in bub]
-    for name in names:
-        c = curves[name]
-        r = next(r for r in bub if r["run"] == name)
-        kw = dict(ls="-" if r["smoothing"] else "--", label=f"{r['cell_over_d']:.1f} d, {lab[r['smoothing']]}")
+    for r in sorted(bub, key=lambda r: (r["smoothing_d"], r["cell_over_d"])):
+        c = curves[r["run"]]
+        st = styles.get(r["smoothing_d"], {})
+        kw = dict(ls=["--", "-", ":"][[0.0, 1.0, 2.5].index(r["smoothing_d"])] if r["smoothing_d"] in (0.0, 1.0, 2.5) else "-",
+                  color=st.get("color"), alpha=0.5 + 0.5 * (r["cell_over_d"] > 2),
+                  label=f"{r['cell_over_d']:.1f} d cells, {lab.get(r['smoothing_d'])}")
         axs[1, 0].plot(c["x"] * 1e3, c["frac"][HEIGHTS[0]], **kw)
         axs[1, 1].plot(c["x"] * 1e3, c["frac"][HEIGHTS[1]], **kw)
         axs[1, 2].plot(c["x"] * 1e3, c["vz"], **kw)
@@ -298,8 +302,8 @@ def figures(rows, curves, out):
         pf, pa = plt.subplots(1, 3, figsize=(13, 3.8))
         for r in paper:
             c = curves[r["run"]]
-            kw = dict(ls="-" if r["smoothing"] else "--",
-                      label=f"{r['cell_dz_mm']:.2g} mm cells, {lab[r['smoothing']]} (layering {r['layering_amplitude']:.3f})")
+            kw = dict(ls="-" if r["smoothing_d"] else "--",
+                      label=f"{r['cell_dz_mm']:.2g} mm cells, {lab.get(r['smoothing_d'])} (layering {r['layering_amplitude']:.3f})")
             zb, nb = c["nz"]
             pa[0].plot(np.asarray(zb) * 1e3, nb, **kw)
             pa[1].plot(*c["lacey"], **kw)

@@ -67,14 +67,7 @@ run 0
 undump pos
 """
     ck.write(f"{case}/in.liggghts", dem)
-    ck.foam(f"{case}/system/decomposeParDict", "dictionary",
-            "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
-    ck.run(["blockMesh"], case, "log.blockMesh")
-    cmd = [ck.build_bin("couplingDriver")]
-    if nprocs > 1:
-        ck.run(["decomposePar", "-force"], case, "log.decomposePar")
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
-    ck.run(cmd, case, "log.driver")
+    ck.run_driver(case, nprocs, (2, 1, 1))
     tend = f"{K * dtc:g}"
     if nprocs > 1:
         ck.run(["reconstructPar", "-latestTime"], case, "log.reconstructPar")

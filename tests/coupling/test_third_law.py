@@ -60,15 +60,8 @@ variable sz equal f_cfd2[3]
 fix pr all print 1 "${sx} ${sy} ${sz}" file dragsum.dat screen no title "# sum of dragforce"
 """
     ck.write(f"{case}/in.liggghts", dem)
-    ck.run(["blockMesh"], case, "log.blockMesh")
-    cmd = [ck.build_bin("couplingDriver")]
-    if nprocs > 1:
-        # the mesh cut across x, the DEM across z: the two decompositions do not line up
-        ck.foam(f"{case}/system/decomposeParDict", "dictionary",
-                "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
-        ck.run(["decomposePar", "-force"], case, "log.decomposePar")
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
-    ck.run(cmd, case, "log.driver")
+    # under mpirun the mesh is cut across x, the DEM across z: the decompositions do not line up
+    ck.run_driver(case, nprocs, (2, 1, 1))
     rows = ck.read_table(f"{case}/coupling.dat")
     dem_sum = ck.read_table(f"{case}/dragsum.dat")
     worst = worst_dem = 0.0

@@ -6,7 +6,11 @@ and the face->cell addressing.
 """
 import os
 import re
+import sys
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from cfddem.case.foamdict import time_folders  # noqa: E402
 
 
 def _strip(text):
@@ -134,10 +138,5 @@ def read_field(case, time, name, n=None, patch=None):
 
 
 def times(case):
-    out = []
-    for d in os.listdir(case):
-        try:
-            out.append((float(d), d))
-        except ValueError:
-            pass
-    return [d for _, d in sorted(out)]
+    """the case's time folders, in time order"""
+    return time_folders(case)

@@ -168,6 +168,19 @@ def run(cmd, cwd, log, check=True, env=None):
     return r.returncode, out
 
 
+def run_driver(case, nprocs=1, split=(2, 1, 1), log="log.driver"):
+    """blockMesh, then couplingDriver in `case`: serial, or under mpirun -np nprocs with the
+    mesh decomposed `split` (method simple); returns (returncode, output)"""
+    foam(f"{case}/system/decomposeParDict", "dictionary",
+         f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n ({split[0]} {split[1]} {split[2]}); }}\n")
+    run(["blockMesh"], case, "log.blockMesh")
+    cmd = [build_bin("couplingDriver")]
+    if nprocs > 1:
+        run(["decomposePar", "-force"], case, "log.decomposePar")
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
+    return run(cmd, case, log)
+
+
 def build_bin(name):
     return os.path.join(os.environ["CFDDEM_BUILD"], "bin", name)
 

@@ -9,6 +9,7 @@ sub-dictionary, its dict) and the line it starts on, so that errors can name the
 the line and the entry.  The FoamFile header is dropped.  `#include` and `$macro` are
 not expanded: a file that uses them is reported, not half-read.
 """
+import os
 import re
 
 
@@ -132,3 +133,14 @@ def numbers(tokens):
     """a list of numbers from the tokens of '(a b c)' or 'a'; ValueError if not numbers"""
     t = [x for x in tokens if x not in "()"]
     return [float(x) for x in t]
+
+
+def time_folders(case):
+    """the case's time folder names, in time order (0, 0.1, 1e-05, ...: names that are numbers)"""
+    out = []
+    for d in os.listdir(case):
+        try:
+            out.append((float(d), d))
+        except ValueError:
+            pass
+    return [d for _, d in sorted(out)]

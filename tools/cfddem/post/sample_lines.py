@@ -28,22 +28,15 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
+from cfddem.case.foamdict import time_folders  # noqa: E402
+
 DEFAULT_FIELDS = ["solidFractionMean", "particleVelocityMean", "particleFractionMean"]
 
 
 def die(msg):
     print(f"sample_lines: ERROR: {msg}", file=sys.stderr)
     sys.exit(1)
-
-
-def time_folders(case):
-    out = []
-    for d in os.listdir(case):
-        try:
-            out.append((float(d), d))
-        except ValueError:
-            pass
-    return [d for _, d in sorted(out)]
 
 
 def field_class(path):
