@@ -103,7 +103,7 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
     {
         Info<< "cfdDem check: drag from cell values (smoothingLength 0) on cells of up to "
             << cellOverD << " particle diameters: the bed's time-averaged structure may show"
-            << " the cell faces (docs/models.md, Smoothing); smoothingLength " << 2.5*2*rMax
-            << " (2.5 d) with particleVoidage and interpolation cellPoint removes it" << nl;
+            << " the cell faces (docs/mesh-independence); smoothingLength " << 2*rMax
+            << " (one diameter) with particleVoidage and interpolation cellPoint removes it" << nl;
     }
 }

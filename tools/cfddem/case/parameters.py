@@ -131,11 +131,11 @@ OPTIONAL = {"settleTimeStep", "bridgeConvention", "liquidContent", "normalStiffn
             "smoothingLength"}
 # the smoothing when caseParameters has no smoothingLength: in particle diameters (the
 # mesh-independence study, docs/mesh-independence/README.md)
-SMOOTHING_DIAMETERS = 2.5
+SMOOTHING_DIAMETERS = 1.0
 
 
 def smoothing_length(p):
-    """[m]: caseParameters' smoothingLength, else 2.5 particle diameters"""
+    """[m]: caseParameters' smoothingLength, else one particle diameter"""
     return p.get("smoothingLength", SMOOTHING_DIAMETERS * p["particleDiameter"])
 # the paper's contact (cases/common/DEM/materials.liggghts)
 MATERIAL_DEFAULTS = {"normalStiffness": 800.0, "restitution": 0.9, "friction": 0.3}
