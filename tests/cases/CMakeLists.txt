@@ -24,6 +24,6 @@ cfddem_add_test(cases_layering LABEL cases TIMEOUT 60
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.py)
 # face layering with the shipped defaults: a short pseudo-2D bubbling bed (4,620 spheres of
 # 1.2 mm, 3 mm cells, 0.5 s of gas) made from cases/quickstart shows no component of the
-# time-averaged particle density at the cell period above 0.02 (cell values: 0.098)
+# time-averaged particle density at the cell period above 0.03 (measured 0.012; cell values 0.098)
 cfddem_add_test(cases_face_layering LABEL coupling cases TIMEOUT 1500
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_face_layering.py)

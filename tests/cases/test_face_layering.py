@@ -16,9 +16,11 @@ of the mean bed height (tools/cfddem/post/layering.py).
                                           interpolation cell): expected to FAIL (the
                                           check that the test can fail)
 
-Measured: the shipped defaults (smoothingLength 2.5 d = 3 mm, cellPoint) amplitude 0.0028
-(noise 0.0036); cell values 0.098 (noise 0.018, 5.3 x). THRESHOLD 0.02 is 7 x the first
-and a fifth of the second. About 200 s of CPU (the smoothed run; cell values 150 s)."""
+Measured: the shipped defaults (smoothingLength one diameter, 1.2 mm; cellPoint) amplitude
+0.012 (noise 0.010); cell values 0.098 (noise 0.018, 5.3 x its noise); with 2.5 diameters
+0.003. THRESHOLD 0.03 is 3 x the noise: the default passes by 2.4 x, cell values fail by
+3.3 x. About 250 s of CPU (cell values 150 s).
+"""
 import os
 import re
 import shutil
@@ -30,7 +32,7 @@ root = os.environ["CFDDEM_ROOT"]
 sys.path.insert(0, os.path.join(root, "tools"))
 from cfddem.post import layering  # noqa: E402
 
-THRESHOLD = 0.02
+THRESHOLD = 0.03
 CELL = 0.003                    # [m] cell height (bedSize 0.15 / 50)
 PARAMETERS = {
     "nParticles": "4620", "particleDiameter": "0.0012", "particleDensity": "1000",
