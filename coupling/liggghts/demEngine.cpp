@@ -13,6 +13,7 @@
 #include "universe.h"
 
 #include <algorithm>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -446,36 +447,113 @@ void demEngine::setForces
     const double* F = B + 4*n;
 
     LAMMPS_NS::Atom& atom = *lmp_->atom;
-    double** drag = dragforce_->array_atom;
-    double* Ksl = Ksl_ ? Ksl_->vector_atom : nullptr;
-    double** ufAtom = uf_ ? uf_->array_atom : nullptr;
     for (int i = 0; i < atom.nlocal; ++i)
     {
         const int k = atom.tag[i] - 1;
         if (k >= n) continue;
-        if (Ksl)
+        applyForce(i, B[k], U + 3*k, F + 3*k);
+    }
+}
+
+void demEngine::applyForce(int i, double beta, const double* uf, const double* fExplicit)
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    double** drag = dragforce_->array_atom;
+    if (Ksl_)
+    {
+        // couple/cfd/force/implicit applies Ksl (uf - v) every DEM step
+        Ksl_->vector_atom[i] = beta;
+        for (int d = 0; d < 3; ++d)
         {
-            // couple/cfd/force/implicit applies Ksl (uf - v) every DEM step
-            Ksl[i] = B[k];
-            for (int d = 0; d < 3; ++d)
-            {
-                ufAtom[i][d] = U[3*k + d];
-                drag[i][d] = F[3*k + d];
-            }
+            uf_->array_atom[i][d] = uf[d];
+            drag[i][d] = fExplicit[d];
         }
-        else
+    }
+    else
+    {
+        // couple/cfd/force holds the force over the coupling interval.  The total force
+        // of the interval's first half-kick (computed at the end of the last step) still
+        // holds the old coupling force: replace it by the new one, so the whole interval
+        // feels the new force - as after a restart, where LIGGGHTS' setup recomputes it
+        for (int d = 0; d < 3; ++d)
         {
-            // couple/cfd/force holds the force over the coupling interval.  The total force
-            // of the interval's first half-kick (computed at the end of the last step) still
-            // holds the old coupling force: replace it by the new one, so the whole interval
-            // feels the new force - as after a restart, where LIGGGHTS' setup recomputes it
-            for (int d = 0; d < 3; ++d)
-            {
-                const double fNew = B[k]*(U[3*k + d] - atom.v[i][d]) + F[3*k + d];
-                atom.f[i][d] += fNew - drag[i][d];
-                drag[i][d] = fNew;
-            }
+            const double fNew = beta*(uf[d] - atom.v[i][d]) + fExplicit[d];
+            atom.f[i][d] += fNew - drag[i][d];
+            drag[i][d] = fNew;
         }
+    }
+}
+
+int demEngine::localParticles(std::vector<int>& tag, std::vector<double>& x,
+                              std::vector<double>& v, std::vector<double>& r)
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    LAMMPS_NS::Domain& domain = *lmp_->domain;
+    const int n = atom.nlocal;
+    const bool periodic = domain.xperiodic || domain.yperiodic || domain.zperiodic;
+
+    // in ascending id order (as gather()'s arrays): a serial run sums exactly as allreduce
+    order_.resize(n);
+    for (int i = 0; i < n; ++i) order_[i] = i;
+    std::sort(order_.begin(), order_.end(), [&atom](int a, int b){ return atom.tag[a] < atom.tag[b]; });
+    tag.resize(n);
+    x.resize(3*std::size_t(n));
+    v.resize(3*std::size_t(n));
+    r.resize(n);
+    for (int j = 0; j < n; ++j)
+    {
+        const int i = order_[j];
+        tag[j] = atom.tag[i];
+        double xi[3] = {atom.x[i][0], atom.x[i][1], atom.x[i][2]};
+        if (periodic) domain.remap(xi);     // as in gather()
+        for (int d = 0; d < 3; ++d)
+        {
+            x[3*j + d] = xi[d];
+            v[3*j + d] = atom.v[i][d];
+        }
+        r[j] = atom.radius[i];
+    }
+
+    // removed atoms: the ids that left some rank and entered none.  Only atoms that
+    // changed rank (or were removed) enter the lists gathered; atoms inserted since have
+    // ids above the last largest one and cannot have left anywhere
+    std::vector<int> left, entered;
+    std::set_difference(localTags_.begin(), localTags_.end(), tag.begin(), tag.end(), std::back_inserter(left));
+    std::set_difference(tag.begin(), tag.end(), localTags_.begin(), localTags_.end(), std::back_inserter(entered));
+    entered.erase(std::remove_if(entered.begin(), entered.end(), [this](int t){ return t > localMaxTag_; }), entered.end());
+    auto allgather = [this](const std::vector<int>& mine)
+    {
+        int size = 0;
+        MPI_Comm_size(comm_, &size);
+        std::vector<int> counts(size), displ(size, 0);
+        int m = int(mine.size());
+        MPI_Allgather(&m, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+        for (int p = 1; p < size; ++p) displ[p] = displ[p - 1] + counts[p - 1];
+        std::vector<int> all(displ.back() + counts.back());
+        MPI_Allgatherv(mine.data(), m, MPI_INT, all.data(), counts.data(), displ.data(), MPI_INT, comm_);
+        std::sort(all.begin(), all.end());
+        return all;
+    };
+    const std::vector<int> allLeft = allgather(left), allEntered = allgather(entered);
+    departed_.clear();
+    std::set_difference(allLeft.begin(), allLeft.end(), allEntered.begin(), allEntered.end(), std::back_inserter(departed_));
+    localTags_ = tag;
+    int maxTag = localTags_.empty() ? 0 : localTags_.back();
+    MPI_Allreduce(&maxTag, &localMaxTag_, 1, MPI_INT, MPI_MAX, comm_);
+    return n;
+}
+
+int demEngine::nLocal() const
+{
+    return lmp_->atom->nlocal;
+}
+
+void demEngine::setLocalForces(const double* beta, const double* uf, const double* fExplicit)
+{
+    LAMMPS_NS::Atom& atom = *lmp_->atom;
+    for (int j = 0; j < atom.nlocal && j < int(order_.size()); ++j)
+    {
+        applyForce(order_[j], beta[j], uf + 3*std::size_t(j), fExplicit + 3*std::size_t(j));
     }
 }
 

@@ -105,8 +105,41 @@ public:
     //- Sum over ranks in place
     void sumAll(double* a, int n) const;
 
+    // exchange manyToMany: each rank's own atoms only
+
+    //- This rank's atoms in ascending id: tag [n], x, v [3 n], r [n] (x mapped into a
+    //  periodic box);
+    //  also finds the atoms LIGGGHTS removed since the last call (departed())
+    int localParticles(std::vector<int>& tag, std::vector<double>& x,
+                       std::vector<double>& v, std::vector<double>& r);
+
+    //- Ids of the atoms removed since the previous localParticles(), ascending, the
+    //  same on every rank (found from the atoms that left or entered each rank, not
+    //  from a list of all atoms)
+    const std::vector<int>& departed() const { return departed_; }
+
+    //- Coupling data of this rank's atoms, as ordered by the last localParticles()
+    //  (nothing has run since): beta [n], uf [3 n], explicit force [3 n]
+    void setLocalForces(const double* beta, const double* uf, const double* fExplicit);
+
+    MPI_Comm comm() const { return comm_; }
+
+    //- Bytes held by the exchange's buffers here (allreduce: the 7 N reduction buffer)
+    double bufferBytes() const
+    {
+        return double(buf_.capacity()*sizeof(double) + (localTags_.capacity() + order_.capacity())*sizeof(int));
+    }
+    //- Number of this rank's atoms
+    int nLocal() const;
+
 private:
     int coupleEvery_ = -1;
+    std::vector<int> localTags_;            // sorted tags of the last localParticles()
+    int localMaxTag_ = 0;                   // largest tag then, over all ranks
+    std::vector<int> departed_;
+    std::vector<int> order_;                // atom index of each localParticles() entry
+    //- the coupling data of local atom i (tag k's entries of the arrays)
+    void applyForce(int i, double beta, const double* uf, const double* fExplicit);
     //- the couple_every argument of 'fix ... couple/cfd' as written in the script
     static std::string coupleEveryToken(const std::string& script);
     //- its value (a literal or a LIGGGHTS variable), once the script has run
