@@ -87,7 +87,7 @@ void Foam::cfdDem::couplingGuard::particleValues
         const double r = P.r[i];
         if (r == 0) continue;                               // unused id
         finding g;
-        g.particle = i + 1;
+        g.particle = P.id(i);
         g.finite = false;
         if (!finite3(&P.x[3*i])) g.what = NAN_X;
         else if (!finite3(&P.v[3*i])) g.what = NAN_V;
@@ -108,7 +108,7 @@ void Foam::cfdDem::couplingGuard::particleValues
             h.what = PCFL;
             h.value = mag(P.velocity(i))*dt/Foam::cbrt(V[c]);
             h.limit = maxCFL_;
-            h.particle = i + 1;
+            h.particle = P.id(i);
             h.cell = c;
             if (h.value > h.limit) worse(f, h);
         }
@@ -191,8 +191,9 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
                 {
                     worst.what = OVERLAP;
                     worst.value = frac;
-                    worst.particle = i + 1;
-                    worst.particle2 = j + 1;
+                    worst.particle = P.id(i);
+                    worst.particle2 = P.id(j);
+                    worst.cell = P.cell.size() > i ? P.cell[i] : -1;
                 }
             }
         }
@@ -200,8 +201,6 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
     worst.limit = maxOverlap_;
     if (worst.what != NONE && worst.value > worst.limit)
     {
-        const label i = worst.particle - 1;
-        worst.cell = P.cell.size() > i ? P.cell[i] : -1;
         worse(f, worst);
     }
 }
@@ -277,12 +276,19 @@ void Foam::cfdDem::couplingGuard::countLeavers(const particleCloud& P)
 {
     labelList gone;
     const label n = P.n;
-    for (label i = 0; i < label(alive_.size()); ++i)
+    if (P.distributed)
     {
-        if (alive_[i] && !(i < n && P.r[i] > 0)) gone.append(i + 1);
+        gone = P.gone;          // found by the DEM from the atoms that changed rank
     }
-    alive_.assign(n, 0);
-    for (label i = 0; i < n; ++i) alive_[i] = P.r[i] > 0;
+    else
+    {
+        for (label i = 0; i < label(alive_.size()); ++i)
+        {
+            if (alive_[i] && !(i < n && P.r[i] > 0)) gone.append(i + 1);
+        }
+        alive_.assign(n, 0);
+        for (label i = 0; i < n; ++i) alive_[i] = P.r[i] > 0;
+    }
     if (gone.size())
     {
         nLeft_ += gone.size();
@@ -309,7 +315,9 @@ Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
     if (!active_) return f;
     ++nChecks_;
 
-    // particle data is the same on every rank; the cells are each rank's own
+    // particle data is the same on every rank (allreduce) or each rank's received
+    // particles, with a halo of 2 r_max (manyToMany: every overlapping pair is seen by
+    // the rank holding one of its centres); the cells are each rank's own
     particleValues(P, beta, f);
     if (f.finite) overlaps(P, f);
     const volScalarField* p =
@@ -323,9 +331,14 @@ Foam::cfdDem::couplingGuard::finding Foam::cfdDem::couplingGuard::inspect
         scalar E = 0, Vp = 0;
         for (label i = 0; i < P.n; ++i)
         {
-            if (!(P.r[i] > 0)) continue;
+            if (!(P.r[i] > 0) || !P.counted(i)) continue;
             E += 0.5*rhoParticle*P.volume(i)*magSqr(P.velocity(i));
             Vp += P.volume(i);
+        }
+        if (P.distributed)
+        {
+            reduce(E, sumOp<scalar>());
+            reduce(Vp, sumOp<scalar>());
         }
         const scalar Efloor = 0.5*rhoParticle*Vp*sqr(0.1);     // every particle at 0.1 m/s
         if (lastKE_ >= 0 && Vp > 0)     // no particles left: nothing to compare
@@ -371,8 +384,10 @@ Foam::cfdDem::couplingGuard::worstOverRanks(const finding& f)
 Foam::cfdDem::couplingGuard::finding
 Foam::cfdDem::couplingGuard::inspectParticles(const particleCloud& P) const
 {
-    // the same on every rank (every rank holds every particle): no reduction needed
+    // allreduce: the same on every rank (every rank holds every particle), no reduction
+    // needed; manyToMany: each rank its own, the worst over the ranks
     finding f;
+    auto result = [&P](const finding& g) { return P.distributed ? worstOverRanks(g) : g; };
     for (label i = 0; i < P.n; ++i)
     {
         const double r = P.r[i];
@@ -382,12 +397,13 @@ Foam::cfdDem::couplingGuard::inspectParticles(const particleCloud& P) const
         else if (!(r > 0) || !std::isfinite(r)) f.what = NAN_R;
         if (f.what != NONE)
         {
-            f.particle = i + 1;
+            f.particle = P.id(i);
             f.finite = false;
-            return f;
+            f.proc = Pstream::myProcNo();
+            return result(f);
         }
     }
-    return f;
+    return result(f);
 }
 
 void Foam::cfdDem::couplingGuard::checkParticles

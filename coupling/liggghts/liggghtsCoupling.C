@@ -1,5 +1,6 @@
 #include "liggghtsCoupling.H"
 #include "demEngine.h"
+#include "particleExchange.h"
 #include "addToRunTimeSelectionTable.H"
 #include "interpolationCellPoint.H"
 #include "cellPointWeight.H"
@@ -46,7 +47,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
         "demScript", "couplingInterval", "voidage", "drag", "modelType",
         "alphaMin", "interpolation", "gasFeedback", "demLog", "demScreen",
         "gasVelocity", "guard", "allowDemOutsideMesh", "allowDemInsideMesh",
-        "smoothingLength", "particleVoidage"
+        "smoothingLength", "particleVoidage", "exchange"
     };
     static const wordList solverKeys{"couplingModel", "modelType"};
     for (const entry& e : d)
@@ -100,6 +101,17 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
             << "(interpolated to the particle's position), not '" << pv << "'" << exit(FatalIOError);
     }
     smoothingLength_ = d.getCheckOrDefault<scalar>("smoothingLength", 0, [](scalar l){ return l >= 0; });
+
+    const word ex(d.getOrDefault<word>("exchange", "manyToMany"));
+    if (ex == "manyToMany") exchangeType_ = exchangeType::manyToMany;
+    else if (ex == "allreduce") exchangeType_ = exchangeType::allreduce;
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'exchange' in " << d.name() << " must be manyToMany (each particle to the"
+            << " ranks whose sub-mesh it reaches) or allreduce (every particle to every rank),"
+            << " not '" << ex << "'" << exit(FatalIOError);
+    }
 
     const word gv(d.getOrDefault<word>("gasVelocity", "phi"));
     if (gv == "phi") fluxVelocity_ = true;
@@ -155,6 +167,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
         << "    particleVoidage " << (epsAtParticle_ ? "cellPoint" : "cell") << ", smoothingLength "
         << smoothingLength_ << " m"
         << (smoothing_->active() ? " (" + Foam::name(smoothing_->steps()) + " diffusion steps)" : std::string(" (off)"))
+        << ", exchange " << (exchangeType_ == exchangeType::manyToMany ? "manyToMany" : "allreduce")
         << nl;
 
     const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
@@ -199,6 +212,14 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();
+    if (exchangeType_ == exchangeType::manyToMany)
+    {
+        // the processor map: every rank's box of cells (slightly grown, as locate's)
+        const treeBoundBox& b = locate_.bounds();
+        const double lo[3] = {b.min().x(), b.min().y(), b.min().z()};
+        const double hi[3] = {b.max().x(), b.max().y(), b.max().z()};
+        router_.reset(new ::cfdDemExchange::particleExchange(dem_->comm(), lo, hi));
+    }
     demStep0_ = dem_->step();
     startTimeName_ = mesh.time().timeName();
     if (restarted_) dem_->resumeFromCheckpoint();
@@ -411,8 +432,10 @@ Foam::cfdDem::liggghtsCoupling::~liggghtsCoupling()
             << " dem " << time_.dem << " exchange " << time_.exchange
             << " locate " << time_.locate << " voidage " << time_.voidage
             << " force " << time_.force << " cfd " << time_.cfd
-            << " couplings " << nCouplings_ << " particles " << P_.n
+            << " couplings " << nCouplings_ << " particles "
+            << (exchangeType_ == exchangeType::manyToMany ? nLive_ : P_.n)
             << " demSteps " << nCouplings_*couplingInterval_ << nl;
+        reportExchange();
     }
     dem_.reset();
 }
@@ -451,14 +474,19 @@ void Foam::cfdDem::liggghtsCoupling::locateParticles()
     {
         if (owner[i] == labelMax && P_.r[i] > 0) lost.append(i + 1);
     }
-    if (lost.size() != nLost_)
+    reportLost(lost.size(), lost);
+}
+
+void Foam::cfdDem::liggghtsCoupling::reportLost(label nLost, const labelList& ids)
+{
+    if (nLost != nLost_)
     {
         WarningInFunction
-            << lost.size() << " particle(s) outside the CFD mesh at t = "
+            << nLost << " particle(s) outside the CFD mesh at t = "
             << mesh_.time().timeName() << " (they get no fluid force and no volume); ids "
-            << SubList<label>(lost, min(lost.size(), label(10))) << endl;
+            << SubList<label>(ids, min(ids.size(), label(10))) << endl;
     }
-    nLost_ = lost.size();
+    nLost_ = nLost;
 }
 
 void Foam::cfdDem::liggghtsCoupling::exchange
@@ -471,9 +499,17 @@ void Foam::cfdDem::liggghtsCoupling::exchange
 )
 {
     auto t0 = steadyClock::now();
-    P_.n = dem_->gather(P_.x, P_.v, P_.r);
+    const bool manyToMany = exchangeType_ == exchangeType::manyToMany;
+    if (manyToMany)
+    {
+        receiveParticles();
+    }
+    else
+    {
+        P_.n = dem_->gather(P_.x, P_.v, P_.r);
+        nLive_ = std::count_if(P_.r.begin(), P_.r.begin() + P_.n, [](double r){ return r > 0; });
+    }
     const label n = P_.n;
-    nLive_ = std::count_if(P_.r.begin(), P_.r.begin() + n, [](double r){ return r > 0; });
     hadParticles_ = hadParticles_ || nLive_ > 0;
     // a NaN/Inf particle stops here, before it is located or enters the drag
     // (the start-up exchange comes before the first DEM interval)
@@ -482,7 +518,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     time_.exchange += seconds(t0, t1);
 
     // locate
-    locateParticles();
+    if (manyToMany) locateReceived(); else locateParticles();
     auto t2 = steadyClock::now();
     time_.locate += seconds(t1, t2);
 
@@ -501,7 +537,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
 
     // voidage, eqs. (7)-(8)
     const scalarField& V = mesh_.V();
-    voidage_->solidVolume(P_, locate_, Vs_);
+    const label weighed = voidage_->solidVolume(P_, locate_, Vs_, [this](scalarField& f){ sumFound(f); });
     if (smoothing_->active())
     {
         scalarField alphaS(Vs_/V);                 // the solid fraction, spread over smoothingLength
@@ -641,11 +677,16 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     {
         // first exchange after a restart: keep the checkpoint's forces
     }
+    else if (manyToMany)
+    {
+        returnForces();
+    }
     else
     {
         dem_->setForces(beta_, uf_, fExpl_);
     }
     time_.exchange += seconds(t4, steadyClock::now());
+    record(weighed);
 }
 
 // * * * * * * * * * * * * * * * * * Step  * * * * * * * * * * * * * * * * //

@@ -28,6 +28,7 @@
 #include <chrono>
 
 namespace cfdDemLiggghts { class demEngine; }
+namespace cfdDemExchange { class particleExchange; }
 
 namespace Foam
 {
@@ -39,6 +40,21 @@ class liggghtsCoupling : public couplingModel
 public:
     enum class form { A, B };
     enum class interpolationType { cell, cellPoint };
+    //- allreduce: every particle to every rank; manyToMany: each particle to the ranks
+    //  whose sub-mesh it reaches (coupling/exchange/particleExchange.h)
+    enum class exchangeType { allreduce, manyToMany };
+
+    //- Per rank, summed over the couplings: what the exchange cost this rank
+    struct exchangeStats
+    {
+        scalar received = 0;        // particles this rank's CFD side received
+        scalar located = 0;         // of them, owned here (centre in one of its cells)
+        scalar weighed = 0;         // of them, placing volume in its cells
+        scalar demLocal = 0;        // particles LIGGGHTS holds on this rank
+        scalar bytesSent = 0, bytesReceived = 0;
+        scalar memory = 0;          // the largest, over the couplings [bytes]
+        label couplings = 0;
+    };
 
     //- Accumulated wall time per phase [s]
     struct timing
@@ -57,9 +73,17 @@ private:
     bool gasFeedback_;
     bool epsAtParticle_ = false;           // particleVoidage cellPoint: eps interpolated to the particle
     scalar smoothingLength_ = 0;           // [m], the diffusion filter's length; 0 = off
+    exchangeType exchangeType_ = exchangeType::manyToMany;
     scalar rhoF_, nuF_;
 
     std::unique_ptr<::cfdDemLiggghts::demEngine> dem_;
+    std::unique_ptr<::cfdDemExchange::particleExchange> router_;   // manyToMany
+    // manyToMany, DEM side: this rank's atoms and the ranks' answers per sent entry
+    std::vector<int> localTag_;
+    std::vector<double> localX_, localV_, localR_, localHalo_, sendBuf_, recvBuf_;
+    std::vector<int> ownerEntry_;          // per local atom: the entry of its owner, -1: lost
+    std::vector<std::pair<label, label>> seeds_;   // (id, cell) of the last exchange, by id
+    exchangeStats stats_;
     particleLocator locate_;
     autoPtr<voidageModel> voidage_;
     autoPtr<dragModel> drag_;
@@ -85,6 +109,8 @@ private:
 
     void readSettings();
     void startupChecks(const volVectorField& U) const;
+    //- start-up: each rank's particle and cell counts (min / mean / max), to see the balance
+    void balanceReport() const;
     void exchange
     (
         const volVectorField& U,
@@ -94,6 +120,24 @@ private:
         volVectorField& Us
     );
     void locateParticles();
+    //- manyToMany: this rank's atoms to the ranks that need them (P_ = what it received)
+    void receiveParticles();
+    //- manyToMany: locate what was received, one owner per particle (decided by the DEM
+    //  rank holding it: the lowest rank that found its centre), lost ones counted once
+    void locateReceived();
+    //- manyToMany: the fractions of each particle's volume found, summed over its ranks
+    void sumFound(scalarField& found);
+    //- manyToMany: the owners' beta, uf, explicit force back to the DEM ranks
+    void returnForces();
+    //- exchange figures of this coupling (bytes since the last call)
+    void record(label weighed);
+    //- the per-rank summary: printed, and written to postProcessing/exchange.json
+    void reportExchange() const;
+    //- bytes the exchange holds on this rank
+    scalar exchangeMemory() const;
+    //- the lost particles' report (count, ascending ids, the first ten shown; a
+    //  warning when the count changes)
+    void reportLost(label nLost, const labelList& ids);
     //- the guard's checks after an exchange (demAtTime: after this step's DEM interval)
     void guardCheck(const volVectorField& U, const volScalarField& voidfraction,
                     const volScalarField& Ksl, const volVectorField& Us, bool demAtTime);
@@ -158,6 +202,7 @@ public:
     scalar solidVolumeOnMesh() const;       // sum of Vs over the mesh [m3]
     scalar particleVolume() const;          // of the particles inside [m3]
     const timing& times() const { return time_; }
+    exchangeType exchangeMode() const { return exchangeType_; }
 };
 
 } // namespace cfdDem

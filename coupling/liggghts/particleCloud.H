@@ -1,9 +1,12 @@
 /*---------------------------------------------------------------------------*\
     cfdDem: particleCloud
 
-    The particles of one coupling step as plain arrays (every particle on every
-    rank, index = LIGGGHTS id - 1), with the cell each centre lies in on this
-    processor (-1: elsewhere or outside the mesh; radius 0: unused id).
+    The particles of one coupling step as plain arrays, with the cell each centre
+    lies in on this processor (-1: elsewhere or outside the mesh; radius 0: unused id).
+    exchange allreduce: every particle on every rank, index = LIGGGHTS id - 1.
+    exchange manyToMany (distributed): only the particles this rank received, with
+    their ids (tag), the one rank counting each (primary) and the ids LIGGGHTS
+    removed since the last exchange (gone, the same on every rank).
 \*---------------------------------------------------------------------------*/
 #ifndef cfdDem_particleCloud_H
 #define cfdDem_particleCloud_H
@@ -23,6 +26,15 @@ struct particleCloud
     std::vector<double> x, v, r;    // [3n], [3n], [n]
     labelList cell;                 // [n]
     label n = 0;
+
+    bool distributed = false;
+    std::vector<label> tag;         // [n], distributed only
+    std::vector<char> primary;      // [n], distributed only: counted by this rank
+    labelList gone;                 // distributed only
+
+    label id(label i) const { return distributed ? tag[i] : i + 1; }
+    //- Counted here (every particle is counted on exactly one rank)
+    bool counted(label i) const { return !distributed || primary[i]; }
 
     point position(label i) const { return point(x[3*i], x[3*i+1], x[3*i+2]); }
     vector velocity(label i) const { return vector(v[3*i], v[3*i+1], v[3*i+2]); }

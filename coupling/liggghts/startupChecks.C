@@ -15,6 +15,11 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
         rMax = max(rMax, P_.r[i]);
         vMax = max(vMax, mag(P_.velocity(i)));
     }
+    // exchange manyToMany: each rank holds its own particles
+    reduce(rMin, minOp<scalar>());
+    reduce(rMax, maxOp<scalar>());
+    reduce(vMax, maxOp<scalar>());
+    balanceReport();
     if (rMax <= 0)
     {
         Info<< "cfdDem check: no particles yet, particle checks skipped" << nl;
@@ -90,4 +95,23 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
     {
         WarningInFunction << "cell/particle volume " << VR << " < 1: sub-points are coarse" << endl;
     }
+}
+
+void Foam::cfdDem::liggghtsCoupling::balanceReport() const
+{
+    // each rank's share: the DEM's atoms, the CFD's cells, the particles it located
+    // (owns) and received (manyToMany: with the halo; allreduce: all of them)
+    label located = 0;
+    for (label i = 0; i < P_.n; ++i) located += P_.cell[i] >= 0;
+    const scalar mine[4] = {scalar(dem_->nLocal()), scalar(mesh_.nCells()), scalar(located), scalar(P_.n)};
+    const char* what[4] = {"DEM particles", "CFD cells", "particles located", "particles received"};
+    Info<< "cfdDem check: balance over " << Pstream::nProcs() << " rank(s), min / mean / max:";
+    for (int k = 0; k < 4; ++k)
+    {
+        const scalar lo = returnReduce(mine[k], minOp<scalar>());
+        const scalar hi = returnReduce(mine[k], maxOp<scalar>());
+        const scalar mean = returnReduce(mine[k], sumOp<scalar>())/Pstream::nProcs();
+        Info<< (k ? "," : "") << ' ' << what[k] << ' ' << lo << " / " << mean << " / " << hi;
+    }
+    Info<< nl;
 }

@@ -81,6 +81,9 @@ public:
     // and always on general meshes
     bool insideOneBox(const point& c, scalar r) const;
 
+    //- This processor's cells' bounding box, slightly grown (inverted: no cells)
+    const treeBoundBox& bounds() const { return bounds_; }
+
     //- False when no point within R of c can be on this processor
     bool mayHold(const point& c, scalar R) const
     {

@@ -22,22 +22,32 @@ Foam::cfdDem::voidageModel::New(const dictionary& dict, const fvMesh& mesh)
     return cstrIter()(dict, mesh);
 }
 
-void Foam::cfdDem::voidageModel::solidVolume
+Foam::label Foam::cfdDem::voidageModel::solidVolume
 (
     const particleCloud& P,
     const particleLocator& locate,
-    scalarField& Vs
+    scalarField& Vs,
+    const std::function<void(scalarField&)>& sumFound
 ) const
 {
     Vs.setSize(mesh_.nCells());
     Vs = 0;
     scalarField found(P.n, 0.0);
     distribute(P, locate, Vs, found);
+    label weighed = 0;
+    for (label i = 0; i < P.n; ++i) weighed += found[i] > 0 || P.cell[i] >= 0;
 
     if (Pstream::parRun() && !centreOnly())
     {
-        Pstream::listCombineGather(found, plusEqOp<scalar>());
-        Pstream::listCombineScatter(found);
+        if (P.distributed)
+        {
+            sumFound(found);
+        }
+        else
+        {
+            Pstream::listCombineGather(found, plusEqOp<scalar>());
+            Pstream::listCombineScatter(found);
+        }
     }
 
     // the rest (beyond walls) to the centre's cell
@@ -49,4 +59,5 @@ void Foam::cfdDem::voidageModel::solidVolume
             Vs[c] += (1 - found[i])*P.volume(i);
         }
     }
+    return weighed;
 }

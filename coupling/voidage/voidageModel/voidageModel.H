@@ -17,6 +17,7 @@
 #include "runTimeSelectionTables.H"
 #include "particleCloud.H"
 #include "particleLocator.H"
+#include <functional>
 
 namespace Foam
 {
@@ -56,12 +57,17 @@ public:
     //- True when found[] is 0 or 1 by the centre's cell alone
     virtual bool centreOnly() const { return false; }
 
-    //- Solid volume per cell [m3], conserving the particles' volume
-    void solidVolume
+    //- Solid volume per cell [m3], conserving the particles' volume; returns the
+    //  number of particles that placed volume on this processor.  A distributed cloud
+    //  (exchange manyToMany) sums the fractions found over the ranks that received
+    //  each particle with sumFound (in place, per particle); every rank holding all
+    //  particles (allreduce) sums them with a list reduction
+    label solidVolume
     (
         const particleCloud& P,
         const particleLocator& locate,
-        scalarField& Vs
+        scalarField& Vs,
+        const std::function<void(scalarField&)>& sumFound = nullptr
     ) const;
 };
 
