@@ -11,8 +11,18 @@ set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
 # solid volume on the mesh = particles' volume (1e-12), centre and divided, walls, lost particle
 cfddem_add_test(coupling_voidage_conservation LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_voidage.py 1)
-cfddem_add_test(coupling_voidage_conservation_np2 LABEL coupling TIMEOUT 120 PROCESSORS 2
-    COMMAND ${_py} ${_dir}/test_voidage.py 2)
+foreach(_np 2 4 8)
+    cfddem_add_test(coupling_voidage_conservation_np${_np} LABEL coupling TIMEOUT 180 PROCESSORS 2
+        COMMAND ${_py} ${_dir}/test_voidage.py ${_np})
+endforeach()
+
+# the particle exchange (manyToMany, allreduce) at np 2 / 4 / 8 against the serial run, DEM and
+# CFD grids lined up and not, simple and scotch: third law and solid volume every interval,
+# each particle's drag to round-off, the particle outside the mesh counted once
+foreach(_np 2 4 8)
+    cfddem_add_test(coupling_exchange_np${_np} LABEL coupling TIMEOUT 300 PROCESSORS 2
+        COMMAND ${_py} ${_dir}/test_exchange.py np${_np})
+endforeach()
 
 # Newton's third law every interval, model A/B, cell/cellPoint, centre/divided, explicit/implicit
 cfddem_add_test(coupling_third_law LABEL coupling TIMEOUT 120

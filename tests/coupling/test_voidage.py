@@ -1,7 +1,7 @@
 """Voidage: the solid volume on the mesh equals the particles' volume (1e-12),
 for `centre` and `divided`, with particles cut by walls and cell faces, one
-particle outside the mesh (reported, not counted), serial and on 2 ranks with
-the DEM split along z and the CFD along x.  Divided: every cell's eps against the
+particle outside the mesh (reported, not counted), serial and on 2 / 4 / 8 ranks
+with the DEM split along z and the CFD along x (x y, x y z): grids that do not line up.  Divided: every cell's eps against the
 29 sub-points of equal volume evaluated here (centre; 6 axis and 8 diagonal
 directions at the radii halving the two shells; parts beyond a wall to the
 centre's cell), 1e-12: particles wholly inside one cell and cut ones alike."""
@@ -63,8 +63,9 @@ set group all diameter {2 * R} density 2500
 dump pos all custom 1000 atoms.dump id x y z radius
 """
     ck.write(f"{case}/in.liggghts", dem)
+    grid = {2: "(2 1 1)", 4: "(2 2 1)", 8: "(2 2 2)"}.get(nprocs, "(2 1 1)")
     ck.foam(f"{case}/system/decomposeParDict", "dictionary",
-            "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+            f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n {grid}; }}\n")
     ck.run(["blockMesh"], case, "log.blockMesh")
     cmd = [ck.build_bin("couplingDriver")]
     if nprocs > 1:
