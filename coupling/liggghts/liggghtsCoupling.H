@@ -44,6 +44,12 @@ public:
     //  whose sub-mesh it reaches (coupling/exchange/particleExchange.h)
     enum class exchangeType { allreduce, manyToMany };
 
+    //- Accumulated wall time per phase [s]
+    struct timing
+    {
+        scalar dem = 0, exchange = 0, locate = 0, voidage = 0, force = 0, cfd = 0;
+    };
+
     //- Per rank, summed over the couplings: what the exchange cost this rank
     struct exchangeStats
     {
@@ -53,13 +59,10 @@ public:
         scalar demLocal = 0;        // particles LIGGGHTS holds on this rank
         scalar bytesSent = 0, bytesReceived = 0;
         scalar memory = 0;          // the largest, over the couplings [bytes]
-        label couplings = 0;
-    };
-
-    //- Accumulated wall time per phase [s]
-    struct timing
-    {
-        scalar dem = 0, exchange = 0, locate = 0, voidage = 0, force = 0, cfd = 0;
+        timing time;                // exchange, locate, voidage, force of the couplings
+        timing last;                // time_ at the last record()
+        label couplings = 0;        // the start-up exchange not counted (first touch of
+                                    // every buffer: several times a coupling's cost)
     };
 
 private:

@@ -210,6 +210,18 @@ Foam::scalar Foam::cfdDem::liggghtsCoupling::exchangeMemory() const
 
 void Foam::cfdDem::liggghtsCoupling::record(label weighed)
 {
+    stats_.memory = max(stats_.memory, exchangeMemory());
+    const timing last = stats_.last;
+    stats_.last = time_;
+    if (!started_)
+    {
+        if (router_) router_->resetTraffic();
+        return;                                 // the start-up exchange
+    }
+    stats_.time.exchange += time_.exchange - last.exchange;
+    stats_.time.locate += time_.locate - last.locate;
+    stats_.time.voidage += time_.voidage - last.voidage;
+    stats_.time.force += time_.force - last.force;
     label located = 0;
     for (label i = 0; i < P_.n; ++i) located += P_.cell[i] >= 0;
     stats_.received += router_ ? P_.n : nLive_;
@@ -230,11 +242,9 @@ void Foam::cfdDem::liggghtsCoupling::record(label weighed)
         const scalar N = P_.n;
         scalar bytes = 2*7*N*sizeof(double) + N*sizeof(label);
         if (!voidage_->centreOnly()) bytes += N*sizeof(scalar);
-        if (restarted_ && stats_.couplings == 0) bytes -= 7*N*sizeof(double);
         stats_.bytesSent += bytes;
         stats_.bytesReceived += bytes;
     }
-    stats_.memory = max(stats_.memory, exchangeMemory());
     ++stats_.couplings;
 }
 
@@ -246,7 +256,7 @@ void Foam::cfdDem::liggghtsCoupling::reportExchange() const
     ({
         stats_.received/nc, stats_.located/nc, stats_.weighed/nc, stats_.demLocal/nc,
         stats_.bytesSent/nc, stats_.bytesReceived/nc, stats_.memory,
-        time_.exchange/nc, time_.locate/nc, time_.voidage/nc, time_.force/nc,
+        stats_.time.exchange/nc, stats_.time.locate/nc, stats_.time.voidage/nc, stats_.time.force/nc,
         scalar(mesh_.nCells())
     });
     const wordList names
@@ -261,7 +271,7 @@ void Foam::cfdDem::liggghtsCoupling::reportExchange() const
 
     const word mode(exchangeType_ == exchangeType::manyToMany ? "manyToMany" : "allreduce");
     Info<< "cfdDem exchange " << mode << ", per rank and coupling (min / mean / max over "
-        << Pstream::nProcs() << " ranks, " << stats_.couplings << " couplings, "
+        << Pstream::nProcs() << " ranks, " << stats_.couplings << " couplings after the start-up one, "
         << nLive_ << " particles):" << nl;
     auto mmm = [&all](label k, scalar& lo, scalar& mean, scalar& hi)
     {
