@@ -112,7 +112,12 @@ void particleExchange::route(int n, const double* x, const double* halo)
     if (hMax > mapHalo_) buildMap(1.25*hMax);     // a margin: not rebuilt for every small growth
 
     // the destinations of each particle, ascending (the bin lists are)
-    std::vector<int> start(n + 1, 0), dest, primary;
+    std::vector<int>& start = start_;
+    std::vector<int>& dest = dest_;
+    std::vector<int>& primary = primary_;
+    start.assign(n + 1, 0);
+    dest.clear();
+    primary.clear();
     dest.reserve(std::size_t(n) + n/8 + 16);
     primary.reserve(std::size_t(n));
     std::fill(sendCount_.begin(), sendCount_.end(), 0);
@@ -160,7 +165,8 @@ void particleExchange::route(int n, const double* x, const double* halo)
     entryLocal_.resize(nEntries);
     entryRank_.resize(nEntries);
     entryPrimary_.resize(nEntries);
-    std::vector<int> fill(sendDispl_);
+    std::vector<int>& fill = fill_;
+    fill = sendDispl_;
     for (int i = 0; i < n; ++i)
     {
         for (int e = start[i]; e < start[i + 1]; ++e)
@@ -233,7 +239,8 @@ double particleExchange::memory() const
 {
     double m = bytesOf(boxes_) + bytesOf(binStart_) + bytesOf(binRanks_)
              + bytesOf(sendCount_)*4 + bytesOf(entryLocal_) + bytesOf(entryRank_)
-             + bytesOf(entryPrimary_) + bytesOf(sbuf_) + bytesOf(rbuf_);
+             + bytesOf(entryPrimary_) + bytesOf(sbuf_) + bytesOf(rbuf_)
+             + bytesOf(start_) + bytesOf(dest_) + bytesOf(primary_) + bytesOf(fill_);
     for (const auto& c : kCount_) m += bytesOf(c);
     return m;
 }

@@ -46,6 +46,7 @@ class particleExchange
     std::vector<int> entryRank_;            // its destination rank
     std::vector<char> entryPrimary_;        // the one rank that counts it
     std::vector<double> sbuf_, rbuf_;
+    std::vector<int> start_, dest_, primary_, fill_;   // route()'s scratch, kept
     std::vector<int> kCount_[4];            // scaled counts/displacements, scratch
 
     double bytesSent_ = 0, bytesReceived_ = 0;  // since the last resetTraffic()

@@ -493,9 +493,16 @@ int demEngine::localParticles(std::vector<int>& tag, std::vector<double>& x,
     const bool periodic = domain.xperiodic || domain.yperiodic || domain.zperiodic;
 
     // in ascending id order (as gather()'s arrays): a serial run sums exactly as allreduce
-    order_.resize(n);
-    for (int i = 0; i < n; ++i) order_[i] = i;
-    std::sort(order_.begin(), order_.end(), [&atom](int a, int b){ return atom.tag[a] < atom.tag[b]; });
+    // (the last order again when it still is one: LIGGGHTS moves atoms between ranks at
+    // re-neighbouring and sorts them only every so many steps)
+    bool reuse = int(order_.size()) == n;
+    for (int j = 1; j < n && reuse; ++j) reuse = atom.tag[order_[j - 1]] < atom.tag[order_[j]];
+    if (!reuse)
+    {
+        order_.resize(n);
+        for (int i = 0; i < n; ++i) order_[i] = i;
+        std::sort(order_.begin(), order_.end(), [&atom](int a, int b){ return atom.tag[a] < atom.tag[b]; });
+    }
     tag.resize(n);
     x.resize(3*std::size_t(n));
     v.resize(3*std::size_t(n));
@@ -517,7 +524,10 @@ int demEngine::localParticles(std::vector<int>& tag, std::vector<double>& x,
     // removed atoms: the ids that left some rank and entered none.  Only atoms that
     // changed rank (or were removed) enter the lists gathered; atoms inserted since have
     // ids above the last largest one and cannot have left anywhere
-    std::vector<int> left, entered;
+    left_.clear();
+    entered_.clear();
+    std::vector<int>& left = left_;
+    std::vector<int>& entered = entered_;
     std::set_difference(localTags_.begin(), localTags_.end(), tag.begin(), tag.end(), std::back_inserter(left));
     std::set_difference(tag.begin(), tag.end(), localTags_.begin(), localTags_.end(), std::back_inserter(entered));
     entered.erase(std::remove_if(entered.begin(), entered.end(), [this](int t){ return t > localMaxTag_; }), entered.end());
@@ -537,7 +547,7 @@ int demEngine::localParticles(std::vector<int>& tag, std::vector<double>& x,
     const std::vector<int> allLeft = allgather(left), allEntered = allgather(entered);
     departed_.clear();
     std::set_difference(allLeft.begin(), allLeft.end(), allEntered.begin(), allEntered.end(), std::back_inserter(departed_));
-    localTags_ = tag;
+    localTags_.assign(tag.begin(), tag.end());
     int maxTag = localTags_.empty() ? 0 : localTags_.back();
     MPI_Allreduce(&maxTag, &localMaxTag_, 1, MPI_INT, MPI_MAX, comm_);
     return n;

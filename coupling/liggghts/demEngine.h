@@ -138,6 +138,7 @@ private:
     int localMaxTag_ = 0;                   // largest tag then, over all ranks
     std::vector<int> departed_;
     std::vector<int> order_;                // atom index of each localParticles() entry
+    std::vector<int> left_, entered_;       // scratch
     //- the coupling data of local atom i (tag k's entries of the arrays)
     void applyForce(int i, double beta, const double* uf, const double* fExplicit);
     //- the couple_every argument of 'fix ... couple/cfd' as written in the script

@@ -85,6 +85,10 @@ private:
     std::vector<int> localTag_;
     std::vector<double> localX_, localV_, localR_, localHalo_, sendBuf_, recvBuf_;
     std::vector<int> ownerEntry_;          // per local atom: the entry of its owner, -1: lost
+    // scratch of the exchange rounds, kept between couplings (a fresh allocation of
+    // these MB-sized buffers costs page faults every coupling); the rounds after the
+    // first reuse sendBuf_ (per sent entry) and recvBuf_ (per received particle)
+    std::vector<double> perLocal_, fLocal_;
     std::vector<std::pair<label, label>> seeds_;   // (id, cell) of the last exchange, by id
     exchangeStats stats_;
     particleLocator locate_;

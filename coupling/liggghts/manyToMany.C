@@ -87,23 +87,36 @@ void Foam::cfdDem::liggghtsCoupling::receiveParticles()
 void Foam::cfdDem::liggghtsCoupling::locateReceived()
 {
     const label m = P_.n;
-    // seeds (general meshes): each received particle's cell of the last exchange, by id
-    std::vector<std::pair<label, label>> seeds;
-    seeds.reserve(m);
-    for (label i = 0; i < m; ++i)
+    if (locate_.structured())
     {
-        label seed = -1;
-        auto it = std::lower_bound(seeds_.begin(), seeds_.end(), std::make_pair(P_.tag[i], label(-1)));
-        if (it != seeds_.end() && it->first == P_.tag[i]) seed = it->second;
-        P_.cell[i] = P_.r[i] > 0 ? locate_.find(P_.position(i), seed) : -1;
-        if (P_.cell[i] >= 0) seeds.emplace_back(P_.tag[i], P_.cell[i]);
+        // a lattice: the cell from the position alone, no seed
+        for (label i = 0; i < m; ++i)
+        {
+            P_.cell[i] = P_.r[i] > 0 ? locate_.find(P_.position(i)) : -1;
+        }
     }
-    std::sort(seeds.begin(), seeds.end());
-    seeds_.swap(seeds);
+    else
+    {
+        // seeds: each received particle's cell of the last exchange, by id
+        std::vector<std::pair<label, label>> seeds;
+        seeds.reserve(m);
+        for (label i = 0; i < m; ++i)
+        {
+            label seed = -1;
+            auto it = std::lower_bound(seeds_.begin(), seeds_.end(), std::make_pair(P_.tag[i], label(-1)));
+            if (it != seeds_.end() && it->first == P_.tag[i]) seed = it->second;
+            P_.cell[i] = P_.r[i] > 0 ? locate_.find(P_.position(i), seed) : -1;
+            if (P_.cell[i] >= 0) seeds.emplace_back(P_.tag[i], P_.cell[i]);
+        }
+        std::sort(seeds.begin(), seeds.end());
+        seeds_.swap(seeds);
+    }
 
     // one owner per particle: its DEM rank hears which ranks found the centre and picks
     // the lowest (a centre on a processor face is found by both sides)
-    std::vector<double> found(m), answers;
+    std::vector<double>& found = recvBuf_;
+    std::vector<double>& answers = sendBuf_;
+    found.resize(m);
     for (label i = 0; i < m; ++i) found[i] = P_.cell[i] >= 0;
     router_->reverse(found.data(), 1, answers);
     const int nLocal = int(localTag_.size());
@@ -113,7 +126,9 @@ void Foam::cfdDem::liggghtsCoupling::locateReceived()
         const int i = router_->entryLocal(e);
         if (answers[e] > 0.5 && ownerEntry_[i] < 0) ownerEntry_[i] = e;   // entries: ranks ascending
     }
-    std::vector<double> isOwner(router_->nEntries()), owned;
+    std::vector<double>& isOwner = sendBuf_;
+    std::vector<double>& owned = recvBuf_;
+    isOwner.resize(router_->nEntries());
     for (int e = 0; e < router_->nEntries(); ++e) isOwner[e] = ownerEntry_[router_->entryLocal(e)] == e;
     router_->forwardEntries(isOwner.data(), 1, owned);
     for (label i = 0; i < m; ++i)
@@ -145,20 +160,22 @@ void Foam::cfdDem::liggghtsCoupling::locateReceived()
 void Foam::cfdDem::liggghtsCoupling::sumFound(scalarField& found)
 {
     // each rank's fraction back to the particle's DEM rank, the sum to every rank holding it
-    std::vector<double> mine(found.begin(), found.end()), answers;
-    router_->reverse(mine.data(), 1, answers);
-    std::vector<double> total(localTag_.size(), 0.0);
-    for (int e = 0; e < router_->nEntries(); ++e) total[router_->entryLocal(e)] += answers[e];
-    std::vector<double> perEntry(router_->nEntries()), back;
-    for (int e = 0; e < router_->nEntries(); ++e) perEntry[e] = total[router_->entryLocal(e)];
-    router_->forwardEntries(perEntry.data(), 1, back);
-    forAll(found, i) found[i] = back[i];
+    router_->reverse(found.cdata(), 1, sendBuf_);
+    std::vector<double>& total = perLocal_;
+    total.assign(localTag_.size(), 0.0);
+    for (int e = 0; e < router_->nEntries(); ++e) total[router_->entryLocal(e)] += sendBuf_[e];
+    sendBuf_.resize(router_->nEntries());
+    for (int e = 0; e < router_->nEntries(); ++e) sendBuf_[e] = total[router_->entryLocal(e)];
+    router_->forwardEntries(sendBuf_.data(), 1, recvBuf_);
+    forAll(found, i) found[i] = recvBuf_[i];
 }
 
 void Foam::cfdDem::liggghtsCoupling::returnForces()
 {
     const label m = P_.n;
-    std::vector<double> out(std::size_t(nForce)*m, 0.0), answers;
+    std::vector<double>& out = recvBuf_;
+    std::vector<double>& answers = sendBuf_;
+    out.assign(std::size_t(nForce)*m, 0.0);
     for (label i = 0; i < m; ++i)
     {
         if (P_.cell[i] < 0) continue;           // not the owner: zeros, never used
@@ -173,7 +190,10 @@ void Foam::cfdDem::liggghtsCoupling::returnForces()
     router_->reverse(out.data(), nForce, answers);
     // each atom's force from its owner (none: outside the mesh, no force)
     const int nLocal = int(localTag_.size());
-    std::vector<double> b(nLocal, 0.0), u(3*std::size_t(nLocal), 0.0), fx(3*std::size_t(nLocal), 0.0);
+    fLocal_.assign(std::size_t(nForce)*nLocal, 0.0);
+    double* b = fLocal_.data();
+    double* u = b + nLocal;
+    double* fx = u + 3*std::size_t(nLocal);
     for (int i = 0; i < nLocal; ++i)
     {
         const int e = ownerEntry_[i];
@@ -186,7 +206,7 @@ void Foam::cfdDem::liggghtsCoupling::returnForces()
             fx[3*i + d] = f[4 + d];
         }
     }
-    dem_->setLocalForces(b.data(), u.data(), fx.data());
+    dem_->setLocalForces(b, u, fx);
 }
 
 Foam::scalar Foam::cfdDem::liggghtsCoupling::exchangeMemory() const
@@ -199,7 +219,7 @@ Foam::scalar Foam::cfdDem::liggghtsCoupling::exchangeMemory() const
     {
         mem += router_->memory() + bytes(localTag_) + bytes(localX_) + bytes(localV_) + bytes(localR_)
              + bytes(localHalo_) + bytes(sendBuf_) + bytes(recvBuf_) + bytes(ownerEntry_)
-             + bytes(seeds_);
+             + bytes(seeds_) + bytes(perLocal_) + bytes(fLocal_);
     }
     else
     {
