@@ -1,6 +1,7 @@
 """Bad couplingProperties: an entry nobody reads (a typo) stops cfdDemFoam before
 its first step with a message naming the file and the entry; the well-formed
-case runs.  Both the solver's and the model's keys are accepted."""
+case runs.  Both the solver's and the model's keys are accepted; a wrong value of
+`exchange` is named with the values it takes."""
 import os
 import sys
 sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", os.path.join(os.path.dirname(__file__), "../..")), "tools"))
@@ -14,6 +15,8 @@ variants = [
     ("well-formed", dict(good), None),
     ("typo in a required key", dict(good, couplingIntervall=N, couplingInterval=None), "couplingIntervall"),
     ("typo in an optional key", dict(good, gasVelocty="U"), "gasVelocty"),
+    ("exchange allreduce (the old exchange) accepted", dict(good, exchange="allreduce"), None),
+    ("a wrong exchange", dict(good, exchange="allToAll"), "Entry 'exchange'"),
 ]
 for tag, props, bad in variants:
     case = ck.work_dir("badinput-" + tag.replace(" ", "-"))
@@ -35,8 +38,12 @@ set group all diameter 0.001 density 2500
     msg = [l for l in out.splitlines() if bad in l]
     print(f"[{tag}] exit {rc}; message: {msg[0].strip() if msg else '(none)'}")
     chk.true(f"{tag}: non-zero exit", rc != 0, f"(exit {rc})")
-    chk.true(f"{tag}: message names the entry '{bad}' as unknown",
-             any("Unknown entry" in l for l in msg))
+    if bad.startswith("Entry"):
+        chk.true(f"{tag}: message names the entry and the values it takes",
+                 any("manyToMany" in l and "allreduce" in l for l in msg))
+    else:
+        chk.true(f"{tag}: message names the entry '{bad}' as unknown",
+                 any("Unknown entry" in l for l in msg))
     chk.true(f"{tag}: message names the file", "constant/couplingProperties" in out)
     chk.true(f"{tag}: stopped before the first step (LIGGGHTS not started)",
              not stepped and not os.path.exists(f"{case}/log.liggghts"))
