@@ -11,7 +11,12 @@ getrusage) of the stepping alone: the CPU of a run of `steps` DEM steps minus th
 of a run of one coupling interval (start-up: mesh, restart, LIGGGHTS set-up),
 for both codes alike.  Wall-clock ratios (LIGGGHTS' loop time against the coupled
 run's own timer) are reported beside it.
-usage: coupling_bench.py [steps [repeats]]   (default 5000 DEM steps, 3; env CFDDEM_BUILD)"""
+At np 2 the coupled run is measured with both exchanges (couplingProperties `exchange
+manyToMany`, the default, and `exchange allreduce`, the old one) in the same invocation,
+each against the same LIGGGHTS-alone runs.
+usage: coupling_bench.py [steps [repeats [nps]]]   (default 5000 DEM steps, 3, nps 1,2;
+    with nps 2 alone the np 1 entry of the existing results/coupling.json is kept)
+    (env CFDDEM_BUILD)"""
 import json
 import os
 import re
@@ -28,6 +33,7 @@ from cfddem.case import casekit as ck
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
 steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
+nps = [int(p) for p in (sys.argv[3] if len(sys.argv) > 3 else "1,2").split(",")]
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
 shutil.rmtree(work, ignore_errors=True)
@@ -38,7 +44,7 @@ if not os.path.exists(lmp):
     lmp = "liggghts"
 
 # --- the particles: the paper's settled bed (cases/common/settled/, made by the paper
-# cases' Allrun or here with the same script), so both codes step a bed in its real state
+# cases' Allrun or here with the same script, from cases/fluidized-bed-dry/caseParameters), so both codes step a bed in its real state
 # (a packed bed that starts to fluidize), not a falling dilute cloud
 common = """units si
 atom_style granular
@@ -51,7 +57,8 @@ processors {procs}
 materials = open(os.path.join(root, "cases/common/DEM/materials.liggghts")).read()
 contact = open(os.path.join(root, "cases/common/DEM/contact.liggghts")).read().replace("${Lx}", "0.064").replace("${Ly}", "0.008")
 settled = subprocess.run(["bash", "-c", f". {root}/etc/cfddem.sh; . {root}/cases/common/bedcase.sh; "
-                          f". {root}/cases/common/paperbed.sh; d=$(bed_settle_dir); bed_settle \"$d\" >&2; echo $d"],
+                          f". {root}/cases/common/paperbed.sh; bed_params {root}/cases/fluidized-bed-dry >&2; "
+                          f"d=$(bed_settle_dir); bed_settle \"$d\" >&2; echo $d"],
                          stdout=subprocess.PIPE, check=True, text=True).stdout.split()[-1]
 shutil.copy(os.path.join(settled, "settled.restart"), os.path.join(work, "bed.restart"))
 
@@ -85,16 +92,21 @@ thermo 1000
 
 
 results = {}
+out = os.path.join(root, "tests/benchmarks/results/coupling.json")
+if 1 not in nps:
+    results["np1"] = json.load(open(out))["runs"]["np1"]     # kept from the last full run
 timer = re.compile(r"cfdDem timing \[s\]: total (\S+) dem (\S+) exchange (\S+) locate (\S+) voidage (\S+) "
                    r"force (\S+) cfd (\S+) couplings (\d+) particles (\d+) demSteps (\d+)")
-for np_ in (1, 2):
+for np_ in nps:
     procs = "* 1 *" if np_ == 1 else "2 1 1"   # np 2: the DEM split across the 64 mm width (z would leave the bed on one rank)
     mpi = [] if np_ == 1 else ["mpirun", "-np", "2", "--oversubscribe"]
     # coupled case (the template, run for `steps` or for one interval)
     case = f"{work}/coupled-np{np_}"
     shutil.copytree(os.path.join(root, "cases/templates/bed-64x8x800"), case)
+    exchanges = ["manyToMany", "allreduce"] if np_ > 1 else ["manyToMany"]
     ck.coupling_properties(case, demScript="../in.coupled", couplingInterval=interval,
                            voidage="centre", modelType="B")
+    cp0 = open(f"{case}/constant/couplingProperties").read()
     ck.write(f"{work}/in.coupled", dem_script(procs, True).replace("read_restart bed.restart", "read_restart ../bed.restart"))
     ck.run(["blockMesh"], case, "log.blockMesh", env=env)
     cmd = ["cfdDemFoam"]
@@ -103,7 +115,8 @@ for np_ in (1, 2):
         cmd = mpi + cmd + ["-parallel"]
     cd0 = open(f"{case}/system/controlDict").read()
 
-    def coupled(n):
+    def coupled(n, exchange):
+        open(f"{case}/constant/couplingProperties", "w").write(cp0.replace("modelType B;", f"modelType B;\nexchange {exchange};"))
         # every run from time 0: no time folders of the previous run
         for d in [case] + [f"{case}/{p}" for p in os.listdir(case) if p.startswith("processor")]:
             for t in os.listdir(d):
@@ -121,40 +134,48 @@ for np_ in (1, 2):
         out, cpu = cpu_run(mpi + [lmp, "-in", "in.alone"], work, f"log.alone.np{np_}")
         return float(re.findall(r"Loop time of ([0-9.eE+-]+)", out)[-1]), cpu
 
-    best = {}
+    best = {e: {} for e in exchanges}
+    split, nsteps, npart = {}, {}, {}
     for rep in range(repeats):
         t_alone, c_alone = alone(steps)
         _, c_alone0 = alone(interval)
-        m, c_cpl = coupled(steps)
-        _, c_cpl0 = coupled(interval)
-        tot = float(m.group(1))
-        cand = {"alone_wall": t_alone, "alone_cpu": c_alone - c_alone0,
-                "coupled_wall": tot, "coupled_cpu": c_cpl - c_cpl0}
-        print(f"np {np_} repeat {rep + 1}: " + ", ".join(f"{k} {v:.3f} s" for k, v in cand.items()), flush=True)
-        for k, v in cand.items():
-            best[k] = min(best.get(k, 1e300), v)
-        if tot == best["coupled_wall"]:
-            split = dict(zip(("dem", "exchange", "locate", "voidage", "force", "cfd"),
-                             (float(m.group(i)) for i in range(2, 8))))
-            nsteps, npart = int(m.group(10)), int(m.group(9))
+        for e in exchanges:
+            m, c_cpl = coupled(steps, e)
+            _, c_cpl0 = coupled(interval, e)
+            tot = float(m.group(1))
+            cand = {"alone_wall": t_alone, "alone_cpu": c_alone - c_alone0,
+                    "coupled_wall": tot, "coupled_cpu": c_cpl - c_cpl0}
+            print(f"np {np_} {e} repeat {rep + 1}: " + ", ".join(f"{k} {v:.3f} s" for k, v in cand.items()), flush=True)
+            for k, v in cand.items():
+                best[e][k] = min(best[e].get(k, 1e300), v)
+            if tot == best[e]["coupled_wall"]:
+                split[e] = dict(zip(("dem", "exchange", "locate", "voidage", "force", "cfd"),
+                                    (float(m.group(i)) for i in range(2, 8))))
+                nsteps[e], npart[e] = int(m.group(10)), int(m.group(9))
     nst = steps - interval          # the steps the CPU differences cover
-    r = {
-        "particles": npart, "dem_steps": nsteps, "coupling_interval": interval, "repeats": repeats,
-        "dem_alone_wall_seconds": best["alone_wall"], "coupled_wall_seconds": best["coupled_wall"],
-        "dem_alone_cpu_seconds": best["alone_cpu"], "coupled_cpu_seconds": best["coupled_cpu"],
-        "cpu_seconds_cover_steps": nst,
-        "dem_alone_particle_steps_per_s": npart * steps / best["alone_wall"],
-        "coupled_particle_steps_per_s": npart * nsteps / best["coupled_wall"],
-        "dem_alone_particle_steps_per_cpu_s": npart * nst / best["alone_cpu"],
-        "coupled_particle_steps_per_cpu_s": npart * nst / best["coupled_cpu"],
-        "split_seconds": split,
-    }
-    r["coupled_over_dem_cpu"] = r["coupled_particle_steps_per_cpu_s"] / r["dem_alone_particle_steps_per_cpu_s"]
-    r["coupled_over_dem_wall"] = r["coupled_particle_steps_per_s"] / r["dem_alone_particle_steps_per_s"]
-    results[f"np{np_}"] = r
-    print(f"np {np_}: LIGGGHTS alone {r['dem_alone_particle_steps_per_cpu_s']:.3g} p-steps/CPU-s, coupled "
-          f"{r['coupled_particle_steps_per_cpu_s']:.3g}: ratio (CPU) {r['coupled_over_dem_cpu']:.3f}, "
-          f"(wall) {r['coupled_over_dem_wall']:.3f}; split of the best coupled run {split}", flush=True)
+    for e in exchanges:
+        b = best[e]
+        # LIGGGHTS alone: the best over all repeats (shared by both exchanges)
+        b["alone_wall"] = min(best[x]["alone_wall"] for x in exchanges)
+        b["alone_cpu"] = min(best[x]["alone_cpu"] for x in exchanges)
+        r = {
+            "exchange": e,
+            "particles": npart[e], "dem_steps": nsteps[e], "coupling_interval": interval, "repeats": repeats,
+            "dem_alone_wall_seconds": b["alone_wall"], "coupled_wall_seconds": b["coupled_wall"],
+            "dem_alone_cpu_seconds": b["alone_cpu"], "coupled_cpu_seconds": b["coupled_cpu"],
+            "cpu_seconds_cover_steps": nst,
+            "dem_alone_particle_steps_per_s": npart[e] * steps / b["alone_wall"],
+            "coupled_particle_steps_per_s": npart[e] * nsteps[e] / b["coupled_wall"],
+            "dem_alone_particle_steps_per_cpu_s": npart[e] * nst / b["alone_cpu"],
+            "coupled_particle_steps_per_cpu_s": npart[e] * nst / b["coupled_cpu"],
+            "split_seconds": split[e],
+        }
+        r["coupled_over_dem_cpu"] = r["coupled_particle_steps_per_cpu_s"] / r["dem_alone_particle_steps_per_cpu_s"]
+        r["coupled_over_dem_wall"] = r["coupled_particle_steps_per_s"] / r["dem_alone_particle_steps_per_s"]
+        results[f"np{np_}" + ("" if e == "manyToMany" else "_allreduce")] = r
+        print(f"np {np_} {e}: LIGGGHTS alone {r['dem_alone_particle_steps_per_cpu_s']:.3g} p-steps/CPU-s, coupled "
+              f"{r['coupled_particle_steps_per_cpu_s']:.3g}: ratio (CPU) {r['coupled_over_dem_cpu']:.3f}, "
+              f"(wall) {r['coupled_over_dem_wall']:.3f}; split of the best coupled run {split[e]}", flush=True)
 
 summary = {
     "benchmark": "coupling: paper's dry bed (settled 0.5 s, gas 1.6 m/s from rest), 25000 spheres, 16x2x200 cells, couplingInterval 100",
@@ -164,11 +185,13 @@ summary = {
     "coupled_over_dem_np2": results["np2"]["coupled_over_dem_cpu"],
     "coupled_over_dem_wall": results["np1"]["coupled_over_dem_wall"],
     "coupled_over_dem_np2_wall": results["np2"]["coupled_over_dem_wall"],
+    "coupled_over_dem_np2_allreduce": results["np2_allreduce"]["coupled_over_dem_cpu"],
+    "coupled_over_dem_np2_allreduce_wall": results["np2_allreduce"]["coupled_over_dem_wall"],
+    "exchange": "np1 and np2: manyToMany (the default); np2_allreduce: the old exchange, same invocation",
     "target": 0.70,
     "date": time.strftime("%Y-%m-%d %H:%M"),
     "runs": results,
 }
-out = os.path.join(root, "tests/benchmarks/results/coupling.json")
 json.dump(summary, open(out, "w"), indent=2)
 print("wrote", out)
 try:
@@ -176,20 +199,21 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.5))
-    labels = ["np1", "np2"]
-    ax[0].bar([0, 1], [results[k]["dem_alone_particle_steps_per_cpu_s"] for k in labels], 0.35, label="LIGGGHTS alone")
-    ax[0].bar([0.35, 1.35], [results[k]["coupled_particle_steps_per_cpu_s"] for k in labels], 0.35, label="coupled")
-    for x, k in zip([0.35, 1.35], labels):
+    labels = ["np1", "np2", "np2_allreduce"]
+    xs = list(range(len(labels)))
+    ax[0].bar(xs, [results[k]["dem_alone_particle_steps_per_cpu_s"] for k in labels], 0.35, label="LIGGGHTS alone")
+    ax[0].bar([x + 0.35 for x in xs], [results[k]["coupled_particle_steps_per_cpu_s"] for k in labels], 0.35, label="coupled")
+    for x, k in zip([x + 0.35 for x in xs], labels):
         ax[0].text(x, results[k]["coupled_particle_steps_per_cpu_s"], f"{results[k]['coupled_over_dem_cpu']:.2f}",
                    ha="center", va="bottom", fontsize=8)
-    ax[0].set_xticks([0.17, 1.17]); ax[0].set_xticklabels(labels); ax[0].set_ylabel("particle-steps / CPU s (all ranks)")
+    ax[0].set_xticks([x + 0.17 for x in xs]); ax[0].set_xticklabels(labels, fontsize=7); ax[0].set_ylabel("particle-steps / CPU s (all ranks)")
     ax[0].axhline(0, color="k", lw=0.5); ax[0].legend(fontsize=7)
-    bottom = [0, 0]
+    bottom = [0] * len(labels)
     for part in ("dem", "exchange", "locate", "voidage", "force", "cfd"):
         v = [results[k]["split_seconds"][part] for k in labels]
-        ax[1].bar([0, 1], v, bottom=bottom, label=part)
+        ax[1].bar(xs, v, bottom=bottom, label=part)
         bottom = [a + b for a, b in zip(bottom, v)]
-    ax[1].set_xticks([0, 1]); ax[1].set_xticklabels(labels); ax[1].set_ylabel("coupled run, wall s (best)"); ax[1].legend(fontsize=7)
+    ax[1].set_xticks(xs); ax[1].set_xticklabels(labels, fontsize=7); ax[1].set_ylabel("coupled run, wall s (best)"); ax[1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out.replace(".json", ".png"), dpi=100)
 except Exception as e:
