@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Mesh independence of a bubbling bed's structure, with and without the smoothing
-(issue 17): the same bed on cells from 1.5 to 5 particle diameters, each once with cell
-values (each particle takes the eps and gas velocity of the cell holding its centre) and
-once with `smoothingLength` (2.5 d) and `particleVoidage cellPoint`, `interpolation
-cellPoint`.
+(issue 17): the same bed on cells of 1.5 to 2.5 particle diameters, with cell values (each
+particle takes the eps and gas velocity of the cell holding its centre, the paper's method)
+and with `smoothingLength` 1 d and 2.5 d (with `particleVoidage cellPoint`, `interpolation
+cellPoint`).
 
     mesh_independence.py --make  FOLDER   make the study's cases in FOLDER (copies of
                                           cases/quickstart with docs/mesh-independence/
-                                          caseParameters.* and the couplingProperties lines)
+                                          caseParameters, the cells and smoothing of each run)
     mesh_independence.py --run   FOLDER   ... and run them, two at a time (nice)
     mesh_independence.py FOLDER [--paper PAPERFOLDER] [--out docs/mesh-independence]
                                           measure the runs there: one CSV, the figures
@@ -50,7 +50,6 @@ HEIGHTS = (0.0164, 0.0312)          # [m] solids-fraction profiles
 VHEIGHT = 0.020                     # [m] solids-velocity profile
 BIN = 0.002                         # [m] x bins
 BAND = 0.004                        # [m] z band
-SMOOTH = "smoothingLength     {l};\nparticleVoidage     cellPoint;\ninterpolation       cellPoint;\n"
 
 # the study: label, cells (nx ny nz) of the 44 x 10 x 150 mm bed, smoothing length [m]
 # (None: cell values, the paper's; else with particleVoidage and interpolation cellPoint)
