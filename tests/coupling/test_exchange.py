@@ -91,12 +91,7 @@ dump_modify drag sort id
             ck.foam(f"{case}/constant/cellDecomposition", "labelList",
                     "%d\n(\n%s\n)\n" % (len(owner), "\n".join(map(str, owner))))
         ck.foam(f"{case}/system/decomposeParDict", "dictionary", body)
-    ck.run(["blockMesh"], case, "log.blockMesh")
-    cmd = [ck.build_bin("couplingDriver")]
-    if nprocs > 1:
-        ck.run(["decomposePar", "-force"], case, "log.decomposePar")
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
-    _, log = ck.run(cmd, case, "log.driver")
+    _, log = ck.run_driver(case, nprocs, split=None)
     return case, log
 
 

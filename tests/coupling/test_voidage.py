@@ -63,15 +63,7 @@ set group all diameter {2 * R} density 2500
 dump pos all custom 1000 atoms.dump id x y z radius
 """
     ck.write(f"{case}/in.liggghts", dem)
-    grid = {2: "(2 1 1)", 4: "(2 2 1)", 8: "(2 2 2)"}.get(nprocs, "(2 1 1)")
-    ck.foam(f"{case}/system/decomposeParDict", "dictionary",
-            f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n {grid}; }}\n")
-    ck.run(["blockMesh"], case, "log.blockMesh")
-    cmd = [ck.build_bin("couplingDriver")]
-    if nprocs > 1:
-        ck.run(["decomposePar", "-force"], case, "log.decomposePar")
-        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd + ["-parallel"]
-    _, log = ck.run(cmd, case, "log.driver")
+    _, log = ck.run_driver(case, nprocs, {2: (2, 1, 1), 4: (2, 2, 1), 8: (2, 2, 2)}.get(nprocs, (2, 1, 1)))
     created = sum(int(m) for m in re.findall(r"Created (\d+) atoms", open(f"{case}/log.liggghts").read()))
     inside = created - 1
     Vref = inside * 4.0 / 3.0 * math.pi * R ** 3

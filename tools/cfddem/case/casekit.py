@@ -170,9 +170,11 @@ def run(cmd, cwd, log, check=True, env=None):
 
 def run_driver(case, nprocs=1, split=(2, 1, 1), log="log.driver"):
     """blockMesh, then couplingDriver in `case`: serial, or under mpirun -np nprocs with the
-    mesh decomposed `split` (method simple); returns (returncode, output)"""
-    foam(f"{case}/system/decomposeParDict", "dictionary",
-         f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n ({split[0]} {split[1]} {split[2]}); }}\n")
+    mesh decomposed `split` (method simple; None: the case's own decomposeParDict);
+    returns (returncode, output)"""
+    if split is not None:
+        foam(f"{case}/system/decomposeParDict", "dictionary",
+             f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n ({split[0]} {split[1]} {split[2]}); }}\n")
     run(["blockMesh"], case, "log.blockMesh")
     cmd = [build_bin("couplingDriver")]
     if nprocs > 1:
