@@ -194,6 +194,8 @@ def main(argv=None):
     ap.add_argument("--make", action="store_true")
     ap.add_argument("--run", action="store_true")
     ap.add_argument("--paper", help="folder of the paper-bed runs (p4_off, p4_on, p53_off, p53_on)")
+    ap.add_argument("--paper-window", nargs=2, type=float, default=(0.2, 1.0), metavar=("T0", "T1"),
+                    help="gas-time window of the paper-bed runs [s] (default 0.2 1.0)")
     ap.add_argument("--out", default=HERE)
     a = ap.parse_args(argv)
     if a.make:
@@ -222,8 +224,8 @@ def main(argv=None):
             rd = os.path.join(a.paper, name, "run", "dry")
             if not os.path.isfile(os.path.join(rd, "inputs.json")):
                 continue
-            _, inp = gas_time_of(rd)
-            win = (0.2, min(inp["gasTime"], 1.0))
+            t_of, inp = gas_time_of(rd)
+            win = tuple(a.paper_window)
             try:
                 m, c = measure(rd, win)
             except Incomplete as e:
@@ -242,6 +244,7 @@ def main(argv=None):
             m.update(bed="paper", run=name, smoothing_d=1.0 if name.endswith("_on") else 0.0, mixing_time_s=tm,
                      lacey_end=float(M[-1]))
             c["lacey"] = (t, M)
+            c["snapshots"] = [(t_of(sn.step), sn) for sn in dumps_in(rd, win)]
             rows.append(m)
             curves[name] = c
             print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
@@ -318,6 +321,28 @@ def figures(rows, curves, out):
         pa[2].set_xlabel("frequency [Hz]")
         pa[2].set_ylabel("dP power spectrum")
         pa[0].legend(fontsize=7)
+        # before/after: front views of the lower bed at three times of the window
+        sf, sa = plt.subplots(1, 6, figsize=(13, 5.2), sharey=True)
+        k = 0
+        for r in sorted(paper, key=lambda r: r["smoothing_d"]):
+            snaps = curves[r["run"]]["snapshots"]
+            for tt, sn in [snaps[0], snaps[len(snaps) // 2], snaps[-1]]:
+                ax = sa[k]
+                k += 1
+                x, z, ty = sn.col("x"), sn.col("z"), sn.col("type")
+                ax.scatter(x * 1e3, z * 1e3, s=0.15, c=np.where(ty > 1.5, "tab:blue", "tab:orange"), linewidths=0)
+                for zf in np.arange(0, 0.1, r["cell_dz_mm"] * 1e-3):
+                    ax.axhline(zf * 1e3, color="grey", lw=0.3)
+                ax.set_xlim(0, 64)
+                ax.set_ylim(0, 100)
+                ax.set_aspect("equal")
+                ax.set_title(f"{lab.get(r['smoothing_d'])}\nt = {tt:.2f} s", fontsize=8)
+                ax.set_xlabel("x [mm]")
+        sa[0].set_ylabel("z [mm] (grey: cell faces)")
+        sf.suptitle("The paper's dry bed near the distributor: cell values (left) against the default smoothing (right)", fontsize=10)
+        sf.tight_layout()
+        sf.savefig(os.path.join(out, "paper-bed-snapshots.png"), dpi=120)
+        print(f"mesh_independence: {os.path.join(out, 'paper-bed-snapshots.png')}")
         pf.suptitle("The paper's dry bed (25,000 x 1 mm, 64 x 8 mm, 1.6 m/s, DEM dt 5e-6 s): cell values against the smoothed drag", fontsize=10)
         pf.tight_layout()
         pf.savefig(os.path.join(out, "paper-bed.png"), dpi=110)
