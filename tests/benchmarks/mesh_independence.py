@@ -58,13 +58,15 @@ BUBBLING = [
     ("c20_off", (22, 1, 75), None), ("c20_l25d", (22, 1, 75), 2.5 * D),
     ("c29_off", (15, 1, 50), None), ("c29_l25d", (15, 1, 50), 2.5 * D), ("c29_l1d", (15, 1, 50), 1.0 * D),
     ("c18_l1d", (24, 1, 82), 1.0 * D),
+    # a second realisation of the default: another insertion seed, so another settled bed
+    ("c29_l1d_s2", (15, 1, 50), 1.0 * D, 32452843),
 ]
 
 
 def make(folder):
     os.makedirs(folder, exist_ok=True)
     base = open(os.path.join(HERE, "caseParameters")).read()
-    for name, cells, smooth in BUBBLING:
+    for name, cells, smooth, *seed in BUBBLING:
         case = os.path.join(folder, name)
         shutil.rmtree(case, ignore_errors=True)
         shutil.copytree(os.path.join(ROOT, "cases", "quickstart"), case,
@@ -74,6 +76,7 @@ def make(folder):
         # the study sets the drag's settings in couplingProperties (caseParameters: none)
         txt += f"smoothingLength {smooth or 0:g};\n"
         open(os.path.join(case, "caseParameters"), "w").write(txt)
+        open(os.path.join(case, "seed"), "w").write(str(seed[0]) if seed else "")
     print(f"mesh_independence: {len(BUBBLING)} cases in {folder}")
 
 
@@ -83,7 +86,10 @@ def run(folder):
 
     def one(name):
         case = os.path.join(folder, name)
-        e = dict(env, BED_SETTLED_ROOT=os.path.join(folder, "settled"))
+        seed = open(os.path.join(case, "seed")).read().strip()
+        e = dict(env, BED_SETTLED_ROOT=os.path.join(folder, "settled" + ("-" + seed if seed else "")))
+        if seed:
+            e["BED_SETTLE_SEED"] = seed
         with open(os.path.join(folder, name + ".log"), "w") as log:
             return subprocess.Popen(["nice", "-n", "10", "./Allrun", "--only", "dry"], cwd=case, env=e,
                                     stdout=log, stderr=subprocess.STDOUT)
@@ -138,15 +144,17 @@ def profiles(snaps, Lx, Ly, r):
 
 
 def pressure(run_dir, rho, window):
-    f = os.path.join(run_dir, "postProcessing", "inletPressure", "0", "surfaceFieldValue.dat")
-    t, p = [], []
-    for line in open(f):
-        if line.startswith("#") or not line.strip():
-            continue
-        a, b = line.split()[:2]
-        t.append(float(a))
-        p.append(float(b) * rho)
-    t, p = np.array(t), np.array(p)
+    # one folder per start time (a continued run writes another); later ones take over
+    series = {}
+    base = os.path.join(run_dir, "postProcessing", "inletPressure")
+    for start in sorted(os.listdir(base), key=float):
+        for line in open(os.path.join(base, start, "surfaceFieldValue.dat")):
+            if line.startswith("#") or not line.strip():
+                continue
+            a, b = line.split()[:2]
+            series[float(a)] = float(b) * rho
+    t = np.array(sorted(series))
+    p = np.array([series[k] for k in t])
     m = (t >= window[0]) & (t <= window[1])
     t, p = t[m], p[m]
     dt = np.median(np.diff(t))
@@ -204,7 +212,7 @@ def main(argv=None):
         return run(a.folder)
 
     rows, curves = [], {}
-    for name, cells, smooth in BUBBLING:
+    for name, cells, smooth, *seed in BUBBLING:
         rd = os.path.join(a.folder, name, "run", "dry")
         if not os.path.isfile(os.path.join(rd, "inputs.json")):
             print(f"mesh_independence: {name}: no run in {rd}, skipped")
@@ -214,7 +222,7 @@ def main(argv=None):
         except Incomplete as e:
             print(f"mesh_independence: {name}: skipped: {e}")
             continue
-        m.update(bed="bubbling", run=name, smoothing_d=(smooth or 0) / D)
+        m.update(bed="bubbling", run=name, smoothing_d=(smooth or 0) / D, realisation=2 if seed else 1)
         rows.append(m)
         curves[name] = c
         print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
@@ -241,7 +249,7 @@ def main(argv=None):
             t, M = np.array(d["t"]) - t0, np.array(d["lacey"])
             above = M > 0.8
             tm = next((t[i] for i in range(len(t)) if above[i:].all()), float("nan")) if above.any() else float("nan")
-            m.update(bed="paper", run=name, smoothing_d=1.0 if name.endswith("_on") else 0.0, mixing_time_s=tm,
+            m.update(bed="paper", run=name, smoothing_d=1.0 if name.endswith("_on") else 0.0, realisation=1, mixing_time_s=tm,
                      lacey_end=float(M[-1]))
             c["lacey"] = (t, M)
             c["snapshots"] = [(t_of(sn.step), sn) for sn in dumps_in(rd, win)]
@@ -265,7 +273,8 @@ def figures(rows, curves, out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    bub = [r for r in rows if r["bed"] == "bubbling"]
+    second = [r for r in rows if r["bed"] == "bubbling" and r["realisation"] == 2]
+    bub = [r for r in rows if r["bed"] == "bubbling" and r["realisation"] == 1]
     fig, axs = plt.subplots(2, 3, figsize=(13, 7.5))
     styles = {0.0: dict(ls="--", marker="o", color="C3"), 1.0: dict(ls="-", marker="s", color="C0"),
               2.5: dict(ls=":", marker="^", color="C2")}
@@ -278,6 +287,11 @@ def figures(rows, curves, out):
         axs[0, 0].plot(x, [r["layering_noise"] for r in rr], lw=0.8, ls=":", color=st.get("color"))
         axs[0, 1].plot(x, [r["alpha_s_31.2mm_wall_minus_centre"] for r in rr], label=lab.get(sd), **st)
         axs[0, 2].plot(x, [r["vz_20mm_centre"] - r["vz_20mm_wall"] for r in rr], label=lab.get(sd), **st)
+    for r in second:
+        kw = dict(marker="x", color="k", ms=9, ls="none")
+        axs[0, 0].plot(r["cell_over_d"], r["layering_amplitude"], **kw, label="second realisation")
+        axs[0, 1].plot(r["cell_over_d"], r["alpha_s_31.2mm_wall_minus_centre"], **kw, label="second realisation")
+        axs[0, 2].plot(r["cell_over_d"], r["vz_20mm_centre"] - r["vz_20mm_wall"], **kw, label="second realisation")
     axs[0, 0].set_ylabel("face-layering amplitude (dotted: noise)")
     axs[0, 1].set_ylabel("solids fraction, wall - centre, at 31.2 mm")
     axs[0, 2].set_ylabel("solids vz, centre - wall, at 20 mm [m/s]")
