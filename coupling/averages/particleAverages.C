@@ -51,7 +51,16 @@ void Foam::cfdDem::particleAverages::add(const scalarField& Vs, const particleCl
         momentumT_[c] += w*P.velocity(i);
     }
     T_ += dt;
+    // the means are only read when the time is written: a write time (known before the
+    // step's exchange) or the last step (the solver always writes it)
+    const Time& t = mesh_.time();
+    if (t.writeTime() || t.value() + 0.5*t.deltaTValue() >= t.endTime().value()) update();
+}
 
+void Foam::cfdDem::particleAverages::update()
+{
+    if (T_ <= 0) return;
+    const scalarField& V = mesh_.V();
     solidFraction_.primitiveFieldRef() = alphaT_/T_;
     particleFraction_.primitiveFieldRef() = volumeT_/(V*T_);
     vectorField& u = particleVelocity_.primitiveFieldRef();

@@ -56,6 +56,10 @@ public:
     //- Add one coupling interval of length dt ending at the current time: the
     //  solid volume per cell Vs (the voidage model's) and the located particles
     void add(const scalarField& Vs, const particleCloud& P, scalar dt);
+
+    //- The mean fields from the running sums (add() does it at write times and the last
+    //  step; an unscheduled write - the guard's last state, an emptied bed - calls it first)
+    void update();
 };
 
 } // namespace cfdDem

@@ -745,6 +745,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         // nothing left to couple: the solver writes this time (gas fields and cfdDemState)
         // and ends, exit 0
         ended_ = true;
+        if (averages_.valid()) averages_->update();
         emptiedAt_ = mesh_.time().value();
         Info<< "cfdDem: all particles left the domain at t = " << mesh_.time().timeName()
             << " s (DEM step " << dem_->step() << "); stopping: the gas of this time is the last"
@@ -789,6 +790,7 @@ std::string Foam::cfdDem::liggghtsCoupling::writeLastState(bool finite, bool dem
         volScalarField& pPa = const_cast<volScalarField&>(mesh_.lookupObject<volScalarField>("pPa"));
         pPa == dimensionedScalar("rho", dimDensity, rhoF_)*mesh_.lookupObject<volScalarField>("p");
     }
+    if (averages_.valid()) averages_->update();
     time.writeNow();
     writeCheckpoint(time.timeName());
     return "checkpoint " + std::string(time.timeName()) + "/ (gas fields and liggghts.restart:"
