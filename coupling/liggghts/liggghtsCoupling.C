@@ -2,8 +2,8 @@
 #include "demEngine.h"
 #include "particleExchange.h"
 #include "addToRunTimeSelectionTable.H"
-#include "interpolationCellPoint.H"
-#include "cellPointWeight.H"
+#include "volPointInterpolation.H"
+#include "pointFields.H"
 #include "fvcGrad.H"
 #include "particlePressureGradient.H"
 #include "uniformDimensionedFields.H"
@@ -554,7 +554,7 @@ void Foam::cfdDem::liggghtsCoupling::exchange
     const scalarField eps(max(1 - Vs_/V, alphaMin_));
     // eps at the particles: the cell value, or interpolated to the particle's position
     autoPtr<volScalarField> epsField;
-    autoPtr<interpolationCellPoint<scalar>> epsI;
+    tmp<pointScalarField> epsPoints;
     if (epsAtParticle_)
     {
         epsField.reset(new volScalarField
@@ -564,16 +564,21 @@ void Foam::cfdDem::liggghtsCoupling::exchange
         ));
         epsField->primitiveFieldRef() = eps;
         epsField->correctBoundaryConditions();
-        epsI.reset(new interpolationCellPoint<scalar>(epsField()));
+        epsPoints = volPointInterpolation::New(mesh_).interpolate(epsField());
     }
     auto t3 = steadyClock::now();
     time_.voidage += seconds(t2, t3);
 
     // gas velocity at the particles and the Di Felice force, eqs. (9)-(13)
-    autoPtr<interpolationCellPoint<vector>> UI;
+    // (interpolationCellPoint: the cell value and the point values of its tetrahedron)
+    tmp<pointVectorField> UPoints;
     if (interpolation_ == interpolationType::cellPoint)
     {
-        UI.reset(new interpolationCellPoint<vector>(Ugas));
+        UPoints = volPointInterpolation::New(mesh_).interpolate(Ugas);
+    }
+    if ((UPoints.valid() || epsPoints.valid()) && !tets_.valid())
+    {
+        tets_.reset(new tetWeights(mesh_));
     }
     // model A: grad p at the particles from the face pressures of the gas's
     // half-cell balance (Ksl and eps as the solver used them for p)
@@ -609,11 +614,14 @@ void Foam::cfdDem::liggghtsCoupling::exchange
         // particle's tet and weights found once for both
         vector ui = Ugas[c];
         scalar epsi = eps[c];
-        if (UI.valid() || epsI.valid())
+        if (UPoints.valid() || epsPoints.valid())
         {
-            const cellPointWeight w(mesh_, P_.position(i), c);
-            if (UI.valid()) ui = UI->interpolate(w);
-            if (epsI.valid()) epsi = max(epsI->interpolate(w), alphaMin_);
+            const tetWeights::weights w = tets_->find(P_.position(i), c);
+            if (UPoints.valid()) ui = tetWeights::interpolate(Ugas.primitiveField(), UPoints().primitiveField(), w);
+            if (epsPoints.valid())
+            {
+                epsi = max(tetWeights::interpolate(epsField().primitiveField(), epsPoints().primitiveField(), w), alphaMin_);
+            }
         }
         const vector Ur = ui - P_.velocity(i);
         scalar b = drag_->beta(epsi, mag(Ur), P_.radius(i));        // model B, eq. (9)

@@ -24,6 +24,7 @@
 #include "dragModel.H"
 #include "couplingGuard.H"
 #include "diffusionSmoothing.H"
+#include "tetWeights.H"
 #include "particleAverages.H"
 #include <memory>
 #include <chrono>
@@ -97,6 +98,7 @@ private:
     autoPtr<voidageModel> voidage_;
     autoPtr<dragModel> drag_;
     couplingGuard guard_;                  // blow-up precursors, every interval
+    autoPtr<tetWeights> tets_;             // each cell's tetrahedra, for the interpolation at the particle
     autoPtr<diffusionSmoothing> smoothing_;// solid fraction and momentum exchange over smoothingLength
     scalar rhoParticle_ = 0;               // smallest particle density [kg/m3]
     autoPtr<particleAverages> averages_;   // solidFractionMean, particleVelocityMean
