@@ -16,6 +16,8 @@ the rows of other cases already there are kept) and speed-vs-error.png (the quic
 speed-vs-error-<case>.png, and prints the fastest setting within the error budget (5 % in dP
 and bed height, 0.05 in M).  The paper case:
     speed_vs_error.py --case fluidized-bed-dry --tgas 0.5 --only dt5e-6
+The paper's bed over a whole run (1.2 s of gas, statistics and mixing time; issue 15):
+    speed_vs_error.py --whole [--keep --work DIR]     (speed_vs_error_whole.py)
 """
 import argparse
 import csv
@@ -165,7 +167,14 @@ def main():
     ap.add_argument("--dump-interval", type=float, default=None,
                     help="particle dumps (Lacey, bed height) every this many simulated s (default: the case's)")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
+    ap.add_argument("--whole", action="store_true",
+                    help="the paper's bed over a whole run (speed_vs_error_whole.py): --tgas, --only, --jobs, --work")
+    ap.add_argument("--keep", action="store_true", help="--whole: keep the runs already in --work (finished or stopped)")
     a = ap.parse_args()
+    if a.whole:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import speed_vs_error_whole
+        return speed_vs_error_whole.main(a)
     case = a.case if os.path.isdir(a.case) else os.path.join(ROOT, "cases", a.case)
     env = case_params(case)
     if a.dump_interval:

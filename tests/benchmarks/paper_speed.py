@@ -1,0 +1,410 @@
+#!/usr/bin/python3
+"""The paper's bed: wall time per simulated second (issue 15), measured against the build
+before the speed work in the same invocation, on the same developed bed.
+
+    paper_speed.py [--repeats 3] [--base <commit>] [--levers] [--only name,...]
+
+1. A developed bed: the paper's dry case (cases/fluidized-bed-dry) at the chosen setting,
+   run from its settled bed through 0.3 s of gas; its LIGGGHTS checkpoint at 0.3 s is the
+   restart every measurement starts from (build/paper-speed/developed.restart, kept).
+2. The build before this issue: the repository at --base (default: the commit recorded in
+   BASE below), checked out and built in build/paper-speed/base-<commit>/ (kept).
+3. Each measurement is a run folder made by that build's own case scripts (Allrun
+   --prepare; a token settling of 1e-4 s, then the particles replaced by the developed
+   bed), run for WARMUP + window s of gas; the wall time between the log's "Time =" lines
+   at WARMUP and at the end, over the simulated time between them. Best of --repeats,
+   the repeats of all runs interleaved (the machine is shared: ratios within one round).
+   The gas starts from rest on the developed particles: WARMUP (5 ms, 50 CFD steps at
+   1e-4 s) lets it settle into the bed's pressure field before the window.
+4. --levers: the DEM levers one by one (neighbour skin, neighbour checks, atom sorting,
+   walls, dumps), each against the case's DEM script in the same round.
+
+Writes tests/benchmarks/results/paper-speed.json (and paper-levers.json with --levers)
+and paper-speed.png.
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
+BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
+WARMUP = 0.005              # [s] of gas before the measured window
+DEVELOPED_T = 0.3           # [s] of gas of the developed bed
+
+
+def log(msg):
+    print("[paper-speed] " + msg, flush=True)
+
+
+def sh(cmd, cwd, build_root, build, logfile=None, check=True):
+    """cmd in bash with the package of build_root (its etc/cfddem.sh, binaries of build)"""
+    full = f"export CFDDEM_BUILD={build}; . {build_root}/etc/cfddem.sh; {cmd}"
+    out = open(logfile, "w") if logfile else subprocess.DEVNULL
+    r = subprocess.run(["bash", "-c", full], cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
+    if logfile:
+        out.close()
+    if check and r.returncode != 0:
+        raise SystemExit(f"paper_speed: '{cmd}' in {cwd} failed (exit {r.returncode})"
+                         + (f", see {logfile}" if logfile else ""))
+    return r.returncode
+
+
+def set_entry(path, key, value):
+    s = open(path).read()
+    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, s)
+    if n == 0:
+        raise SystemExit(f"{path}: no entry '{key}'")
+    open(path, "w").write(s2)
+
+
+def damping(kn, d=1e-3, rho=2500.0, e=0.9):
+    """gamma_n [1/s] of LIGGGHTS hooke/stiffness for restitution e (per unit effective mass)"""
+    import math
+    m_eff = math.pi / 6 * d ** 3 * rho / 2
+    zeta = -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
+    return 2 * zeta * math.sqrt(kn / m_eff)
+
+
+class Setting:
+    """a DEM dt, couplingInterval, normal stiffness [N/m] (None: the case's), variant"""
+
+    def __init__(self, name, dt, ci, kn=None, variant="dry", np=2, decomposition=(2, 1, 1)):
+        self.name, self.dt, self.ci, self.kn, self.variant = name, dt, ci, kn, variant
+        self.np, self.decomposition = np, decomposition
+
+    def window(self):
+        """the measured simulated time: >= 3000 DEM steps and >= 20 CFD steps"""
+        return max(3000 * self.dt, 20 * self.dt * self.ci)
+
+
+def prepare(src_root, build, work, name, s, restart, edit_dem=None):
+    """a run folder of setting s made by the case scripts of src_root, with the particles of
+    `restart`; edit_dem(text) -> text changes its DEM/in.fluidize (a lever)"""
+    case = os.path.join(work, name, "case")
+    shutil.rmtree(os.path.join(work, name), ignore_errors=True)
+    shutil.copytree(os.path.join(src_root, "cases", "fluidized-bed-" + s.variant), case,
+                    ignore=shutil.ignore_patterns("run", "results", "settled"))
+    cfd = s.dt * s.ci
+    tgas = round((WARMUP + s.window()) / cfd) * cfd
+    cp = os.path.join(case, "caseParameters")
+    set_entry(cp, "gasTime", "%.6g" % tgas)
+    set_entry(cp, "writeInterval", "%.6g" % tgas)
+    # a token settling (the particles are replaced by the developed bed below)
+    set_entry(cp, "settleTime", "1e-4")
+    for k in ("dumpInterval", "vtkInterval"):
+        set_entry(cp, k, "%.6g" % tgas)
+    sh(f"BED_SETTLED_ROOT={work}/settled ./Allrun --prepare --dt {s.dt:g} --ci {s.ci}", case, src_root, build,
+       os.path.join(work, name, "prepare.log"))
+    runs = [os.path.join(case, "run", d) for d in sorted(os.listdir(os.path.join(case, "run")))]
+    run = runs[0]
+    par = os.path.join(run, "DEM", "run-parameters.liggghts")
+    text = re.sub(r"(?m)^variable restart .*$", f"variable restart          string {restart}", open(par).read())
+    if s.kn:
+        text += ("variable kn               index %g\nvariable gn               index %.6g\n"
+                 "variable mu               index 0.3\n" % (s.kn, damping(s.kn)))
+    open(par, "w").write(text)
+    if edit_dem:
+        p = os.path.join(run, "DEM", "in.fluidize")
+        edited = edit_dem(open(p).read())
+        open(p, "w").write(edited)
+    if s.np > 1:
+        dp = os.path.join(run, "system", "decomposeParDict")
+        set_entry(dp, "numberOfSubdomains", str(s.np))
+        set_entry(dp, "n", "(%d %d %d)" % s.decomposition)
+        sh("decomposePar -force", run, src_root, build, os.path.join(run, "log.decomposePar"))
+    return run
+
+
+def reset(run):
+    """a prepared run folder as before its run: the time folders, processor times, outputs removed"""
+    for d in [run] + [os.path.join(run, p) for p in os.listdir(run) if p.startswith("processor")]:
+        for t in os.listdir(d):
+            if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
+                shutil.rmtree(os.path.join(d, t))
+    for f in ("log.cfdDemFoam", "log.liggghts"):
+        if os.path.exists(os.path.join(run, f)):
+            os.remove(os.path.join(run, f))
+    for f in ("postProcessing", "DEM/post"):
+        shutil.rmtree(os.path.join(run, f), ignore_errors=True)
+    os.makedirs(os.path.join(run, "DEM/post"))
+
+
+def timed_run(run, np, src_root, build):
+    """run cfdDemFoam in `run`; (wall s per simulated s over the window, phase times)"""
+    reset(run)
+    logf = os.path.join(run, "log.cfdDemFoam")
+    solver = "cfdDemFoam" if np == 1 else f"mpirun --oversubscribe -np {np} cfdDemFoam -parallel"
+    full = f"export CFDDEM_BUILD={build}; . {src_root}/etc/cfddem.sh; exec {solver} > {logf} 2>&1"
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    t_end = float(re.search(r"(?m)^endTime\s+([^;]+);", open(os.path.join(run, "system/controlDict")).read()).group(1))
+    p = subprocess.Popen(["bash", "-c", full], cwd=run, env=env)
+    marks, pos, buf = {}, 0, ""
+    while True:
+        done = p.poll() is not None
+        if os.path.exists(logf):
+            with open(logf) as f:
+                f.seek(pos)
+                chunk = f.read()
+                pos = f.tell()
+            buf += chunk
+            now = time.time()
+            lines = buf.split("\n")
+            buf = lines.pop()
+            for line in lines:
+                m = re.match(r"Time = ([0-9.eE+-]+)$", line)
+                if m:
+                    t = float(m.group(1))
+                    if "t0" not in marks and t >= WARMUP - 1e-12:
+                        marks["t0"], marks["w0"] = t, now
+                    if t >= t_end - 1e-12:
+                        marks["t1"], marks["w1"] = t, now
+        if done:
+            break
+        time.sleep(0.05)
+    if p.returncode != 0 or "w1" not in marks:
+        raise SystemExit(f"paper_speed: cfdDemFoam failed in {run} (see {logf})")
+    phases, t, cpu = {}, None, []
+    for line in open(logf):
+        m = re.match(r"Time = ([0-9.eE+-]+)$", line)
+        if m:
+            t = float(m.group(1))
+        m = re.match(r"ExecutionTime = ([0-9.eE+-]+) s", line)
+        if m and t is not None and t >= WARMUP - 1e-12:
+            cpu.append((t, float(m.group(1))))
+        if line.startswith("cfdDem timing"):
+            v = line.split(":", 1)[1].split()
+            phases = {v[i]: float(v[i + 1]) for i in range(0, len(v) - 1, 2)}
+    # the CPU time of (the first rank's) process over the window: on a shared machine it
+    # moves less than the wall time with the other load
+    phases["cpu_s_per_simulated_s"] = (cpu[-1][1] - cpu[0][1]) / (cpu[-1][0] - cpu[0][0])
+    return (marks["w1"] - marks["w0"]) / (marks["t1"] - marks["t0"]), phases
+
+
+def build_base(commit, work):
+    """the repository at `commit`, built in work/base-<commit> (kept between invocations)"""
+    src = os.path.join(work, "base-" + commit)
+    build = os.path.join(src, "build")
+    if os.path.exists(os.path.join(build, "bin", "cfdDemFoam")):
+        return src, build
+    shutil.rmtree(src, ignore_errors=True)
+    os.makedirs(src)
+    subprocess.run(f"git -C {ROOT} archive {commit} | tar -x -C {src}", shell=True, check=True)
+    cache = os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "CMakeCache.txt")
+    ofsrc = re.search(r"(?m)^OPENFOAM_SRC:PATH=(.*)$", open(cache).read()).group(1)
+    log(f"building the base {commit} in {build} (once)")
+    r = subprocess.run(f"cmake -S {src} -B {build} -DCMAKE_BUILD_TYPE=Release -DOPENFOAM_SRC={ofsrc} "
+                       f"&& cmake --build {build} -j2", shell=True,
+                       stdout=open(src + ".build.log", "w"), stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise SystemExit(f"paper_speed: building {commit} failed, see {src}.build.log")
+    return src, build
+
+
+def particles_only(src, out, build):
+    """a LIGGGHTS restart of the particles alone (no fix or contact history): the dry and
+    the wet scripts define their walls with different per-particle histories, and both
+    must start from the same particles"""
+    script = out + ".in"
+    open(script, "w").write(f"atom_modify map array\nnewton off\ncommunicate single vel yes\n"
+                            f"read_restart {src}\npair_style none\nwrite_restart {out}\n")
+    sh(f"liggghts-mikami -in {script} -log none -echo none", os.path.dirname(out), ROOT, build, out + ".log")
+    return out
+
+
+def developed_bed(work, build, s):
+    """the developed bed's LIGGGHTS restart (the paper's dry case at setting s, 0.3 s of gas)"""
+    out = os.path.join(work, "developed.restart")
+    if os.path.exists(out):
+        return out
+    case = os.path.join(work, "developed")
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "cases", "fluidized-bed-dry"), case,
+                    ignore=shutil.ignore_patterns("run", "results", "settled"))
+    cp = os.path.join(case, "caseParameters")
+    set_entry(cp, "gasTime", str(DEVELOPED_T))
+    log(f"the developed bed: {DEVELOPED_T} s of gas in {case} (once)")
+    sh(f"./Allrun --prepare --dt {s.dt:g} --ci {s.ci}", case, ROOT, build, os.path.join(case, "prepare.log"))
+    run = os.path.join(case, "run", "dry")
+    sh("mpirun --oversubscribe -np 1 cfdDemFoam > log.cfdDemFoam 2>&1", run, ROOT, build)
+    return particles_only(os.path.join(run, "%g" % DEVELOPED_T, "liggghts.restart"), out, build)
+
+
+HOLD = None     # --hold CMD: run "CMD STOP" before the timed runs and "CMD CONT" after
+
+
+def hold(on):
+    """other work on this machine paused while the timed runs go (--hold)"""
+    if HOLD:
+        subprocess.run([HOLD, "STOP" if on else "CONT"], stdout=subprocess.DEVNULL)
+
+
+# --- the DEM levers (edits of the run folder's DEM/in.fluidize), each measured against the
+# unedited script in the same round
+def _skin(m):
+    return lambda t: re.sub(r"(?m)^neighbor\s+\S+\s+bin", "neighbor        %g bin" % m, t)
+
+
+def _sort(every):
+    # after read_restart (the box exists)
+    return lambda t: re.sub(r"(?m)^(neighbor\s.*)$", r"\1\natom_modify     sort %d 0.0" % every, t)
+
+
+LEVERS = {
+    "skin 0.3 mm": _skin(0.0003),
+    "skin 0.4 mm": _skin(0.0004),
+    "skin 0.5 mm": _skin(0.0005),
+    "sort off": _sort(0),
+    "no particle dumps": lambda t: re.sub(r"(?m)^dump(_modify)?\s.*$", "", t),
+}
+
+
+def lever_study(work, build, restart, s, repeats, only):
+    """wall s per simulated s and the DEM phase of each lever against the case's script,
+    serial, best of `repeats` (each round: the case's script first, then every lever)"""
+    names = ["case"] + [n for n in LEVERS if not only or n in only]
+    best = {n: None for n in names}
+    runs = {n: prepare(ROOT, build, work, "lever-" + re.sub(r"\W+", "_", n), s, restart,
+                       None if n == "case" else LEVERS[n]) for n in names}
+    hold(True)
+    for r in range(repeats):
+        for n in names:
+            run = runs[n]
+            try:
+                w, ph = timed_run(run, 1, ROOT, build)
+            except SystemExit as e:
+                log(f"lever '{n}' failed: {e}")
+                best[n] = {"failed": str(e)}
+                continue
+            c = ph["cpu_s_per_simulated_s"]
+            log(f"  round {r + 1} {n:20s} {w:7.1f} wall s, {c:7.1f} CPU s per simulated s, DEM {ph.get('dem', 0):.1f} s")
+            if best[n] is None or "failed" not in best[n] and c < best[n]["cpu_s_per_simulated_s"]:
+                best[n] = {"cpu_s_per_simulated_s": c, "wall_s_per_simulated_s": w, "dem_s": ph.get("dem"),
+                           "total_s": ph.get("total")}
+    hold(False)
+    c0 = best["case"]["cpu_s_per_simulated_s"]
+    for n in names:
+        if best[n] and "failed" not in best[n]:
+            best[n]["cpu_ratio_to_case"] = best[n]["cpu_s_per_simulated_s"] / c0
+    return best
+
+
+# the setting the speed-versus-error study chose (tests/benchmarks/speed_vs_error.py,
+# docs/performance.md), and the paper's own step
+CHOSEN = dict(dt=1e-5, ci=20, kn=640.0)
+REFERENCE = dict(dt=1e-6, ci=100, kn=None)
+
+
+def speed_study(work, builds, restart, repeats):
+    """{build: {measurement: best wall s per simulated s}}, all interleaved per round"""
+    meas = {
+        "chosen_np2": Setting("chosen_np2", **CHOSEN),
+        "chosen_serial": Setting("chosen_serial", np=1, **CHOSEN),
+        "dt1e-6_np2": Setting("dt1e-6_np2", **REFERENCE),
+        "wet_chosen_np2": Setting("wet_chosen_np2", variant="wet", **CHOSEN),
+    }
+    out = {b: {} for b in builds}
+    runs = {(b, name): prepare(src, build, work, f"{b}-{name}", s, restart)
+            for b, (src, build) in builds.items() for name, s in meas.items()}
+    hold(True)
+    for r in range(repeats):
+        for b, (src, build) in builds.items():
+            for name, s in meas.items():
+                run = runs[(b, name)]
+                w, ph = timed_run(run, s.np, src, build)
+                log(f"  round {r + 1} {b:8s} {name:16s} {w:8.1f} wall s per simulated s")
+                e = out[b].setdefault(name, {"wall_s_per_simulated_s": w, "repeats": []})
+                e["repeats"].append(w)
+                if w <= e["wall_s_per_simulated_s"]:
+                    e.update(wall_s_per_simulated_s=w, phases=ph)
+    hold(False)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--base", default=BASE, help="the commit of the build before (default %(default)s)")
+    ap.add_argument("--developed", default=None, help="a LIGGGHTS restart of the developed bed to use")
+    ap.add_argument("--levers", action="store_true", help="the DEM levers instead of the speed figures")
+    ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
+    ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
+    ap.add_argument("--hold", default=None, help="a command run as 'CMD STOP' before the timed runs and "
+                    "'CMD CONT' after (to pause other work on a shared machine)")
+    a = ap.parse_args()
+    global HOLD
+    HOLD = a.hold
+    build = os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build"))
+    work = os.path.join(build, "paper-speed")
+    os.makedirs(work, exist_ok=True)
+    chosen = Setting("chosen", np=1, **CHOSEN)
+    if a.developed:
+        restart = particles_only(os.path.abspath(a.developed), os.path.join(work, "given.restart"), build)
+    else:
+        restart = developed_bed(work, build, chosen)
+    os.makedirs(a.out, exist_ok=True)
+    if a.levers:
+        res = lever_study(work, build, restart, chosen, a.repeats, [x for x in a.only.split(",") if x])
+        doc = {"what": "DEM levers on the paper's developed dry bed, serial, each against the case's own "
+                       "DEM script in the same round; best of repeats",
+               "setting": CHOSEN, "window_s": chosen.window(), "repeats": a.repeats, "levers": res}
+        json.dump(doc, open(os.path.join(a.out, "paper-levers.json"), "w"), indent=1)
+        log("wrote " + os.path.join(a.out, "paper-levers.json"))
+        return 0
+    builds = {"current": (ROOT, build), "base": build_base(a.base, work)}
+    res = speed_study(work, builds, restart, a.repeats)
+    doc = {"what": "the paper's dry bed (25,000 spheres, 16 x 2 x 200 cells), developed fluidization "
+                   f"(the particles of {DEVELOPED_T} s of gas), wall time per simulated second over a window "
+                   f"after {WARMUP} s of gas; best of {a.repeats}, all runs of a round interleaved",
+           "chosen_setting": CHOSEN, "reference_setting": REFERENCE, "base_commit": a.base}
+    for b, r in res.items():
+        c, s1, ref, wet = (r[k]["wall_s_per_simulated_s"] for k in
+                           ("chosen_np2", "chosen_serial", "dt1e-6_np2", "wet_chosen_np2"))
+        doc[b] = {"wall_s_per_simulated_s_np2": c, "wall_s_per_simulated_s_np2_dt1e-6": ref,
+                  "wall_s_per_simulated_s_serial": s1, "np2_efficiency": s1 / (2 * c),
+                  "wet_over_dry": wet / c, "runs": r}
+    doc["speedup_np2_vs_base"] = doc["base"]["wall_s_per_simulated_s_np2"] / doc["current"]["wall_s_per_simulated_s_np2"]
+    path = os.path.join(a.out, "paper-speed.json")
+    json.dump(doc, open(path, "w"), indent=1)
+    plot(doc, os.path.join(a.out, "paper-speed.png"))
+    log("wrote " + path)
+    for b in ("base", "current"):
+        d = doc[b]
+        log(f"{b:8s} np2 {d['wall_s_per_simulated_s_np2']:.0f} s/s (dt 1e-6: {d['wall_s_per_simulated_s_np2_dt1e-6']:.0f}), "
+            f"serial {d['wall_s_per_simulated_s_serial']:.0f}, np2 efficiency {d['np2_efficiency']:.2f}, "
+            f"wet/dry {d['wet_over_dry']:.2f}")
+    return 0
+
+
+def plot(doc, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    keys = [("wall_s_per_simulated_s_np2", "chosen, np 2"), ("wall_s_per_simulated_s_serial", "chosen, serial"),
+            ("wall_s_per_simulated_s_np2_dt1e-6", "dt 1e-6 s, np 2")]
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=120)
+    x = range(len(keys))
+    for i, b in enumerate(("base", "current")):
+        ax.bar([v + 0.38 * i for v in x], [doc[b][k] / 60 for k, _ in keys], width=0.36,
+               label=f"{b} ({doc['base_commit'] if b == 'base' else 'this build'})")
+    ax.axhline(5, color="r", ls="--", lw=0.8, label="target: 5 min per simulated s (np 2)")
+    ax.set_xticks([v + 0.19 for v in x])
+    ax.set_xticklabels([lab for _, lab in keys])
+    ax.set_ylabel("wall minutes per simulated second")
+    ax.set_yscale("log")
+    ax.legend(fontsize=8)
+    ax.set_title("the paper's dry bed, developed fluidization (same restart, same invocation)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    finally:
+        hold(False)     # never leave the other work paused

@@ -1,0 +1,282 @@
+#!/usr/bin/python3
+"""Speed versus error over a whole run of the paper's dry bed (issue 15, item 4).
+
+    speed_vs_error.py --whole [--tgas 1.2] [--jobs 2] [--only ref,dt5e-6,...] [--work DIR] [--keep]
+
+Every setting is the case cases/fluidized-bed-dry made by its own Allrun (--prepare
+--dt --ci), from the same settled bed, run for tgas s of gas from the settled bed: the
+packed start, the first bubbles, developed fluidization and the mixing of the two layers.
+The statistics of a chaotic bed are compared, over gas time T_FROM..tgas:
+  - time-averaged pressure drop (inlet pressure less the gas column) and bed height
+    (twice the mean particle height), and their fluctuation amplitudes (standard deviations),
+  - the dominant frequency of the pressure drop,
+  - the mixing time (from which the Lacey index stays above 0.8).
+The reference is the paper's DEM dt 1e-6 s with a CFD step of 1e-4 s. A second realisation
+of the chosen setting (another order of the atoms in LIGGGHTS, 'atom_modify sort': the
+same physics, different round-off, which the chaotic bed amplifies) measures the noise
+floor no setting can beat. A step of 1e-5 s resolves the paper's 9e-5 s collision with
+fewer than 10 steps, so those settings soften k_n to 640 N/m (collision 1.0e-4 s, the
+restitution kept) - the softer spring is part of what they are measured for.
+Cost: the CPU time of the solver process (ExecutionTime) per simulated second, whole run.
+
+Writes tests/benchmarks/results/speed-vs-error-paper.csv and speed-vs-error-paper.png.
+"""
+import csv
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem.post.plots import read_csv          # noqa: E402
+from cfddem.post.report import mixing_time      # noqa: E402
+
+PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
+T_FROM = 0.2        # [s] of gas: statistics after the packed start and the first bubble
+# name: DEM dt [s], couplingInterval, cells in height (4 mm: 200), voidage, k_n [N/m], extra
+SETTINGS = {
+    "ref":            (1e-6, 100, 200, "divided", 800, ""),
+    "dt5e-6":         (5e-6, 20, 200, "divided", 800, ""),
+    "dt5e-6_cfd2e-4": (5e-6, 40, 200, "divided", 800, ""),
+    "dt5e-6_cfd5e-4": (5e-6, 100, 200, "divided", 800, ""),
+    "dt1e-5":         (1e-5, 10, 200, "divided", 640, ""),
+    "dt1e-5_cfd2e-4": (1e-5, 20, 200, "divided", 640, ""),
+    "dt1e-5_cfd5e-4": (1e-5, 50, 200, "divided", 640, ""),
+    "cells8mm":       (1e-5, 20, 100, "divided", 640, ""),
+    "centre":         (1e-5, 20, 200, "centre", 640, ""),
+    "noise":          (1e-5, 20, 200, "divided", 640, "sort"),
+}
+NOISE_OF = "dt1e-5_cfd2e-4"     # the setting the second realisation repeats
+# the error budget (the statistics a study reports; the noise floor is printed beside)
+BUDGET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_err": 0.30,
+          "mixing_time_err": 0.20}
+
+
+def damping(kn, d=1e-3, rho=2500.0, e=0.9):
+    """gamma_n [1/s] (LIGGGHTS hooke/stiffness, per unit effective mass) for restitution e"""
+    m_eff = math.pi / 6 * d ** 3 * rho / 2
+    zeta = -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
+    return 2 * zeta * math.sqrt(kn / m_eff)
+
+
+def set_entry(path, key, value):
+    s = open(path).read()
+    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, s)
+    if n == 0:
+        raise SystemExit("%s: no entry %s" % (path, key))
+    open(path, "w").write(s2)
+
+
+def sh(cmd, cwd, log):
+    with open(log, "w") as out:
+        return subprocess.run(["bash", "-c", f". {ROOT}/etc/cfddem.sh; {cmd}"], cwd=cwd,
+                              stdout=out, stderr=subprocess.STDOUT).returncode
+
+
+def prepare(name, work, tgas, settled_root):
+    dt, ci, nz, voidage, kn, extra = SETTINGS[name]
+    top = os.path.join(work, name)
+    shutil.rmtree(top, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "cases", "fluidized-bed-dry"), top,
+                    ignore=shutil.ignore_patterns("run", "results", "settled"))
+    cp = os.path.join(top, "caseParameters")
+    set_entry(cp, "gasTime", "%g" % tgas)
+    set_entry(cp, "cells", "(16 2 %d)" % nz)
+    if sh(f"BED_SETTLED_ROOT={settled_root} ./Allrun --prepare --dt {dt:g} --ci {ci}", top,
+          os.path.join(top, "prepare.log")) != 0:
+        raise SystemExit(f"{name}: preparing failed, see {top}/prepare.log")
+    run = os.path.join(top, "run", "dry")
+    set_entry(os.path.join(run, "constant/couplingProperties"), "voidage", voidage)
+    par = os.path.join(run, "DEM", "run-parameters.liggghts")
+    with open(par, "a") as f:
+        if kn != 800:
+            # the settled bed (k_n 800) is read with the softer spring of this setting
+            f.write("variable kn               index %g\nvariable gn               index %.6g\n"
+                    "variable mu               index 0.3\n" % (kn, damping(kn)))
+        if extra == "sort":
+            f.write("atom_modify sort 500 0.0   # another order of the atoms: a round-off realisation\n")
+    return run
+
+
+def finished(run):
+    log = os.path.join(run, "log.cfdDemFoam")
+    return os.path.exists(log) and any(l.startswith("cfdDem timing") for l in open(log))
+
+
+def run_one(name, run):
+    sh("nice -n 5 cfdDemFoam > log.cfdDemFoam 2>&1", run, os.path.join(run, "log.run"))
+    return name
+
+
+def monitor(run, dt):
+    """the particle dumps as postProcessing/particles.csv (Lacey index, bed height)"""
+    col = 0.8 - 25000 * math.pi * 1e-9 / 6 / (0.064 * 0.008)
+    cmd = [PY, os.path.join(ROOT, "tools/cfddem/post/monitor.py"), run, "--t-start", "0.5", "--step0", "100000",
+           "--dt", "%g" % dt, "--t-gas", "0.5", "--t-end", "10", "--block", "0.008", "0.008", "0.008",
+           "--box", "0", "0.064", "0", "0.008", "0", "0.8", "--gas-column", str(col),
+           "--density", "2500", "--rho-gas", "1.205"]
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def pressure_drop(run, t0, t1):
+    """the bed's pressure drop [Pa] (rho p at the inlet less the gas column) over gas time t0..t1"""
+    series = {}
+    base = os.path.join(run, "postProcessing", "inletPressure")
+    for start in sorted(os.listdir(base), key=float):
+        for line in open(os.path.join(base, start, "surfaceFieldValue.dat")):
+            if line.startswith("#") or not line.strip():
+                continue
+            a, b = line.split()[:2]
+            series[float(a)] = float(b) * 1.205
+    t = np.array(sorted(series))
+    p = np.array([series[k] for k in t])
+    col = 0.8 - 25000 * math.pi * 1e-9 / 6 / (0.064 * 0.008)
+    p = p - 1.205 * 9.81 * col
+    m = (t >= t0) & (t <= t1)
+    return t[m], p[m]
+
+
+def dominant_frequency(t, p, band=(0.5, 30.0)):
+    dt = np.median(np.diff(t))
+    q = (p - p.mean()) * np.hanning(len(p))
+    spec = np.abs(np.fft.rfft(q)) ** 2
+    freq = np.fft.rfftfreq(len(q), dt)
+    sel = (freq >= band[0]) & (freq <= band[1])
+    return float(freq[sel][np.argmax(spec[sel])])
+
+
+def statistics(name, run, t_end):
+    """the run's statistics over T_FROM..t_end of gas, its cost, and how far it got"""
+    dt, ci, nz, voidage, kn, extra = SETTINGS[name]
+    log = open(os.path.join(run, "log.cfdDemFoam")).read()
+    times = [float(x) for x in re.findall(r"(?m)^Time = ([0-9.eE+-]+)$", log)]
+    cpu = [float(x) for x in re.findall(r"(?m)^ExecutionTime = ([0-9.eE+-]+) s", log)]
+    reached = times[-1] if times else 0.0
+    stopped = re.search(r"cfdDem guard: (.*?) at DEM step \d+ \(t = ([0-9.eE+-]+) s\)", log)
+    row = dict(setting=name, dem_dt=dt, coupling_interval=ci, cfd_dt=dt * ci, cell_dz_mm=800.0 / nz,
+               voidage=voidage, normal_stiffness=kn, realisation=2 if extra == "sort" else 1,
+               gas_time_reached=reached, cpu_s_per_sim_s=cpu[-1] / reached if cpu and reached else float("nan"))
+    if stopped and not finished(run):
+        row["status"] = "stopped by the guard (%s at t = %s s)" % (stopped.group(1), stopped.group(2))
+        return row
+    if reached < t_end - 1e-9:
+        row["status"] = "incomplete"
+        return row
+    monitor(run, dt)
+    d = read_csv(os.path.join(run, "postProcessing", "particles.csv"))
+    tg = d["t"] - 0.5
+    sel = (tg >= T_FROM - 1e-9) & (tg <= t_end + 1e-9)
+    t, p = pressure_drop(run, T_FROM, t_end)
+    tm = mixing_time(tg, d["lacey"])
+    row.update(status="ok", dp_mean_Pa=float(p.mean()), dp_std_Pa=float(p.std()),
+               dp_frequency_Hz=dominant_frequency(t, p),
+               bed_height_mm=1e3 * float(np.nanmean(d["bed_height"][sel])),
+               bed_height_std_mm=1e3 * float(np.nanstd(d["bed_height"][sel])),
+               mixing_time_s=tm if tm is not None else float("nan"), lacey_end=float(d["lacey"][sel][-1]))
+    return row
+
+
+def errors(row, ref):
+    rel = lambda k: abs(row[k] / ref[k] - 1)   # noqa: E731
+    return dict(dp_err=rel("dp_mean_Pa"), height_err=rel("bed_height_mm"), dp_std_err=rel("dp_std_Pa"),
+                height_std_err=rel("bed_height_std_mm"), mixing_time_err=rel("mixing_time_s"),
+                dp_frequency_err=rel("dp_frequency_Hz"))
+
+
+def main(a):
+    tgas = a.tgas or 1.2
+    work = a.work or os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "speed-vs-error-whole")
+    os.makedirs(work, exist_ok=True)
+    settled = os.path.join(work, "settled")
+    names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
+    for n in ("ref", NOISE_OF, "noise"):
+        if n not in names:
+            names.insert(0 if n == "ref" else len(names), n)
+    todo = []
+    for n in names:
+        run = os.path.join(work, n, "run", "dry")
+        if a.keep and os.path.isdir(run) and (finished(run) or "guard" in open(os.path.join(run, "log.cfdDemFoam")).read()):
+            print(f"  {n:16s} kept ({run})", flush=True)
+            continue
+        todo.append((n, prepare(n, work, tgas, settled)))
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for n in pool.map(lambda x: run_one(*x), todo):
+            print(f"  {n:16s} done", flush=True)
+    rows = [statistics(n, os.path.join(work, n, "run", "dry"), tgas) for n in names]
+    ref = next(r for r in rows if r["setting"] == "ref")
+    if ref["status"] != "ok":
+        raise SystemExit("the reference run did not finish: " + ref["status"])
+    for r in rows:
+        if r["status"] == "ok":
+            r.update(errors(r, ref))
+            r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r["cpu_s_per_sim_s"]
+            r["within_budget"] = all(r[k] <= v for k, v in BUDGET.items())
+    base = next(r for r in rows if r["setting"] == NOISE_OF)
+    noise = next(r for r in rows if r["setting"] == "noise")
+    floor = errors(noise, base) if noise["status"] == "ok" and base["status"] == "ok" else {}
+    keys = ["setting", "status", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage", "normal_stiffness",
+            "realisation", "gas_time_reached", "cpu_s_per_sim_s", "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
+            "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
+            "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err", "within_budget"]
+    os.makedirs(a.out, exist_ok=True)
+    path = os.path.join(a.out, "speed-vs-error-paper.csv")
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, "")) for k in keys})
+        if floor:
+            w.writerow({"setting": "noise floor (realisation 2 against 1 of %s)" % NOISE_OF, "status": "floor",
+                        **{k: "%.4g" % v for k, v in floor.items()}})
+    ok = [r for r in rows if r["status"] == "ok" and r["setting"] not in ("ref", "noise")]
+    within = [r for r in ok if r["within_budget"]]
+    best = max(within, key=lambda r: r["speedup_vs_ref"]) if within else None
+    plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper.png"))
+    print("wrote " + path)
+    if floor:
+        print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
+    print("fastest within the budget: %s" % (("%s (%.2fx the reference)" % (best["setting"], best["speedup_vs_ref"]))
+                                            if best else "none"))
+    return 0
+
+
+def plot(rows, floor, tgas, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
+              ("dp_std_err", "dP fluctuation |std / std_ref - 1|"), ("mixing_time_err", "mixing time |t / t_ref - 1|")]
+    fig, axes = plt.subplots(1, 4, figsize=(16, 4.2), dpi=120)
+    for ax, (key, lab) in zip(axes, panels):
+        for r in rows:
+            if r["status"] != "ok" or r["setting"] == "ref":
+                continue
+            ax.scatter(r["cpu_s_per_sim_s"], max(r[key], 1e-4), marker="x" if r["setting"] == "noise" else "o",
+                       color="C1" if r["within_budget"] else "C0")
+            ax.annotate(r["setting"], (r["cpu_s_per_sim_s"], max(r[key], 1e-4)), fontsize=7)
+        for r in rows:
+            if r["status"].startswith("stopped"):
+                ax.annotate("%s: %s at %.2f s" % (r["setting"], r["status"], r["gas_time_reached"]),
+                            (0.02, 0.95), xycoords="axes fraction", fontsize=6, color="r")
+        ax.axhline(BUDGET[key], color="r", ls="--", lw=0.8, label="budget")
+        if floor:
+            ax.axhline(max(floor[key], 1e-4), color="grey", ls=":", lw=0.8, label="noise floor")
+        ref = next(r for r in rows if r["setting"] == "ref")
+        ax.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6, label="reference's cost")
+        ax.set_yscale("log")
+        ax.set_xscale("log")
+        ax.set_xlabel("CPU s per simulated s (whole run)")
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    fig.suptitle("speed vs error over a whole run of the paper's dry bed (%g s of gas, statistics from %g s; "
+                 "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); orange: within the budget, x: second "
+                 "realisation" % (tgas, T_FROM), fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
