@@ -308,13 +308,16 @@ def speed_study(work, builds, restart, repeats):
         "dt1e-6_np2": Setting("dt1e-6_np2", **REFERENCE),
         "wet_chosen_np2": Setting("wet_chosen_np2", variant="wet", **CHOSEN),
     }
+    # the build before also with the gas cut of its shipped cases (1 x 1 x 2: in height)
+    own = {"base": {"chosen_np2_shipped_decomposition": Setting("chosen_np2_112", decomposition=(1, 1, 2), **CHOSEN)}}
+    per = {b: dict(meas, **own.get(b, {})) for b in builds}
     out = {b: {} for b in builds}
     runs = {(b, name): prepare(src, build, work, f"{b}-{name}", s, restart)
-            for b, (src, build) in builds.items() for name, s in meas.items()}
+            for b, (src, build) in builds.items() for name, s in per[b].items()}
     hold(True)
     for r in range(repeats):
         for b, (src, build) in builds.items():
-            for name, s in meas.items():
+            for name, s in per[b].items():
                 run = runs[(b, name)]
                 w, ph = timed_run(run, s.np, src, build)
                 log(f"  round {r + 1} {b:8s} {name:16s} {w:8.1f} wall s per simulated s")
@@ -368,6 +371,9 @@ def main():
         doc[b] = {"wall_s_per_simulated_s_np2": c, "wall_s_per_simulated_s_np2_dt1e-6": ref,
                   "wall_s_per_simulated_s_serial": s1, "np2_efficiency": s1 / (2 * c),
                   "wet_over_dry": wet / c, "runs": r}
+        if "chosen_np2_shipped_decomposition" in r:
+            doc[b]["wall_s_per_simulated_s_np2_shipped_decomposition_1x1x2"] = \
+                r["chosen_np2_shipped_decomposition"]["wall_s_per_simulated_s"]
     doc["speedup_np2_vs_base"] = doc["base"]["wall_s_per_simulated_s_np2"] / doc["current"]["wall_s_per_simulated_s_np2"]
     path = os.path.join(a.out, "paper-speed.json")
     json.dump(doc, open(path, "w"), indent=1)
