@@ -7,6 +7,10 @@ Foam::cfdDem::tetWeights::tetWeights(const fvMesh& mesh)
     mesh_(mesh),
     cellTets_(mesh.nCells())
 {
+    // the faces' base points are found collectively (a parallel face swap) the first time
+    // they are asked for: here, on every rank, as interpolationCellPoint does, not in the
+    // first find() of a rank that holds a particle
+    (void)mesh_.tetBasePtIs();
     forAll(cellTets_, celli)
     {
         cellTets_[celli] = polyMeshTetDecomposition::cellTetIndices(mesh_, celli);

@@ -2,6 +2,7 @@
 """Speed versus error over a whole run of the paper's dry bed (issue 15, item 4).
 
     speed_vs_error.py --whole [--tgas 1.2] [--jobs 2] [--only ref,dt5e-6,...] [--work DIR] [--keep]
+    (--keep: a setting whose run folder in --work has a log is analysed as it is, not run)
 
 Every setting is the case cases/fluidized-bed-dry made by its own Allrun (--prepare
 --dt --ci), from the same settled bed, run for tgas s of gas from the settled bed: the
@@ -201,7 +202,8 @@ def main(a):
     todo = []
     for n in names:
         run = os.path.join(work, n, "run", "dry")
-        if a.keep and os.path.isdir(run) and (finished(run) or "guard" in open(os.path.join(run, "log.cfdDemFoam")).read()):
+        if a.keep and os.path.exists(os.path.join(run, "log.cfdDemFoam")):
+            # finished, stopped by the guard, or still running elsewhere: analysed as it is
             print(f"  {n:16s} kept ({run})", flush=True)
             continue
         todo.append((n, prepare(n, work, tgas, settled)))
