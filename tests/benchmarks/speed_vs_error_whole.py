@@ -262,10 +262,6 @@ def plot(rows, floor, tgas, path):
             ax.scatter(r["cpu_s_per_sim_s"], max(r[key], 1e-4), marker="x" if r["setting"] == "noise" else "o",
                        color="C1" if r["within_budget"] else "C0")
             ax.annotate(r["setting"], (r["cpu_s_per_sim_s"], max(r[key], 1e-4)), fontsize=7)
-        for r in rows:
-            if r["status"].startswith("stopped"):
-                ax.annotate("%s: %s at %.2f s" % (r["setting"], r["status"], r["gas_time_reached"]),
-                            (0.02, 0.95), xycoords="axes fraction", fontsize=6, color="r")
         ax.axhline(BUDGET[key], color="r", ls="--", lw=0.8, label="budget")
         if floor:
             ax.axhline(max(floor[key], 1e-4), color="grey", ls=":", lw=0.8, label="noise floor")
@@ -273,6 +269,8 @@ def plot(rows, floor, tgas, path):
         ax.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6, label="reference's cost")
         ax.set_yscale("log")
         ax.set_xscale("log")
+        ax.set_ylim(1e-3, 1.0)
+        ax.set_xlim(200, 2e4)
         ax.set_xlabel("CPU s per simulated s (whole run)")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3, which="both")
@@ -280,5 +278,9 @@ def plot(rows, floor, tgas, path):
     fig.suptitle("speed vs error over a whole run of the paper's dry bed (%g s of gas, statistics from %g s; "
                  "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); orange: within the budget, x: second "
                  "realisation" % (tgas, T_FROM), fontsize=8)
-    fig.tight_layout()
+    notes = ["%s: %s (%.2f s of gas reached)" % (r["setting"], r["status"], r["gas_time_reached"])
+             for r in rows if r["status"] != "ok"]
+    if notes:
+        fig.text(0.01, 0.01, "not shown: " + "; ".join(notes), fontsize=7, color="r")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.95))
     fig.savefig(path)
