@@ -32,7 +32,9 @@ import sys
 import time
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem.case.parameters import contact      # noqa: E402
+
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
 DEVELOPED_T = 0.3           # [s] of gas of the developed bed
@@ -63,12 +65,9 @@ def set_entry(path, key, value):
     open(path, "w").write(s2)
 
 
-def damping(kn, d=1e-3, rho=2500.0, e=0.9):
-    """gamma_n [1/s] of LIGGGHTS hooke/stiffness for restitution e (per unit effective mass)"""
-    import math
-    m_eff = math.pi / 6 * d ** 3 * rho / 2
-    zeta = -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
-    return 2 * zeta * math.sqrt(kn / m_eff)
+def damping(kn):
+    """gamma_n [1/s] of the paper's spheres (restitution 0.9) with stiffness kn"""
+    return contact({"particleDiameter": 1e-3, "particleDensity": 2500.0, "normalStiffness": kn})[1]
 
 
 class Setting:

@@ -37,6 +37,10 @@ ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dir
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.post.plots import read_csv          # noqa: E402
 from cfddem.post.report import mixing_time      # noqa: E402
+from cfddem.case.parameters import contact      # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from speed_vs_error import set_entry            # noqa: E402
+from mesh_independence import pressure          # noqa: E402
 
 PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
 T_FROM = 0.2        # [s] of gas: statistics after the packed start and the first bubble
@@ -59,19 +63,9 @@ BUDGET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_er
           "mixing_time_err": 0.20}
 
 
-def damping(kn, d=1e-3, rho=2500.0, e=0.9):
-    """gamma_n [1/s] (LIGGGHTS hooke/stiffness, per unit effective mass) for restitution e"""
-    m_eff = math.pi / 6 * d ** 3 * rho / 2
-    zeta = -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
-    return 2 * zeta * math.sqrt(kn / m_eff)
-
-
-def set_entry(path, key, value):
-    s = open(path).read()
-    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, s)
-    if n == 0:
-        raise SystemExit("%s: no entry %s" % (path, key))
-    open(path, "w").write(s2)
+def damping(kn):
+    """gamma_n [1/s] of the paper's spheres (restitution 0.9) with stiffness kn"""
+    return contact({"particleDiameter": 1e-3, "particleDensity": 2500.0, "normalStiffness": kn})[1]
 
 
 def sh(cmd, cwd, log):
@@ -125,31 +119,7 @@ def monitor(run, dt):
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
-def pressure_drop(run, t0, t1):
-    """the bed's pressure drop [Pa] (rho p at the inlet less the gas column) over gas time t0..t1"""
-    series = {}
-    base = os.path.join(run, "postProcessing", "inletPressure")
-    for start in sorted(os.listdir(base), key=float):
-        for line in open(os.path.join(base, start, "surfaceFieldValue.dat")):
-            if line.startswith("#") or not line.strip():
-                continue
-            a, b = line.split()[:2]
-            series[float(a)] = float(b) * 1.205
-    t = np.array(sorted(series))
-    p = np.array([series[k] for k in t])
-    col = 0.8 - 25000 * math.pi * 1e-9 / 6 / (0.064 * 0.008)
-    p = p - 1.205 * 9.81 * col
-    m = (t >= t0) & (t <= t1)
-    return t[m], p[m]
-
-
-def dominant_frequency(t, p, band=(0.5, 30.0)):
-    dt = np.median(np.diff(t))
-    q = (p - p.mean()) * np.hanning(len(p))
-    spec = np.abs(np.fft.rfft(q)) ** 2
-    freq = np.fft.rfftfreq(len(q), dt)
-    sel = (freq >= band[0]) & (freq <= band[1])
-    return float(freq[sel][np.argmax(spec[sel])])
+GAS_COLUMN = 1.205 * 9.81 * (0.8 - 25000 * math.pi * 1e-9 / 6 / (0.064 * 0.008))   # [Pa]
 
 
 def statistics(name, run, t_end):
@@ -173,10 +143,11 @@ def statistics(name, run, t_end):
     d = read_csv(os.path.join(run, "postProcessing", "particles.csv"))
     tg = d["t"] - 0.5
     sel = (tg >= T_FROM - 1e-9) & (tg <= t_end + 1e-9)
-    t, p = pressure_drop(run, T_FROM, t_end)
+    # the bed's pressure drop: rho p at the inlet less the gas column
+    dp, dp_std, f_dom = pressure(run, 1.205, (T_FROM, t_end))[:3]
     tm = mixing_time(tg, d["lacey"])
-    row.update(status="ok", dp_mean_Pa=float(p.mean()), dp_std_Pa=float(p.std()),
-               dp_frequency_Hz=dominant_frequency(t, p),
+    row.update(status="ok", dp_mean_Pa=float(dp - GAS_COLUMN), dp_std_Pa=float(dp_std),
+               dp_frequency_Hz=float(f_dom),
                bed_height_mm=1e3 * float(np.nanmean(d["bed_height"][sel])),
                bed_height_std_mm=1e3 * float(np.nanstd(d["bed_height"][sel])),
                mixing_time_s=tm if tm is not None else float("nan"), lacey_end=float(d["lacey"][sel][-1]))
