@@ -55,3 +55,12 @@ cfddem_add_test(coupling_fluidization_curve LABEL coupling TIMEOUT 420 PROCESSOR
 # label `long`, outside the default suite (./cfddem test); `ctest -L coupling` runs it.
 cfddem_add_test(coupling_fluidization_np2 LABEL coupling long TIMEOUT 1800 PROCESSORS 2
     COMMAND ${_dir}/run_case.sh fluidization-curve --np2)
+# tetWeights (each cell's tetrahedra cached) against OpenFOAM's cellPointWeight and
+# interpolationCellPoint, to the bit, on a skewed mesh with warped faces: inside, on the faces
+# and outside the cell (the nearest-tetrahedron fallback)
+add_executable(tetWeightsCheck ${CMAKE_CURRENT_SOURCE_DIR}/driver/tetWeightsCheck.C)
+target_link_libraries(tetWeightsCheck PRIVATE cfddem_coupling)
+openfoam_target(tetWeightsCheck SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
+set_target_properties(tetWeightsCheck PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
+cfddem_add_test(coupling_tet_weights LABEL coupling TIMEOUT 120
+    COMMAND ${_py} ${_dir}/test_tet_weights.py)
