@@ -1,4 +1,5 @@
 #include "couplingGuard.H"
+#include <utility>
 #include "fvcSurfaceIntegrate.H"
 #include "surfaceInterpolate.H"
 #include <algorithm>
@@ -141,62 +142,92 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
     for (int d = 0; d < 3; ++d) nb[d] = std::max(1L, long((hi[d] - lo[d])/h) + 1);
     const long nBins = nb[0]*nb[1]*nb[2];
 
-    auto binIndex = [&](const double* x, long ijk[3])
-    {
-        for (int d = 0; d < 3; ++d) ijk[d] = std::min(nb[d] - 1, long((x[d] - lo[d])/h));
-        return (ijk[2]*nb[1] + ijk[1])*nb[0] + ijk[0];
-    };
+    // the live particles sorted by bin (a counting sort, ascending index within a bin),
+    // their positions and radii copied in that order: the pair loop reads memory in order
     binOf_.assign(n, -1);
     binStart_.assign(nBins + 1, 0);
     for (label i = 0; i < n; ++i)
     {
         if (!(P.r[i] > 0)) continue;
-        long ijk[3];
-        binOf_[i] = binIndex(&P.x[3*i], ijk);
-        ++binStart_[binOf_[i] + 1];
+        long b = 0;
+        for (int d = 2; d >= 0; --d)
+        {
+            b = b*nb[d] + std::min(nb[d] - 1, long((P.x[3*i + d] - lo[d])/h));
+        }
+        binOf_[i] = b;
+        ++binStart_[b + 1];
     }
     for (long b = 0; b < nBins; ++b) binStart_[b + 1] += binStart_[b];
     order_.assign(nLive, 0);
+    sortedX_.resize(3*std::size_t(nLive));
+    sortedR_.resize(nLive);
     {
         std::vector<int> fill(binStart_.begin(), binStart_.end() - 1);
         for (label i = 0; i < n; ++i)
         {
-            if (binOf_[i] >= 0) order_[fill[binOf_[i]]++] = i;
+            if (binOf_[i] < 0) continue;
+            const int k = fill[binOf_[i]]++;
+            order_[k] = i;
+            for (int d = 0; d < 3; ++d) sortedX_[3*k + d] = P.x[3*i + d];
+            sortedR_[k] = P.r[i];
         }
     }
 
-    finding worst;
-    for (label i = 0; i < n; ++i)
+    // every pair once: a particle with the later ones of its bin and with all of the 13
+    // neighbouring bins that come after its bin (the other 13 see it from their side)
+    static const int forward[13][3] =
     {
-        if (binOf_[i] < 0) continue;
-        long ijk[3];
-        binIndex(&P.x[3*i], ijk);
-        for (long dz = -1; dz <= 1; ++dz)
-        for (long dy = -1; dy <= 1; ++dy)
-        for (long dx = -1; dx <= 1; ++dx)
+        {1, 0, 0},
+        {-1, 1, 0}, {0, 1, 0}, {1, 1, 0},
+        {-1, -1, 1}, {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
+        {-1, 1, 1}, {0, 1, 1}, {1, 1, 1}
+    };
+    finding worst;
+    label worstA = -1, worstB = -1;     // the pair's indices, smaller first
+    auto test = [&](int a, int b)
+    {
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) d2 += sqr(sortedX_[3*a + d] - sortedX_[3*b + d]);
+        const double sumR = sortedR_[a] + sortedR_[b];
+        if (d2 >= sumR*sumR) return;
+        const double frac = (sumR - std::sqrt(d2))/std::min(sortedR_[a], sortedR_[b]);
+        if (frac < worst.value) return;
+        const label i = std::min(order_[a], order_[b]), j = std::max(order_[a], order_[b]);
+        // equal overlaps (a lattice): the pair of the smallest indices, whatever the search order
+        if (frac == worst.value && (worst.what == NONE || std::make_pair(worstA, worstB) < std::make_pair(i, j))) return;
+        worst.what = OVERLAP;
+        worst.value = frac;
+        worstA = i;
+        worstB = j;
+    };
+    for (long c = 0; c < nb[2]; ++c)
+    for (long bb = 0; bb < nb[1]; ++bb)
+    for (long a = 0; a < nb[0]; ++a)
+    {
+        const long bin = (c*nb[1] + bb)*nb[0] + a;
+        const int s0 = binStart_[bin], s1 = binStart_[bin + 1];
+        if (s0 == s1) continue;
+        for (int k = s0; k < s1; ++k)
         {
-            const long a = ijk[0] + dx, b = ijk[1] + dy, c = ijk[2] + dz;
-            if (a < 0 || b < 0 || c < 0 || a >= nb[0] || b >= nb[1] || c >= nb[2]) continue;
-            const long bin = (c*nb[1] + b)*nb[0] + a;
-            for (int k = binStart_[bin]; k < binStart_[bin + 1]; ++k)
+            for (int l = k + 1; l < s1; ++l) test(k, l);
+        }
+        for (const auto& o : forward)
+        {
+            const long a2 = a + o[0], b2 = bb + o[1], c2 = c + o[2];
+            if (a2 < 0 || b2 < 0 || a2 >= nb[0] || b2 >= nb[1] || c2 >= nb[2]) continue;
+            const long bin2 = (c2*nb[1] + b2)*nb[0] + a2;
+            const int t0 = binStart_[bin2], t1 = binStart_[bin2 + 1];
+            for (int k = s0; k < s1; ++k)
             {
-                const label j = order_[k];
-                if (j <= i) continue;
-                double d2 = 0;
-                for (int d = 0; d < 3; ++d) d2 += sqr(P.x[3*i + d] - P.x[3*j + d]);
-                const double sumR = P.r[i] + P.r[j];
-                if (d2 >= sumR*sumR) continue;
-                const double frac = (sumR - std::sqrt(d2))/std::min(P.r[i], P.r[j]);
-                if (frac > worst.value)
-                {
-                    worst.what = OVERLAP;
-                    worst.value = frac;
-                    worst.particle = P.id(i);
-                    worst.particle2 = P.id(j);
-                    worst.cell = P.cell.size() > i ? P.cell[i] : -1;
-                }
+                for (int l = t0; l < t1; ++l) test(k, l);
             }
         }
+    }
+    if (worst.what != NONE)
+    {
+        worst.particle = P.id(worstA);
+        worst.particle2 = P.id(worstB);
+        worst.cell = P.cell.size() > worstA ? P.cell[worstA] : -1;
     }
     worst.limit = maxOverlap_;
     if (worst.what != NONE && worst.value > worst.limit)

@@ -85,6 +85,7 @@ private:
 
     // binning buffers (kept between calls)
     std::vector<int> binStart_, order_;
+    std::vector<double> sortedX_, sortedR_;   // positions and radii in bin order
     std::vector<long> binOf_;
 
     void particleValues(const particleCloud& P, const std::vector<double>& beta, finding& f) const;

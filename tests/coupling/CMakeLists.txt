@@ -64,3 +64,10 @@ openfoam_target(tetWeightsCheck SOURCES_OF finiteVolume meshTools LIBS finiteVol
 set_target_properties(tetWeightsCheck PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
 cfddem_add_test(coupling_tet_weights LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_tet_weights.py)
+# the guard's binned overlap search against a search over all pairs: value and pair, exactly
+add_executable(guardOverlapCheck ${CMAKE_CURRENT_SOURCE_DIR}/driver/guardOverlapCheck.C)
+target_link_libraries(guardOverlapCheck PRIVATE cfddem_coupling)
+openfoam_target(guardOverlapCheck SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
+set_target_properties(guardOverlapCheck PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
+cfddem_add_test(coupling_guard_overlap LABEL coupling TIMEOUT 120
+    COMMAND ${_py} ${_dir}/test_guard_overlap.py)
