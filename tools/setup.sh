@@ -5,6 +5,7 @@
 #   tools/setup.sh            install + headers + build
 #   CFDDEM_CACHE=<dir>        where the OpenFOAM headers are kept (default ~/.cache/cfddem)
 #   CFDDEM_BUILD=<dir>        build folder (default <repo>/build)
+#   CFDDEM_PROFILING=1        also Debian's linux-perf (perf), for docs/performance.md's profile
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,6 +18,7 @@ die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
 packages=(liggghts libliggghts-dev openfoam libopenfoam openmpi-bin libopenmpi-dev
           build-essential cmake pkg-config python3 python3-numpy python3-matplotlib
           ca-certificates xz-utils dpkg-dev procps)
+[ "${CFDDEM_PROFILING:-0}" = 1 ] && packages+=(linux-perf)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -109,8 +109,12 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
                  "variable mu               index 0.3\n" % (s.kn, damping(s.kn)))
     open(par, "w").write(text)
     if edit_dem:
-        p = os.path.join(run, "DEM", "in.fluidize")
-        edited = edit_dem(open(p).read())
+        # a lever: a function of DEM/in.fluidize's text, or (file in the run folder, function)
+        file, fun = edit_dem if isinstance(edit_dem, tuple) else ("DEM/in.fluidize", edit_dem)
+        p = os.path.join(run, file)
+        edited = fun(open(p).read())
+        if edited == open(p).read():
+            raise SystemExit(f"paper_speed: the lever changed nothing in {p}")
         open(p, "w").write(edited)
     if s.np > 1:
         dp = os.path.join(run, "system", "decomposeParDict")
@@ -254,18 +258,39 @@ def _sort(every):
     return lambda t: re.sub(r"(?m)^(neighbor\s.*)$", r"\1\natom_modify     sort %d 0.0" % every, t)
 
 
+def _p_solver(entries):
+    """system/fvSolution: the pressure solver's dictionary `p` replaced by `entries`
+    (pFinal is $p with relTol 0: the final tolerance stays 1e-8)"""
+    return ("system/fvSolution",
+            lambda t: re.sub(r"(?s)(\n    p\n    \{).*?(\n    \})", lambda m: m.group(1) + entries + m.group(2), t, count=1))
+
+
+def _p_tolerance(tol):
+    return ("system/fvSolution", lambda t: re.sub(r"(?m)^(\s*tolerance\s+)1e-8;", r"\g<1>%g;" % tol, t, count=1))
+
+
 LEVERS = {
     "skin 0.3 mm": _skin(0.0003),
     "skin 0.4 mm": _skin(0.0004),
     "skin 0.5 mm": _skin(0.0005),
     "sort off": _sort(0),
     "no particle dumps": lambda t: re.sub(r"(?m)^dump(_modify)?\s.*$", "", t),
+    # the gas: the pressure solver (the same tolerances), its final tolerance
+    "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;"
+                           "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p GAMG GaussSeidel": _p_solver("\n        solver          GAMG;\n        smoother        GaussSeidel;"
+                                    "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p GAMG coarsest 200": _p_solver("\n        solver          GAMG;\n        smoother        DIC;"
+                                     "\n        nCellsInCoarsestLevel 200;"
+                                     "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p tolerance 1e-6": _p_tolerance(1e-6),
 }
 
 
 def lever_study(work, build, restart, s, repeats, only):
-    """wall s per simulated s and the DEM phase of each lever against the case's script,
-    serial, best of `repeats` (each round: the case's script first, then every lever)"""
+    """wall s per simulated s and the DEM and gas phases of each lever against the case's
+    script, at s.np ranks, best of `repeats` (each round: the case's script first, then every
+    lever); serial runs are ranked by CPU time, parallel ones by wall time"""
     names = ["case"] + [n for n in LEVERS if not only or n in only]
     best = {n: None for n in names}
     runs = {n: prepare(ROOT, build, work, "lever-" + re.sub(r"\W+", "_", n), s, restart,
@@ -275,21 +300,25 @@ def lever_study(work, build, restart, s, repeats, only):
         for n in names:
             run = runs[n]
             try:
-                w, ph = timed_run(run, 1, ROOT, build)
+                w, ph = timed_run(run, s.np, ROOT, build)
             except SystemExit as e:
                 log(f"lever '{n}' failed: {e}")
                 best[n] = {"failed": str(e)}
                 continue
             c = ph["cpu_s_per_simulated_s"]
-            log(f"  round {r + 1} {n:20s} {w:7.1f} wall s, {c:7.1f} CPU s per simulated s, DEM {ph.get('dem', 0):.1f} s")
-            if best[n] is None or "failed" not in best[n] and c < best[n]["cpu_s_per_simulated_s"]:
+            log(f"  round {r + 1} {n:20s} {w:7.1f} wall s, {c:7.1f} CPU s per simulated s, DEM {ph.get('dem', 0):.1f} s"
+                f", gas {ph.get('cfd', 0):.2f} s")
+            key = "cpu_s_per_simulated_s" if s.np == 1 else "wall_s_per_simulated_s"
+            if best[n] is None or "failed" not in best[n] and (c if s.np == 1 else w) < best[n][key]:
                 best[n] = {"cpu_s_per_simulated_s": c, "wall_s_per_simulated_s": w, "dem_s": ph.get("dem"),
-                           "total_s": ph.get("total")}
+                           "cfd_s": ph.get("cfd"), "total_s": ph.get("total")}
     hold(False)
-    c0 = best["case"]["cpu_s_per_simulated_s"]
     for n in names:
         if best[n] and "failed" not in best[n]:
-            best[n]["cpu_ratio_to_case"] = best[n]["cpu_s_per_simulated_s"] / c0
+            for k in ("cpu", "wall"):
+                best[n][k + "_ratio_to_case"] = best[n][k + "_s_per_simulated_s"] / best["case"][k + "_s_per_simulated_s"]
+            if best["case"].get("cfd_s") and best[n].get("cfd_s"):
+                best[n]["gas_phase_ratio_to_case"] = best[n]["cfd_s"] / best["case"]["cfd_s"]
     return best
 
 
@@ -335,6 +364,8 @@ def main():
     ap.add_argument("--developed", default=None, help="a LIGGGHTS restart of the developed bed to use")
     ap.add_argument("--levers", action="store_true", help="the DEM levers instead of the speed figures")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
+    ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
+    ap.add_argument("--levers-file", default="paper-levers.json", help="levers: the result file's name")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
     ap.add_argument("--hold", default=None, help="a command run as 'CMD STOP' before the timed runs and "
                     "'CMD CONT' after (to pause other work on a shared machine)")
@@ -351,12 +382,18 @@ def main():
         restart = developed_bed(work, build, chosen)
     os.makedirs(a.out, exist_ok=True)
     if a.levers:
-        res = lever_study(work, build, restart, chosen, a.repeats, [x for x in a.only.split(",") if x])
-        doc = {"what": "DEM levers on the paper's developed dry bed, serial, each against the case's own "
-                       "DEM script in the same round; best of repeats",
-               "setting": CHOSEN, "window_s": chosen.window(), "repeats": a.repeats, "levers": res}
-        json.dump(doc, open(os.path.join(a.out, "paper-levers.json"), "w"), indent=1)
-        log("wrote " + os.path.join(a.out, "paper-levers.json"))
+        only = [x for x in a.only.split(",") if x]
+        unknown = [x for x in only if x not in LEVERS]
+        if unknown:
+            raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
+        s = Setting("chosen", np=a.np, **CHOSEN)
+        res = lever_study(work, build, restart, s, a.repeats, only)
+        doc = {"what": f"levers on the paper's developed dry bed, np {a.np}, each against the case's own "
+                       "scripts in the same round; best of repeats (serial by CPU time, parallel by wall time)",
+               "setting": CHOSEN, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
+        path = os.path.join(a.out, a.levers_file)
+        json.dump(doc, open(path, "w"), indent=1)
+        log("wrote " + path)
         return 0
     builds = {"current": (ROOT, build), "base": build_base(a.base, work)}
     res = speed_study(work, builds, restart, a.repeats)

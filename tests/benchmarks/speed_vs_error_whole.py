@@ -2,7 +2,12 @@
 """Speed versus error over a whole run of the paper's dry bed (issue 15, item 4).
 
     speed_vs_error.py --whole [--tgas 1.2] [--jobs 2] [--only ref,dt5e-6,...] [--work DIR] [--keep]
-    (--keep: a setting whose run folder in --work has a log is analysed as it is, not run)
+                          [--previous CSV]
+    (--keep: a setting whose run folder in --work has a log is analysed as it is, not run;
+     --previous: the settings of an earlier session's CSV that are not in --only and have no
+     run folder keep their row; the default is run again ("anchor") and this session's CPU
+     times are scaled by the ratio of its two costs, so that costs from machines of
+     different load compare)
 
 Every setting is the case cases/fluidized-bed-dry made by its own Allrun (--prepare
 --dt --ci), from the same settled bed, run for tgas s of gas from the settled bed: the
@@ -56,6 +61,10 @@ SETTINGS = {
     "cells8mm":       (1e-5, 20, 100, "divided", 640, ""),
     "centre":         (1e-5, 20, 200, "centre", 640, ""),
     "noise":          (1e-5, 20, 200, "divided", 640, "sort"),
+    # the default again, in a later session with --previous: the cost anchor of that
+    # session's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
+    # 0.2 mm, orders the pair sums differently)
+    "anchor":         (1e-5, 20, 200, "divided", 640, "anchor"),
 }
 NOISE_OF = "dt1e-5_cfd2e-4"     # the setting the second realisation repeats
 # the error budget (the statistics a study reports; the noise floor is printed beside)
@@ -131,7 +140,7 @@ def statistics(name, run, t_end):
     reached = times[-1] if times else 0.0
     stopped = re.search(r"cfdDem guard: (.*?) at DEM step \d+ \(t = ([0-9.eE+-]+) s\)", log)
     row = dict(setting=name, dem_dt=dt, coupling_interval=ci, cfd_dt=dt * ci, cell_dz_mm=800.0 / nz,
-               voidage=voidage, normal_stiffness=kn, realisation=2 if extra == "sort" else 1,
+               voidage=voidage, normal_stiffness=kn, realisation={"sort": 2, "anchor": 3}.get(extra, 1),
                gas_time_reached=reached, cpu_s_per_sim_s=cpu[-1] / reached if cpu and reached else float("nan"))
     if stopped and not finished(run):
         row["status"] = "stopped by the guard (%s at t = %s s)" % (stopped.group(1), stopped.group(2))
@@ -161,40 +170,79 @@ def errors(row, ref):
                 dp_frequency_err=rel("dp_frequency_Hz"))
 
 
+def read_previous(path):
+    """{setting: row} of an earlier session's CSV (the floor rows left out), numbers as floats"""
+    rows = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            if r["status"] == "floor" or not r["setting"] in SETTINGS:
+                continue
+            row = {}
+            for k, v in r.items():
+                try:
+                    row[k] = float(v)
+                except (TypeError, ValueError):
+                    row[k] = v
+            row["within_budget"] = r.get("within_budget") == "True"
+            row["session"] = "earlier"
+            rows[r["setting"]] = row
+    return rows
+
+
 def main(a):
     tgas = a.tgas or 1.2
     work = a.work or os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "speed-vs-error-whole")
     os.makedirs(work, exist_ok=True)
     settled = os.path.join(work, "settled")
+    # --previous CSV: the settings not run here keep an earlier session's row (statistics and
+    # cost); this session's costs are scaled by the default measured again here ("anchor")
+    previous = read_previous(a.previous) if a.previous else {}
     names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
-    for n in ("ref", NOISE_OF, "noise"):
+    for n in ("ref", NOISE_OF, "noise") + (("anchor",) if previous else ()):
         if n not in names:
             names.insert(0 if n == "ref" else len(names), n)
-    todo = []
+    names += [n for n in previous if n not in names]
+    todo, earlier = [], {}
     for n in names:
         run = os.path.join(work, n, "run", "dry")
-        if a.keep and os.path.exists(os.path.join(run, "log.cfdDemFoam")):
+        if os.path.exists(os.path.join(run, "log.cfdDemFoam")) and (a.keep or n in previous):
             # finished, stopped by the guard, or still running elsewhere: analysed as it is
             print(f"  {n:16s} kept ({run})", flush=True)
+            continue
+        if n in previous and n not in (a.only.split(",") if a.only else ()):
+            earlier[n] = previous[n]
+            print(f"  {n:16s} from {a.previous}", flush=True)
             continue
         todo.append((n, prepare(n, work, tgas, settled)))
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for n in pool.map(lambda x: run_one(*x), todo):
             print(f"  {n:16s} done", flush=True)
-    rows = [statistics(n, os.path.join(work, n, "run", "dry"), tgas) for n in names]
+    rows = [earlier[n] if n in earlier else dict(statistics(n, os.path.join(work, n, "run", "dry"), tgas),
+                                                  session="this") for n in names]
     ref = next(r for r in rows if r["setting"] == "ref")
     if ref["status"] != "ok":
         raise SystemExit("the reference run did not finish: " + ref["status"])
+    # this session's CPU times in the units of the reference's session
+    scale = 1.0
+    anchor = next((r for r in rows if r["setting"] == "anchor"), None)
+    if ref["session"] == "earlier" and any(r["session"] == "this" for r in rows):
+        if not (anchor and anchor["status"] == "ok" and NOISE_OF in earlier):
+            raise SystemExit("--previous: the anchor (the default run again) did not finish: cannot compare costs")
+        scale = earlier[NOISE_OF]["cpu_s_per_sim_s"] / anchor["cpu_s_per_sim_s"]
     for r in rows:
+        if r["session"] == "this":
+            r["cpu_s_per_sim_s_ref_session"] = r["cpu_s_per_sim_s"] * scale
         if r["status"] == "ok":
             r.update(errors(r, ref))
-            r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r["cpu_s_per_sim_s"]
+            r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r.get("cpu_s_per_sim_s_ref_session", r["cpu_s_per_sim_s"])
             r["within_budget"] = all(r[k] <= v for k, v in BUDGET.items())
     base = next(r for r in rows if r["setting"] == NOISE_OF)
     noise = next(r for r in rows if r["setting"] == "noise")
     floor = errors(noise, base) if noise["status"] == "ok" and base["status"] == "ok" else {}
-    keys = ["setting", "status", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage", "normal_stiffness",
-            "realisation", "gas_time_reached", "cpu_s_per_sim_s", "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
+    floor3 = errors(anchor, base) if anchor and anchor["status"] == "ok" and base["status"] == "ok" else {}
+    keys = ["setting", "status", "session", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage",
+            "normal_stiffness", "realisation", "gas_time_reached", "cpu_s_per_sim_s", "cpu_s_per_sim_s_ref_session",
+            "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
             "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
             "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err", "within_budget"]
     os.makedirs(a.out, exist_ok=True)
@@ -207,7 +255,10 @@ def main(a):
         if floor:
             w.writerow({"setting": "noise floor (realisation 2 against 1 of %s)" % NOISE_OF, "status": "floor",
                         **{k: "%.4g" % v for k, v in floor.items()}})
-    ok = [r for r in rows if r["status"] == "ok" and r["setting"] not in ("ref", "noise")]
+        if floor3:
+            w.writerow({"setting": "noise floor (realisation 3 against 1 of %s)" % NOISE_OF, "status": "floor",
+                        **{k: "%.4g" % v for k, v in floor3.items()}})
+    ok = [r for r in rows if r["status"] == "ok" and r["setting"] not in ("ref", "noise", "anchor")]
     within = [r for r in ok if r["within_budget"]]
     best = max(within, key=lambda r: r["speedup_vs_ref"]) if within else None
     plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper.png"))
@@ -230,9 +281,10 @@ def plot(rows, floor, tgas, path):
         for r in rows:
             if r["status"] != "ok" or r["setting"] == "ref":
                 continue
-            ax.scatter(r["cpu_s_per_sim_s"], max(r[key], 1e-4), marker="x" if r["setting"] == "noise" else "o",
+            cost = r.get("cpu_s_per_sim_s_ref_session", r["cpu_s_per_sim_s"])
+            ax.scatter(cost, max(r[key], 1e-4), marker="x" if r["setting"] in ("noise", "anchor") else "o",
                        color="C1" if r["within_budget"] else "C0")
-            ax.annotate(r["setting"], (r["cpu_s_per_sim_s"], max(r[key], 1e-4)), fontsize=7)
+            ax.annotate(r["setting"], (cost, max(r[key], 1e-4)), fontsize=7)
         ax.axhline(BUDGET[key], color="r", ls="--", lw=0.8, label="budget")
         if floor:
             ax.axhline(max(floor[key], 1e-4), color="grey", ls=":", lw=0.8, label="noise floor")
@@ -242,7 +294,7 @@ def plot(rows, floor, tgas, path):
         ax.set_xscale("log")
         ax.set_ylim(1e-3, 1.0)
         ax.set_xlim(200, 2e4)
-        ax.set_xlabel("CPU s per simulated s (whole run)")
+        ax.set_xlabel("CPU s per simulated s (whole run; a later session's scaled by its default)")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
