@@ -275,6 +275,11 @@ LEVERS = {
     "skin 0.5 mm": _skin(0.0005),
     "sort off": _sort(0),
     "no particle dumps": lambda t: re.sub(r"(?m)^dump(_modify)?\s.*$", "", t),
+    # neighbour bins: in.fluidize sets them to the cut-off (d + skin = 1.4 mm: a 3^3 stencil),
+    # measured against LIGGGHTS' default of half the cut-off (a 5^3 stencil of mostly empty
+    # bins; paper-levers-bins.json, made before the default changed) and 1 mm
+    "bins half the cut-off": lambda t: re.sub(r"(?m)^neigh_modify\s+binsize .*$", "", t),
+    "bins 1.0 mm": lambda t: re.sub(r"(?m)^(neigh_modify\s+binsize) .*$", r"\1 0.001", t),
     # the gas: the pressure solver (the same tolerances), its final tolerance
     "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;"
                            "\n        tolerance       1e-8;\n        relTol          0.01;"),

@@ -17,7 +17,7 @@ import sys
 
 # (phase, regular expression on "dso symbol"), first match wins
 PHASES = [
-    ("DEM: pair force", r"PairStyles::Granular|surfacesIntersect|PairGran|compute_force.*Pair|NormalModel|TangentialModel|CohesionModel"),
+    ("DEM: pair force", r"PairStyles::Granular|surfacesIntersect|surfacesClose|PairGran|compute_force.*Pair|NormalModel|TangentialModel|CohesionModel"),
     ("DEM: neighbour lists", r"Neighbor::|NeighList|bin_atoms|coord2bin|check_distance|FixContactHistory|FixNeighlist"),
     ("DEM: walls", r"FixWallGran|PrimitiveWall|Walls::Granular"),
     ("DEM: integration", r"FixNVESphere"),
@@ -25,7 +25,7 @@ PHASES = [
     ("DEM: implicit coupling force", r"FixCfdCouplingForceImplicit"),
     ("DEM: other fixes, communication, output", r"libliggghts|Comm|Dump|Thermo|Fix"),
     ("coupling: guard", r"couplingGuard"),
-    ("coupling: locate", r"particleLocator|findInLattice|insideOneBox|findCell|findTetrahedron|cellPointWeight|tetIndices|TetDecomposition"),
+    ("coupling: locate", r"particleLocator|findInLattice|insideOneBox|findCell|findTetrahedron|cellPointWeight|tetIndices|TetDecomposition|tetWeights|tetrahedron<"),
     ("coupling: voidage and smoothing", r"Voidage|voidage|smoothing|Smoothing|diffusion"),
     ("coupling: exchange and force", r"libcfddem_coupling|particleExchange|liggghtsCoupling|manyToMany"),
     ("gas: linear solvers", r"GAMG|Smoother|lduMatrix|PCG|PBiCG|DIC|DILU|Agglomeration|lduAddressing"),
