@@ -52,6 +52,7 @@ T_FROM = 0.2        # [s] of gas: statistics after the packed start and the firs
 # name: DEM dt [s], couplingInterval, cells in height (4 mm: 200), voidage, k_n [N/m], extra
 SETTINGS = {
     "ref":            (1e-6, 100, 200, "divided", 800, ""),
+    "dt2e-6":         (2e-6, 50, 200, "divided", 800, ""),
     "dt5e-6":         (5e-6, 20, 200, "divided", 800, ""),
     "dt5e-6_cfd2e-4": (5e-6, 40, 200, "divided", 800, ""),
     "dt5e-6_cfd5e-4": (5e-6, 100, 200, "divided", 800, ""),
@@ -61,6 +62,8 @@ SETTINGS = {
     "cells8mm":       (1e-5, 20, 100, "divided", 640, ""),
     "centre":         (1e-5, 20, 200, "centre", 640, ""),
     "noise":          (1e-5, 20, 200, "divided", 640, "sort"),
+    # the default with the pressure solved to 1e-6 instead of 1e-8 (the gas lever at np 2)
+    "ptol1e-6":       (1e-5, 20, 200, "divided", 640, "ptol1e-6"),
     # the default again, in a later session with --previous: the cost anchor of that
     # session's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
     # 0.2 mm, orders the pair sums differently)
@@ -105,6 +108,13 @@ def prepare(name, work, tgas, settled_root):
                     "variable mu               index 0.3\n" % (kn, damping(kn)))
         if extra == "sort":
             f.write("atom_modify sort 500 0.0   # another order of the atoms: a round-off realisation\n")
+    if extra.startswith("ptol"):
+        # the pressure's final tolerance (the p dictionary's 'tolerance 1e-8', which pFinal takes)
+        fv = os.path.join(run, "system", "fvSolution")
+        text, n = re.subn(r"(?m)^(\s*tolerance\s+)1e-8;", r"\g<1>%s;" % extra[4:], open(fv).read(), count=1)
+        if n != 1:
+            raise SystemExit(f"{name}: no 'tolerance 1e-8' in {fv}")
+        open(fv, "w").write(text)
     return run
 
 
