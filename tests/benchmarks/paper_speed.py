@@ -105,8 +105,13 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
     par = os.path.join(run, "DEM", "run-parameters.liggghts")
     text = re.sub(r"(?m)^variable restart .*$", f"variable restart          string {restart}", open(par).read())
     if s.kn:
-        text += ("variable kn               index %g\nvariable gn               index %.6g\n"
-                 "variable mu               index 0.3\n" % (s.kn, damping(s.kn)))
+        # k_n, its damping (restitution 0.9) and the friction: the values of the lines the
+        # case's Allrun wrote are replaced ('index' variables keep their first definition, so
+        # a line appended after them would be ignored; the build before wrote k_n 800)
+        for var, val in (("kn", "%g" % s.kn), ("gn", "%.6g" % damping(s.kn)), ("mu", "0.3")):
+            text, n = re.subn(r"(?m)^(variable %s\s+index )\S+$" % var, r"\g<1>%s" % val, text)
+            if n == 0:
+                text += "variable %-17s index %s\n" % (var, val)
     open(par, "w").write(text)
     if edit_dem:
         # a lever: a function of DEM/in.fluidize's text, or (file in the run folder, function)
@@ -330,7 +335,7 @@ def lever_study(work, build, restart, s, repeats, only):
 # the setting the speed-versus-error study chose (tests/benchmarks/speed_vs_error.py,
 # docs/performance.md), and the paper's own step
 CHOSEN = dict(dt=1e-5, ci=20, kn=640.0)
-REFERENCE = dict(dt=1e-6, ci=100, kn=None)
+REFERENCE = dict(dt=1e-6, ci=100, kn=800.0)
 
 
 def speed_study(work, builds, restart, repeats):

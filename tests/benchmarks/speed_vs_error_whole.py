@@ -42,7 +42,6 @@ ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dir
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.post.plots import read_csv          # noqa: E402
 from cfddem.post.report import mixing_time      # noqa: E402
-from cfddem.case.parameters import contact      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from speed_vs_error import set_entry            # noqa: E402
 from mesh_independence import pressure          # noqa: E402
@@ -75,11 +74,6 @@ BUDGET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_er
           "mixing_time_err": 0.20}
 
 
-def damping(kn):
-    """gamma_n [1/s] of the paper's spheres (restitution 0.9) with stiffness kn"""
-    return contact({"particleDiameter": 1e-3, "particleDensity": 2500.0, "normalStiffness": kn})[1]
-
-
 def sh(cmd, cwd, log):
     with open(log, "w") as out:
         return subprocess.run(["bash", "-c", f". {ROOT}/etc/cfddem.sh; {cmd}"], cwd=cwd,
@@ -95,17 +89,19 @@ def prepare(name, work, tgas, settled_root):
     cp = os.path.join(top, "caseParameters")
     set_entry(cp, "gasTime", "%g" % tgas)
     set_entry(cp, "cells", "(16 2 %d)" % nz)
+    # the stiffness through the case's own entry: its Allrun writes k_n and the damping of the
+    # restitution into run-parameters ('index' variables: a line appended after them is ignored)
+    set_entry(cp, "normalStiffness", "%g" % kn)
     if sh(f"BED_SETTLED_ROOT={settled_root} ./Allrun --prepare --dt {dt:g} --ci {ci}", top,
           os.path.join(top, "prepare.log")) != 0:
         raise SystemExit(f"{name}: preparing failed, see {top}/prepare.log")
     run = os.path.join(top, "run", "dry")
     set_entry(os.path.join(run, "constant/couplingProperties"), "voidage", voidage)
     par = os.path.join(run, "DEM", "run-parameters.liggghts")
+    text = open(par).read()
+    if not re.search(r"(?m)^variable kn\s+index %g$" % kn, text):
+        raise SystemExit(f"{name}: {par} does not set k_n = {kn:g} N/m")
     with open(par, "a") as f:
-        if kn != 800:
-            # the settled bed (k_n 800) is read with the softer spring of this setting
-            f.write("variable kn               index %g\nvariable gn               index %.6g\n"
-                    "variable mu               index 0.3\n" % (kn, damping(kn)))
         if extra == "sort":
             f.write("atom_modify sort 500 0.0   # another order of the atoms: a round-off realisation\n")
     if extra.startswith("ptol"):
