@@ -60,13 +60,25 @@ BUBBLING = [
     ("c18_l1d", (24, 1, 82), 1.0 * D),
     # a second realisation of the default: another insertion seed, so another settled bed
     ("c29_l1d_s2", (15, 1, 50), 1.0 * D, 32452843),
+    # coarse cells, 4.6 d (5.5 x 10 x 5.6 mm): the upper end of the range
+    ("c46_off", (8, 1, 27), None), ("c46_l1d", (8, 1, 27), 1.0 * D),
 ]
 
 
-def make(folder):
+def selected(only):
+    """the study's runs, or those named in `only` (comma-separated)"""
+    names = [n for n in (only or "").split(",") if n]
+    unknown = sorted(set(names) - {b[0] for b in BUBBLING})
+    if unknown:
+        raise SystemExit(f"mesh_independence: --only: unknown run(s) {unknown}; known: {[b[0] for b in BUBBLING]}")
+    return [b for b in BUBBLING if not names or b[0] in names]
+
+
+def make(folder, only=None):
     os.makedirs(folder, exist_ok=True)
     base = open(os.path.join(HERE, "caseParameters")).read()
-    for name, cells, smooth, *seed in BUBBLING:
+    runs = selected(only)
+    for name, cells, smooth, *seed in runs:
         case = os.path.join(folder, name)
         shutil.rmtree(case, ignore_errors=True)
         shutil.copytree(os.path.join(ROOT, "cases", "quickstart"), case,
@@ -77,11 +89,11 @@ def make(folder):
         txt += f"smoothingLength {smooth or 0:g};\n"
         open(os.path.join(case, "caseParameters"), "w").write(txt)
         open(os.path.join(case, "seed"), "w").write(str(seed[0]) if seed else "")
-    print(f"mesh_independence: {len(BUBBLING)} cases in {folder}")
+    print(f"mesh_independence: {len(runs)} cases in {folder}")
 
 
-def run(folder):
-    make(folder)
+def run(folder, only=None):
+    make(folder, only)
     env = dict(os.environ)
 
     def one(name):
@@ -93,7 +105,7 @@ def run(folder):
         with open(os.path.join(folder, name + ".log"), "w") as log:
             return subprocess.Popen(["nice", "-n", "10", "./Allrun", "--only", "dry"], cwd=case, env=e,
                                     stdout=log, stderr=subprocess.STDOUT)
-    todo = [b[0] for b in BUBBLING]
+    todo = [b[0] for b in selected(only)]
     running = []
     while todo or running:
         while todo and len(running) < 2:
@@ -205,11 +217,15 @@ def main(argv=None):
     ap.add_argument("--paper-window", nargs=2, type=float, default=(0.2, 1.0), metavar=("T0", "T1"),
                     help="gas-time window of the paper-bed runs [s] (default 0.2 1.0)")
     ap.add_argument("--out", default=HERE)
+    ap.add_argument("--only", default="", help="--make/--run: comma-separated runs of the study")
+    ap.add_argument("--previous", help="an earlier mesh-independence.csv: its rows stand for the runs not in "
+                    "FOLDER (their figures are not redrawn: the bubbling-bed figure goes to --figure)")
+    ap.add_argument("--figure", default="bubbling-bed.png", help="the bubbling-bed figure's file name")
     a = ap.parse_args(argv)
     if a.make:
-        return make(a.folder)
+        return make(a.folder, a.only)
     if a.run:
-        return run(a.folder)
+        return run(a.folder, a.only)
 
     rows, curves = [], {}
     for name, cells, smooth, *seed in BUBBLING:
@@ -256,6 +272,21 @@ def main(argv=None):
             rows.append(m)
             curves[name] = c
             print(f"{name:12s} " + " ".join(f"{k} {v:.4g}" for k, v in m.items() if isinstance(v, float)), flush=True)
+    if a.previous:
+        have = {r["run"] for r in rows}
+        with open(a.previous) as f:
+            for r in csv.DictReader(f):
+                if r["run"] in have:
+                    continue
+                row = {}
+                for k, v in r.items():
+                    try:
+                        row[k] = float(v) if k not in ("bed", "run") else v
+                    except ValueError:
+                        row[k] = v
+                row["realisation"] = int(row.get("realisation") or 1)
+                rows.append(row)
+                print(f"{r['run']:12s} from {a.previous}")
     if not rows:
         raise SystemExit("mesh_independence: no runs found")
     os.makedirs(a.out, exist_ok=True)
@@ -266,10 +297,12 @@ def main(argv=None):
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    figures(rows, curves, a.out)
+    figures(rows, curves, a.out, a.figure)
 
 
-def figures(rows, curves, out):
+def figures(rows, curves, out, name="bubbling-bed.png"):
+    """the bubbling bed's figure (the profiles of the runs measured now) and, when every
+    paper-bed run was measured now, the paper bed's"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -299,6 +332,8 @@ def figures(rows, curves, out):
         ax.set_xlabel("cell size / particle diameter")
         ax.legend(fontsize=8)
     for r in sorted(bub, key=lambda r: (r["smoothing_d"], r["cell_over_d"])):
+        if r["run"] not in curves:
+            continue
         c = curves[r["run"]]
         st = styles.get(r["smoothing_d"], {})
         kw = dict(ls=["--", "-", ":"][[0.0, 1.0, 2.5].index(r["smoothing_d"])] if r["smoothing_d"] in (0.0, 1.0, 2.5) else "-",
@@ -314,7 +349,7 @@ def figures(rows, curves, out):
         ax.set_xlabel("x [mm]")
     axs[1, 2].legend(fontsize=6)
     paper = [r for r in rows if r["bed"] == "paper"]
-    if paper:
+    if paper and all(r["run"] in curves for r in paper):
         pf, pa = plt.subplots(1, 3, figsize=(13, 3.8))
         for r in paper:
             c = curves[r["run"]]
@@ -364,8 +399,8 @@ def figures(rows, curves, out):
     fig.suptitle(f"Pseudo-2D bubbling bed (1.2 mm, 1000 kg/m3, 44 x 10 mm, 0.6 m/s), time averages over "
                  f"{WINDOW[0]}-{WINDOW[1]} s of gas", fontsize=10)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "bubbling-bed.png"), dpi=110)
-    print(f"mesh_independence: {os.path.join(out, 'bubbling-bed.png')}")
+    fig.savefig(os.path.join(out, name), dpi=110)
+    print(f"mesh_independence: {os.path.join(out, name)}")
 
 
 if __name__ == "__main__":
