@@ -28,6 +28,7 @@ Cost: the CPU time of the solver process (ExecutionTime) per simulated second, w
 Writes tests/benchmarks/results/speed-vs-error-paper.csv and speed-vs-error-paper.png.
 """
 import csv
+import json
 import math
 import os
 import re
@@ -92,6 +93,13 @@ def prepare(name, work, tgas, settled_root):
     # the stiffness through the case's own entry: its Allrun writes k_n and the damping of the
     # restitution into run-parameters ('index' variables: a line appended after them is ignored)
     set_entry(cp, "normalStiffness", "%g" % kn)
+    # the steps in the case's own entries too: its Allrun checks them (10 steps per collision)
+    # before --dt applies; a stiffer spring than the default settles at 5e-6 s (another settled
+    # bed, shared by the settings of that spring)
+    set_entry(cp, "demTimeStep", "%g" % dt)
+    set_entry(cp, "couplingInterval", "%d" % ci)
+    if kn > 640:
+        set_entry(cp, "settleTimeStep", "5e-6")
     if sh(f"BED_SETTLED_ROOT={settled_root} ./Allrun --prepare --dt {dt:g} --ci {ci}", top,
           os.path.join(top, "prepare.log")) != 0:
         raise SystemExit(f"{name}: preparing failed, see {top}/prepare.log")
@@ -125,10 +133,15 @@ def run_one(name, run):
 
 
 def monitor(run, dt):
-    """the particle dumps as postProcessing/particles.csv (Lacey index, bed height)"""
+    """the particle dumps as postProcessing/particles.csv (Lacey index, bed height), on the
+    gas time of the run's own settling (its time and step, inputs.json)"""
     col = 0.8 - 25000 * math.pi * 1e-9 / 6 / (0.064 * 0.008)
-    cmd = [PY, os.path.join(ROOT, "tools/cfddem/post/monitor.py"), run, "--t-start", "0.5", "--step0", "100000",
-           "--dt", "%g" % dt, "--t-gas", "0.5", "--t-end", "10", "--block", "0.008", "0.008", "0.008",
+    inp = json.load(open(os.path.join(run, "inputs.json")))
+    t_settle = float(inp["settleTime"])
+    step0 = round(t_settle / float(inp["settleTimeStep"]))
+    cmd = [PY, os.path.join(ROOT, "tools/cfddem/post/monitor.py"), run, "--t-start", "%g" % t_settle,
+           "--step0", str(step0), "--dt", "%g" % dt, "--t-gas", "%g" % t_settle, "--t-end", "10",
+           "--block", "0.008", "0.008", "0.008",
            "--box", "0", "0.064", "0", "0.008", "0", "0.8", "--gas-column", str(col),
            "--density", "2500", "--rho-gas", "1.205"]
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -156,7 +169,7 @@ def statistics(name, run, t_end):
         return row
     monitor(run, dt)
     d = read_csv(os.path.join(run, "postProcessing", "particles.csv"))
-    tg = d["t"] - 0.5
+    tg = d["t"] - float(json.load(open(os.path.join(run, "inputs.json")))["settleTime"])
     sel = (tg >= T_FROM - 1e-9) & (tg <= t_end + 1e-9)
     # the bed's pressure drop: rho p at the inlet less the gas column
     dp, dp_std, f_dom = pressure(run, 1.205, (T_FROM, t_end))[:3]
