@@ -59,7 +59,7 @@ def sh(cmd, cwd, build_root, build, logfile=None, check=True):
 
 def set_entry(path, key, value):
     s = open(path).read()
-    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, s)
+    s2, n = re.subn(r"(?m)^([ \t]*%s[ \t]+)[^;\n]*;" % re.escape(key), r"\g<1>%s;" % value, s)
     if n == 0:
         raise SystemExit(f"{path}: no entry '{key}'")
     open(path, "w").write(s2)

@@ -84,7 +84,7 @@ def dump_times(env):
 
 def set_entry(path, key, value):
     s = open(path).read()
-    s2, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, s)
+    s2, n = re.subn(r"(?m)^([ \t]*%s[ \t]+)[^;\n]*;" % re.escape(key), r"\g<1>%s;" % value, s)
     if n == 0:
         raise SystemExit("%s: no entry %s" % (path, key))
     open(path, "w").write(s2)

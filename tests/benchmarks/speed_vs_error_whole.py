@@ -69,7 +69,8 @@ SETTINGS = {
     # 0.2 mm, orders the pair sums differently)
     "anchor":         (1e-5, 20, 200, "divided", 640, "anchor"),
 }
-NOISE_OF = "dt1e-5_cfd2e-4"     # the setting the second realisation repeats
+NOISE_OF = "dt1e-5_cfd2e-4"     # the setting the second realisation repeats (the default)
+COST_NOISE = 0.05               # costs closer than this are not told apart
 # the error budget (the statistics a study reports; the noise floor is printed beside)
 BUDGET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_err": 0.30,
           "mixing_time_err": 0.20}
@@ -280,6 +281,14 @@ def main(a):
     ok = [r for r in rows if r["status"] == "ok" and r["setting"] not in ("ref", "noise", "anchor")]
     within = [r for r in ok if r["within_budget"]]
     best = max(within, key=lambda r: r["speedup_vs_ref"]) if within else None
+    # a setting less than COST_NOISE faster than the default is not measurably faster: the
+    # default stays (the spread of repeated timings of one run, docs/performance.md)
+    default = next((r for r in within if r["setting"] == NOISE_OF), None)
+    if best and default and best is not default and best["speedup_vs_ref"] < (1 + COST_NOISE) * default["speedup_vs_ref"]:
+        print("%s is %.1f %% cheaper than the default %s, within the timing noise (%g %%): the default stays"
+              % (best["setting"], 100 * (best["speedup_vs_ref"] / default["speedup_vs_ref"] - 1), NOISE_OF,
+                 100 * COST_NOISE))
+        best = default
     plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper.png"))
     print("wrote " + path)
     if floor:
