@@ -199,6 +199,8 @@ def read_previous(path):
                 continue
             row = {}
             for k, v in r.items():
+                if v == "":
+                    continue            # not measured (the column of another session)
                 try:
                     row[k] = float(v)
                 except (TypeError, ValueError):
