@@ -312,9 +312,10 @@ def plot(rows, floor, tgas, path):
             if r["status"] != "ok" or r["setting"] == "ref":
                 continue
             cost = r.get("cpu_s_per_sim_s_ref_session", r["cpu_s_per_sim_s"])
-            ax.scatter(cost, max(r[key], 1e-4), marker="x" if r["setting"] in ("noise", "anchor") else "o",
+            y = max(r[key], 1.2e-3)     # an error of 0 (the same mixing time) on the axis
+            ax.scatter(cost, y, marker="x" if r["setting"] in ("noise", "anchor") else "o",
                        color="C1" if r["within_budget"] else "C0")
-            ax.annotate(r["setting"], (cost, max(r[key], 1e-4)), fontsize=7)
+            ax.annotate(r["setting"], (cost, y), fontsize=7)
         ax.axhline(BUDGET[key], color="r", ls="--", lw=0.8, label="budget")
         if floor:
             ax.axhline(max(floor[key], 1e-4), color="grey", ls=":", lw=0.8, label="noise floor")
@@ -324,13 +325,14 @@ def plot(rows, floor, tgas, path):
         ax.set_xscale("log")
         ax.set_ylim(1e-3, 1.0)
         ax.set_xlim(200, 2e4)
-        ax.set_xlabel("CPU s per simulated s (whole run; a later session's scaled by its default)")
+        ax.set_xlabel("CPU s per simulated s (whole run)")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
     fig.suptitle("speed vs error over a whole run of the paper's dry bed (%g s of gas, statistics from %g s; "
                  "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); orange: within the budget, x: second "
-                 "realisation" % (tgas, T_FROM), fontsize=8)
+                 "realisation; the costs of a later session are scaled by its run of the default" % (tgas, T_FROM),
+                 fontsize=8)
     notes = ["%s: %s (%.2f s of gas reached)" % (r["setting"], r["status"], r["gas_time_reached"])
              for r in rows if r["status"] != "ok"]
     if notes:
