@@ -1,9 +1,12 @@
 # Coupling-layer tests (ctest -L coupling).  couplingDriver runs the coupling
-# library without the gas solver (fixed U, p); the case tests need cfdDemFoam.
-add_executable(couplingDriver ${CMAKE_CURRENT_SOURCE_DIR}/driver/couplingDriver.C)
-target_link_libraries(couplingDriver PRIVATE cfddem_coupling)
-openfoam_target(couplingDriver SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
-set_target_properties(couplingDriver PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
+# library without the gas solver (fixed U, p); tetWeightsCheck and guardOverlapCheck
+# compare a piece of it with an independent computation; the case tests need cfdDemFoam.
+foreach(_app couplingDriver tetWeightsCheck guardOverlapCheck)
+    add_executable(${_app} ${CMAKE_CURRENT_SOURCE_DIR}/driver/${_app}.C)
+    target_link_libraries(${_app} PRIVATE cfddem_coupling)
+    openfoam_target(${_app} SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
+    set_target_properties(${_app} PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
+endforeach()
 
 set(_py /usr/bin/python3)
 set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
@@ -58,16 +61,8 @@ cfddem_add_test(coupling_fluidization_np2 LABEL coupling long TIMEOUT 1800 PROCE
 # tetWeights (each cell's tetrahedra cached) against OpenFOAM's cellPointWeight and
 # interpolationCellPoint, to the bit, on a skewed mesh with warped faces: inside, on the faces
 # and outside the cell (the nearest-tetrahedron fallback)
-add_executable(tetWeightsCheck ${CMAKE_CURRENT_SOURCE_DIR}/driver/tetWeightsCheck.C)
-target_link_libraries(tetWeightsCheck PRIVATE cfddem_coupling)
-openfoam_target(tetWeightsCheck SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
-set_target_properties(tetWeightsCheck PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
 cfddem_add_test(coupling_tet_weights LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_tet_weights.py)
 # the guard's binned overlap search against a search over all pairs: value and pair, exactly
-add_executable(guardOverlapCheck ${CMAKE_CURRENT_SOURCE_DIR}/driver/guardOverlapCheck.C)
-target_link_libraries(guardOverlapCheck PRIVATE cfddem_coupling)
-openfoam_target(guardOverlapCheck SOURCES_OF finiteVolume meshTools LIBS finiteVolume meshTools)
-set_target_properties(guardOverlapCheck PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib;/usr/lib")
 cfddem_add_test(coupling_guard_overlap LABEL coupling TIMEOUT 120
     COMMAND ${_py} ${_dir}/test_guard_overlap.py)
