@@ -1,8 +1,8 @@
 #include "couplingGuard.H"
-#include <utility>
 #include "fvcSurfaceIntegrate.H"
 #include "surfaceInterpolate.H"
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 const char* const Foam::cfdDem::couplingGuard::quantityNames[] =

@@ -34,6 +34,8 @@ import time
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.case.parameters import contact      # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from speed_vs_error import set_entry            # noqa: E402
 
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
@@ -55,14 +57,6 @@ def sh(cmd, cwd, build_root, build, logfile=None, check=True):
         raise SystemExit(f"paper_speed: '{cmd}' in {cwd} failed (exit {r.returncode})"
                          + (f", see {logfile}" if logfile else ""))
     return r.returncode
-
-
-def set_entry(path, key, value):
-    s = open(path).read()
-    s2, n = re.subn(r"(?m)^([ \t]*%s[ \t]+)[^;\n]*;" % re.escape(key), r"\g<1>%s;" % value, s)
-    if n == 0:
-        raise SystemExit(f"{path}: no entry '{key}'")
-    open(path, "w").write(s2)
 
 
 def damping(kn):
