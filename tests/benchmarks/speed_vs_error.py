@@ -170,7 +170,7 @@ def main():
     ap.add_argument("--whole", action="store_true",
                     help="the paper's bed over a whole run (speed_vs_error_whole.py): --tgas, --only, --jobs, --work")
     ap.add_argument("--keep", action="store_true", help="--whole: keep the runs already in --work (finished or stopped)")
-    ap.add_argument("--previous", default=None, help="--whole: an earlier session's speed-vs-error-paper.csv whose "
+    ap.add_argument("--previous", default=None, help="--whole: an earlier campaign's speed-vs-error-paper.csv whose "
                     "rows stand for the settings not run now (costs scaled by the default, run again)")
     a = ap.parse_args()
     if a.whole:

@@ -4,10 +4,10 @@
     speed_vs_error.py --whole [--tgas 1.2] [--jobs 2] [--only ref,dt5e-6,...] [--work DIR] [--keep]
                           [--previous CSV]
     (--keep: a setting whose run folder in --work has a log is analysed as it is, not run;
-     --previous: the settings of an earlier session's CSV that are not in --only and have no
-     run folder keep their row; the default is run again ("anchor") and this session's CPU
-     times are scaled by the ratio of its two costs, so that costs from machines of
-     different load compare)
+     --previous: the settings of an earlier campaign's CSV (its runs, made on another machine
+     or at another time) that are not in --only and have no run folder keep their row; the
+     default is run again ("anchor") and this campaign's CPU times are scaled by the ratio of
+     its two costs, so that costs from machines of different load compare)
 
 Every setting is the case cases/fluidized-bed-dry made by its own Allrun (--prepare
 --dt --ci), from the same settled bed, run for tgas s of gas from the settled bed: the
@@ -64,8 +64,8 @@ SETTINGS = {
     "noise":          (1e-5, 20, 200, "divided", 640, "sort"),
     # the default with the pressure solved to 1e-6 instead of 1e-8 (the gas lever at np 2)
     "ptol1e-6":       (1e-5, 20, 200, "divided", 640, "ptol1e-6"),
-    # the default again, in a later session with --previous: the cost anchor of that
-    # session's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
+    # the default again, in a later campaign with --previous: the cost anchor of that
+    # campaign's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
     # 0.2 mm, orders the pair sums differently)
     "anchor":         (1e-5, 20, 200, "divided", 640, "anchor"),
 }
@@ -190,8 +190,12 @@ def errors(row, ref):
                 dp_frequency_err=rel("dp_frequency_Hz"))
 
 
+# the columns' earlier names
+RENAMED = {"session": "campaign", "cpu_s_per_sim_s_ref_session": "cpu_s_per_sim_s_ref_campaign"}
+
+
 def read_previous(path):
-    """{setting: row} of an earlier session's CSV (the floor rows left out), numbers as floats"""
+    """{setting: row} of an earlier campaign's CSV (the floor rows left out), numbers as floats"""
     rows = {}
     with open(path) as f:
         for r in csv.DictReader(f):
@@ -200,13 +204,14 @@ def read_previous(path):
             row = {}
             for k, v in r.items():
                 if v == "":
-                    continue            # not measured (the column of another session)
+                    continue            # not measured (the column of another campaign)
+                k = RENAMED.get(k, k)
                 try:
                     row[k] = float(v)
                 except (TypeError, ValueError):
                     row[k] = v
             row["within_budget"] = r.get("within_budget") == "True"
-            row["session"] = "earlier"
+            row["campaign"] = "earlier"
             rows[r["setting"]] = row
     return rows
 
@@ -216,8 +221,8 @@ def main(a):
     work = a.work or os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "speed-vs-error-whole")
     os.makedirs(work, exist_ok=True)
     settled = os.path.join(work, "settled")
-    # --previous CSV: the settings not run here keep an earlier session's row (statistics and
-    # cost); this session's costs are scaled by the default measured again here ("anchor")
+    # --previous CSV: the settings not run here keep an earlier campaign's row (statistics and
+    # cost); this campaign's costs are scaled by the default measured again here ("anchor")
     previous = read_previous(a.previous) if a.previous else {}
     names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
     for n in ("ref", NOISE_OF, "noise") + (("anchor",) if previous else ()):
@@ -240,30 +245,30 @@ def main(a):
         for n in pool.map(lambda x: run_one(*x), todo):
             print(f"  {n:16s} done", flush=True)
     rows = [earlier[n] if n in earlier else dict(statistics(n, os.path.join(work, n, "run", "dry"), tgas),
-                                                  session="this") for n in names]
+                                                  campaign="this") for n in names]
     ref = next(r for r in rows if r["setting"] == "ref")
     if ref["status"] != "ok":
         raise SystemExit("the reference run did not finish: " + ref["status"])
-    # this session's CPU times in the units of the reference's session
+    # this campaign's CPU times in the units of the reference's campaign
     scale = 1.0
     anchor = next((r for r in rows if r["setting"] == "anchor"), None)
-    if ref["session"] == "earlier" and any(r["session"] == "this" for r in rows):
+    if ref["campaign"] == "earlier" and any(r["campaign"] == "this" for r in rows):
         if not (anchor and anchor["status"] == "ok" and NOISE_OF in earlier):
             raise SystemExit("--previous: the anchor (the default run again) did not finish: cannot compare costs")
         scale = earlier[NOISE_OF]["cpu_s_per_sim_s"] / anchor["cpu_s_per_sim_s"]
     for r in rows:
-        if r["session"] == "this":
-            r["cpu_s_per_sim_s_ref_session"] = r["cpu_s_per_sim_s"] * scale
+        if r["campaign"] == "this":
+            r["cpu_s_per_sim_s_ref_campaign"] = r["cpu_s_per_sim_s"] * scale
         if r["status"] == "ok":
             r.update(errors(r, ref))
-            r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r.get("cpu_s_per_sim_s_ref_session", r["cpu_s_per_sim_s"])
+            r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])
             r["within_budget"] = all(r[k] <= v for k, v in BUDGET.items())
     base = next(r for r in rows if r["setting"] == NOISE_OF)
     noise = next(r for r in rows if r["setting"] == "noise")
     floor = errors(noise, base) if noise["status"] == "ok" and base["status"] == "ok" else {}
     floor3 = errors(anchor, base) if anchor and anchor["status"] == "ok" and base["status"] == "ok" else {}
-    keys = ["setting", "status", "session", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage",
-            "normal_stiffness", "realisation", "gas_time_reached", "cpu_s_per_sim_s", "cpu_s_per_sim_s_ref_session",
+    keys = ["setting", "status", "campaign", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage",
+            "normal_stiffness", "realisation", "gas_time_reached", "cpu_s_per_sim_s", "cpu_s_per_sim_s_ref_campaign",
             "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
             "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
             "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err", "within_budget"]
@@ -311,7 +316,7 @@ def plot(rows, floor, tgas, path):
         for r in rows:
             if r["status"] != "ok" or r["setting"] == "ref":
                 continue
-            cost = r.get("cpu_s_per_sim_s_ref_session", r["cpu_s_per_sim_s"])
+            cost = r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])
             y = max(r[key], 1.2e-3)     # an error of 0 (the same mixing time) on the axis
             ax.scatter(cost, y, marker="x" if r["setting"] in ("noise", "anchor") else "o",
                        color="C1" if r["within_budget"] else "C0")
@@ -331,7 +336,7 @@ def plot(rows, floor, tgas, path):
         ax.legend(fontsize=7)
     fig.suptitle("speed vs error over a whole run of the paper's dry bed (%g s of gas, statistics from %g s; "
                  "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); orange: within the budget, x: second "
-                 "realisation; the costs of a later session are scaled by its run of the default" % (tgas, T_FROM),
+                 "realisation; the costs of a later campaign are scaled by its run of the default" % (tgas, T_FROM),
                  fontsize=8)
     notes = ["%s: %s (%.2f s of gas reached)" % (r["setting"], r["status"], r["gas_time_reached"])
              for r in rows if r["status"] != "ok"]
