@@ -35,7 +35,7 @@ ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dir
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.case.parameters import contact      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import set_entry            # noqa: E402
+from speed_vs_error import set_entry, with_pressure_tolerance   # noqa: E402
 
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
@@ -265,7 +265,7 @@ def _p_solver(entries):
 
 
 def _p_tolerance(tol):
-    return ("system/fvSolution", lambda t: re.sub(r"(?m)^(\s*tolerance\s+)1e-8;", r"\g<1>%g;" % tol, t, count=1))
+    return ("system/fvSolution", lambda t: with_pressure_tolerance(t, "%g" % tol))
 
 
 LEVERS = {

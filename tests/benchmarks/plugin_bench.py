@@ -192,7 +192,7 @@ def plot(rates, all_rates, path):
     names = ["dry", "mikami", "mikami_dry_walls", "easo"]
     fig, ax = plt.subplots(figsize=(5.5, 3.4))
     x = range(len(names))
-    bars = ax.bar(x, [rates[n] / 1e6 for n in names], color=["0.6", "tab:blue", "tab:cyan", "tab:orange"],
+    ax.bar(x, [rates[n] / 1e6 for n in names], color=["0.6", "tab:blue", "tab:cyan", "tab:orange"],
                   label="best repeat")
     for k, n in enumerate(names):
         ax.plot([k] * len(all_rates[n]), [v / 1e6 for v in all_rates[n]], "k.", ms=4,

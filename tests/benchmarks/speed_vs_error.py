@@ -90,6 +90,15 @@ def set_entry(path, key, value):
     open(path, "w").write(s2)
 
 
+def with_pressure_tolerance(text, tol, where="system/fvSolution"):
+    """fvSolution's text with the pressure's final tolerance `tol` (the p dictionary's
+    'tolerance 1e-8', which pFinal takes)"""
+    new, n = re.subn(r"(?m)^(\s*tolerance\s+)1e-8;", r"\g<1>%s;" % tol, text, count=1)
+    if n != 1:
+        raise SystemExit(f"{where}: no 'tolerance 1e-8' (the pressure's) to change")
+    return new
+
+
 def prepare(name, setting, case, work, env, tgas):
     """The run folder of one setting: bed_prepare (cases/common/bedcase.sh) writes the
     DEM dt, couplingInterval, CFD step and dump intervals from BED_DT, BED_CI, BED_DUMP,

@@ -44,7 +44,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.post.plots import read_csv          # noqa: E402
 from cfddem.post.report import mixing_time      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import set_entry            # noqa: E402
+from speed_vs_error import set_entry, with_pressure_tolerance   # noqa: E402
 from mesh_independence import pressure          # noqa: E402
 
 PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
@@ -116,9 +116,7 @@ def prepare(name, work, tgas, settled_root):
     if extra.startswith("ptol"):
         # the pressure's final tolerance (the p dictionary's 'tolerance 1e-8', which pFinal takes)
         fv = os.path.join(run, "system", "fvSolution")
-        text, n = re.subn(r"(?m)^(\s*tolerance\s+)1e-8;", r"\g<1>%s;" % extra[4:], open(fv).read(), count=1)
-        if n != 1:
-            raise SystemExit(f"{name}: no 'tolerance 1e-8' in {fv}")
+        text = with_pressure_tolerance(open(fv).read(), extra[4:], fv)
         open(fv, "w").write(text)
     return run
 
