@@ -101,7 +101,7 @@ if nprocs == 1:
                 coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre",
                               alphaMin=0.01, smoothingLength=ell))
     dem = ck.dem_header((0, 0, 0), (L, L, L), dt, N, gravity=False)
-    dem += f"""create_atoms 1 single 0.021 0.021 0.021 units box
+    dem += """create_atoms 1 single 0.021 0.021 0.021 units box
 set group all diameter 0.001 density 2500
 """
     ck.write(f"{case}/in.liggghts", dem)

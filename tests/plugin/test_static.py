@@ -6,7 +6,6 @@ touched gets no force, with hysteresis off it does.
 
 usage: test_static.py pp|pw
 """
-import math
 import sys
 
 import liggghts_run as L

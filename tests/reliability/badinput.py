@@ -152,9 +152,9 @@ TABLE = [
     ("Ksl with wrong dimensions", False, sub("0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"), "Ksl", r"expected \[1 -3 -1 0 0 0 0\]"),
     # the CFD mesh must contain the DEM domain
     ("DEM domain larger than the CFD mesh", False,
-     sub(DEM, f"region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 0 0.04"), DEM, r"DEM domain .* not inside the CFD mesh"),
+     sub(DEM, "region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 0 0.04"), DEM, r"DEM domain .* not inside the CFD mesh"),
     ("particles outside the CFD mesh at start", False,
-     both(sub(DEM, f"region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 -0.01 0.02"),
+     both(sub(DEM, "region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 -0.01 0.02"),
           sub(DEM, "region pts block 0.001 0.009 0.001 0.009 0.001 0.009", "region pts block 0.001 0.009 0.001 0.009 -0.009 0.009")),
      DEM, r"DEM domain .* not inside the CFD mesh|outside the CFD mesh at start"),
     # Mikami liquid-bridge properties

@@ -26,8 +26,8 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rcase import (ck, chk, column, lattice, solve, time_dirs, fields_finite, outcome,
-                   guard_message, thermo, continue_case, set_end)
+from rcase import (ck, chk, column, lattice, solve, time_dirs, outcome, thermo, continue_case,
+                   set_end)
 
 which = sys.argv[1]
 work = ck.work_dir("guard-" + which)

@@ -12,7 +12,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rcase import ck, chk, TIMEOUT, column, lattice, solve, time_dirs, fields_finite, outcome, atoms_in_log
+from rcase import ck, chk, column, lattice, solve, time_dirs, fields_finite, outcome, atoms_in_log
 
 RHO_P_MASS = 2500 * math.pi * 0.001 ** 3 / 6     # mass of a 1 mm glass sphere [kg]
 

@@ -26,7 +26,6 @@ checkpoint still continues to the same result.
 import os
 import re
 import shutil
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "tools"))

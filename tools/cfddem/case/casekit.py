@@ -384,7 +384,7 @@ functions
         return
     dem = dem_header((0, 0, 0), (Lx, Ly, H), dt, interval, pre=pre, extra=walls)
     nsettle = round(settle / dt)
-    dem += insert_and_settle(N, Lx, Ly, seed, nsettle) + f"""velocity all set 0. 0. 0.
+    dem += insert_and_settle(N, Lx, Ly, seed, nsettle) + """velocity all set 0. 0. 0.
 write_dump all custom DEM/settled.dump id x y z radius
 """ + bed_monitor(interval, frozen, computes=False) + (bed_force_monitor(interval, periodic) if forces else "")
     write(f"{case}/DEM/in.liggghts", dem)
@@ -396,7 +396,7 @@ write_dump all custom DEM/settled.dump id x y z radius
 def _bed_planes(Lx, Ly, H, periodic):
     planes = ("zplane 0.0", f"zplane {H}")
     if not periodic:
-        planes = (f"xplane 0.0", f"xplane {Lx}", "yplane 0.0", f"yplane {Ly}") + planes
+        planes = ("xplane 0.0", f"xplane {Lx}", "yplane 0.0", f"yplane {Ly}") + planes
     return planes
 
 

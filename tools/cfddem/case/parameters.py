@@ -202,7 +202,7 @@ def steps(p, key, dt=None):
 
 
 def _consistency(p):
-    E, path = p["_entries"], p["_path"]
+    E = p["_entries"]
     lx, ly, lz = p["bedSize"]
     d, N = p["particleDiameter"], p["nParticles"]
     vp = math.pi * d ** 3 / 6
