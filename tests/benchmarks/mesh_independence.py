@@ -256,9 +256,13 @@ SCATTERED = ("alpha_s_16.4mm_wall_minus_centre", "alpha_s_31.2mm_wall_minus_cent
 def subwindow_scatter(run_dir, window, n=SUBWINDOWS):
     """the standard deviation over the window's n equal parts of each SCATTERED statistic
     (`<name>_subwindow_std`), and the parts' length"""
-    edges = np.linspace(window[0], window[1], n + 1)
-    parts = [measure(run_dir, (a, b))[0] for a, b in zip(edges[:-1], edges[1:])]
-    out = {"subwindow_s": float(edges[1] - edges[0])}
+    inp = gas_time_of(run_dir)[1]
+    di = inp["dumpSteps"] * inp["demTimeStep"]                              # [s] between dumps
+    edges = np.round(np.linspace(window[0], window[1], n + 1) / di) * di     # on dumps
+    # disjoint parts: each ends one dump before the next begins (the last at the window's end)
+    parts = [measure(run_dir, (a, b - (di if k < n - 1 else 0)))[0]
+             for k, (a, b) in enumerate(zip(edges[:-1], edges[1:]))]
+    out = {"subwindow_s": float((window[1] - window[0]) / n)}
     for k in SCATTERED:
         out[k + "_subwindow_std"] = float(np.std([p[k] for p in parts], ddof=1))
     return out
