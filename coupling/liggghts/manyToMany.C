@@ -242,6 +242,8 @@ void Foam::cfdDem::liggghtsCoupling::record(label weighed)
     stats_.time.locate += time_.locate - last.locate;
     stats_.time.voidage += time_.voidage - last.voidage;
     stats_.time.force += time_.force - last.force;
+    stats_.time.dem += time_.dem - last.dem;
+    stats_.time.cfd += time_.cfd - last.cfd;
     label located = 0;
     for (label i = 0; i < P_.n; ++i) located += P_.cell[i] >= 0;
     stats_.received += router_ ? P_.n : nLive_;
@@ -271,18 +273,19 @@ void Foam::cfdDem::liggghtsCoupling::record(label weighed)
 void Foam::cfdDem::liggghtsCoupling::reportExchange() const
 {
     const label nc = max(stats_.couplings, label(1));
-    // per rank and coupling: the figures, then the exchange's phases [s]
+    // per rank and coupling: the figures, then the phases [s] (a rank waiting for another
+    // shows the wait in the phase where the two next meet)
     const scalarList mine
     ({
         stats_.received/nc, stats_.located/nc, stats_.weighed/nc, stats_.demLocal/nc,
         stats_.bytesSent/nc, stats_.bytesReceived/nc, stats_.memory,
         stats_.time.exchange/nc, stats_.time.locate/nc, stats_.time.voidage/nc, stats_.time.force/nc,
-        scalar(mesh_.nCells())
+        stats_.time.dem/nc, stats_.time.cfd/nc, scalar(mesh_.nCells())
     });
     const wordList names
     ({
         "received", "located", "weighed", "demLocal", "bytesSent", "bytesReceived",
-        "memoryBytes", "exchangeTime", "locateTime", "voidageTime", "forceTime", "cells"
+        "memoryBytes", "exchangeTime", "locateTime", "voidageTime", "forceTime", "demTime", "cfdTime", "cells"
     });
     List<scalarList> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = mine;
