@@ -87,9 +87,12 @@ PAPER = [
     ("p27_off", (24, 2, 300), 0.0), ("p27_on", (24, 2, 300), None),
     ("p4_off", (16, 2, 200), 0.0), ("p4_on", (16, 2, 200), None),
     ("p53_off", (12, 2, 150), 0.0), ("p53_on", (12, 2, 150), None),
-    # a second realisation of the default on the paper's mesh: another insertion seed
-    ("p4_on_s2", (16, 2, 200), None, 32452843),
+    # second realisations on the paper's mesh: another insertion seed
+    ("p4_on_s2", (16, 2, 200), None, 32452843), ("p4_off_s2", (16, 2, 200), 0.0, 32452843),
 ]
+# the CFD step where the default's 2e-4 s is above the fluid CFL limit: 2 mm cells reach
+# CFL 1.01 in the start-up plug at 2e-4 s (the guard stops the run at 0.42 s); 1e-4 s there
+PAPER_COUPLING_INTERVAL = {"p20_off": 10, "p20_on": 10}
 PAPER_GAS_TIME = 1.5                # [s]
 PAPER_WINDOW = (0.5, PAPER_GAS_TIME)   # after the start-up plug (it falls back by 0.5 s)
 
@@ -148,6 +151,8 @@ def make_paper(folder, only=None):
         cp = os.path.join(case, "caseParameters")
         txt = set_line(open(cp).read(), "cells", f"({cells[0]} {cells[1]} {cells[2]})", cp)
         txt = set_line(txt, "gasTime", f"{PAPER_GAS_TIME:g}", cp)
+        if name in PAPER_COUPLING_INTERVAL:
+            txt = set_line(txt, "couplingInterval", f"{PAPER_COUPLING_INTERVAL[name]}", cp)
         if smooth is not None:
             txt += f"smoothingLength {smooth:g};\n"
         open(cp, "w").write(txt)
@@ -517,7 +522,8 @@ def paper_figures(paper, curves, out, lab, plt):
     for r in paper:
         if r["realisation"] == 2:
             for ax, (k, _) in zip(pa[1], panels):
-                ax.plot(r["cell_over_d"], r[k], marker="x", color="k", ms=9, ls="none", label="second realisation")
+                ax.plot(r["cell_over_d"], r[k], marker="x", color="C3" if r["smoothing_d"] == 0 else "C0", ms=9,
+                        ls="none", label=f"second realisation, {lab[r['smoothing_d']]}")
     for ax, (_, yl) in zip(pa[1], panels):
         ax.set_xlabel("cell size (x, z) / particle diameter")
         ax.set_ylabel(yl)
