@@ -89,6 +89,8 @@ PAPER = [
     ("p53_off", (12, 2, 150), 0.0), ("p53_on", (12, 2, 150), None),
     # second realisations on the paper's mesh: another insertion seed
     ("p4_on_s2", (16, 2, 200), None, 32452843), ("p4_off_s2", (16, 2, 200), 0.0, 32452843),
+    # ... and of the default on a finer mesh, whose mixing time differs from 4 d's
+    ("p27_on_s2", (24, 2, 300), None, 32452843),
 ]
 # the CFD step where the default's 2e-4 s is above the fluid CFL limit: 2 mm cells reach
 # CFL 1.01 in the start-up plug at 2e-4 s (the guard stops the run at 0.42 s); 1e-4 s there
