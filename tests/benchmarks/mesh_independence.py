@@ -51,6 +51,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.post.dumps import read_dump, dump_files   # noqa: E402
 from cfddem.post import layering                       # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from speed_vs_error import set_entry                   # noqa: E402
 
 HERE = os.path.join(ROOT, "docs", "mesh-independence")
 WINDOW = (0.2, 0.8)                 # [s of gas]
@@ -111,33 +113,22 @@ def selected(only, study=None):
     return sorted((b for b in study if b[0] in names), key=lambda b: names.index(b[0]))   # in the order given
 
 
-def set_line(text, key, value, path):
-    """caseParameters: the line `key ...;` becomes `key value;` (it must be there)"""
-    lines = text.splitlines()
-    hit = [i for i, l in enumerate(lines) if l.split() and l.split()[0] == key]
-    if not hit:
-        raise SystemExit(f"mesh_independence: {path}: no '{key}' entry")
-    for i in hit:
-        lines[i] = f"{key} {value};"
-    return "\n".join(lines) + "\n"
-
-
 def make(folder, only=None):
     os.makedirs(folder, exist_ok=True)
-    src = os.path.join(HERE, "caseParameters")
-    base = open(src).read()
     runs = selected(only)
     for name, cells, smooth, *seed in runs:
         case = os.path.join(folder, name)
         shutil.rmtree(case, ignore_errors=True)
         shutil.copytree(os.path.join(ROOT, "cases", "quickstart"), case,
                         ignore=shutil.ignore_patterns("run", "results", "settled"))
-        txt = set_line(base, "cells", f"({cells[0]} {cells[1]} {cells[2]})", src)
+        cp = os.path.join(case, "caseParameters")
+        shutil.copyfile(os.path.join(HERE, "caseParameters"), cp)
+        set_entry(cp, "cells", f"({cells[0]} {cells[1]} {cells[2]})")
         if name.endswith("_long"):
-            txt = set_line(txt, "gasTime", f"{LONG_GAS_TIME:g}", src)
+            set_entry(cp, "gasTime", f"{LONG_GAS_TIME:g}")
         # the study sets the drag's settings in couplingProperties (caseParameters: none)
-        txt += f"smoothingLength {smooth or 0:g};\n"
-        open(os.path.join(case, "caseParameters"), "w").write(txt)
+        with open(cp, "a") as f:
+            f.write(f"smoothingLength {smooth or 0:g};\n")
         open(os.path.join(case, "seed"), "w").write(str(seed[0]) if seed else "")
     print(f"mesh_independence: {len(runs)} cases in {folder}")
 
@@ -151,13 +142,13 @@ def make_paper(folder, only=None):
         shutil.copytree(os.path.join(ROOT, "cases", "fluidized-bed-dry"), case,
                         ignore=shutil.ignore_patterns("run", "results", "settled"))
         cp = os.path.join(case, "caseParameters")
-        txt = set_line(open(cp).read(), "cells", f"({cells[0]} {cells[1]} {cells[2]})", cp)
-        txt = set_line(txt, "gasTime", f"{PAPER_GAS_TIME:g}", cp)
+        set_entry(cp, "cells", f"({cells[0]} {cells[1]} {cells[2]})")
+        set_entry(cp, "gasTime", f"{PAPER_GAS_TIME:g}")
         if name in PAPER_COUPLING_INTERVAL:
-            txt = set_line(txt, "couplingInterval", f"{PAPER_COUPLING_INTERVAL[name]}", cp)
+            set_entry(cp, "couplingInterval", f"{PAPER_COUPLING_INTERVAL[name]}")
         if smooth is not None:
-            txt += f"smoothingLength {smooth:g};\n"
-        open(cp, "w").write(txt)
+            with open(cp, "a") as f:
+                f.write(f"smoothingLength {smooth:g};\n")
         open(os.path.join(case, "seed"), "w").write(str(seed[0]) if seed else "")
     print(f"mesh_independence: {len(runs)} paper-bed cases in {folder}")
 
