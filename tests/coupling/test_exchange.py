@@ -17,8 +17,13 @@ old exchange (allreduce), every coupling interval:
     the largest): every particle gets exactly one force, the serial one;
   - third law within each run (1e-12) and the solid volume = the particles' volume
     inside the mesh (1e-12), the particle outside counted once;
-  - serial manyToMany equals serial allreduce bit for bit (the same order of sums).
+  - serial manyToMany equals serial allreduce bit for bit (the same order of sums);
+  - the per-rank report (postProcessing/exchange.json) adds up: its ranks and cells are the
+    run's, the couplings are the intervals after the start-up exchange, the DEM ranks own
+    every particle once, the CFD ranks locate every particle inside the mesh once, and
+    what the ranks send is what they receive.
 Usage: test_exchange.py np2|np4|np8"""
+import json
 import math
 import os
 import re
@@ -122,7 +127,39 @@ def figures(case, log, tag):
     chk.true(f"{tag}: the particle outside the mesh counted once, every interval",
              all(int(r[10]) == 1 for r in rows), f"(lost {[int(r[10]) for r in rows]})")
     chk.true(f"{tag}: outside-the-mesh warning printed", "outside the CFD mesh" in log)
+    report(case, tag, len(rows), created)
     return rows, last_dump(f"{case}/drag.dump")
+
+
+def report(case, tag, intervals, created):
+    """postProcessing/exchange.json against the run's own figures (its decomposition, the
+    particles LIGGGHTS created, the intervals in coupling.dat)"""
+    path = f"{case}/postProcessing/exchange.json"
+    chk.true(f"{tag}: {path} written", os.path.exists(path))
+    if not os.path.exists(path):
+        return
+    r = json.load(open(path))
+    ranks = r["ranks"]
+    rank_sum = lambda k: sum(r["perRank"][k])     # noqa: E731  (per coupling, summed over the ranks)
+    chk.true(f"{tag}: exchange.json: one entry per rank for every figure",
+             all(len(v) == ranks for v in r["perRank"].values()), f"({ranks} ranks)")
+    chk.true(f"{tag}: exchange.json: one coupling per interval of coupling.dat (the start-up exchange not counted)",
+             r["couplings"] == intervals, f"({r['couplings']} vs {intervals})")
+    chk.true(f"{tag}: exchange.json: the particles LIGGGHTS created", r["particles"] == created,
+             f"({r['particles']} vs {created})")
+    chk.true(f"{tag}: exchange.json: the ranks' cells are the mesh's", rank_sum("cells") == n[0] * n[1] * n[2],
+             f"({rank_sum('cells')})")
+    chk.rel(f"{tag}: exchange.json: each particle owned by one DEM rank", rank_sum("demLocal"), created, 1e-12)
+    chk.rel(f"{tag}: exchange.json: each particle inside the mesh located by one CFD rank", rank_sum("located"),
+            created - 1, 1e-12)
+    chk.true(f"{tag}: exchange.json: a rank weighs at least the particles it located",
+             all(w >= l for w, l in zip(r["perRank"]["weighed"], r["perRank"]["located"])))
+    sent, received = rank_sum("bytesSent"), rank_sum("bytesReceived")
+    chk.below(f"{tag}: exchange.json: bytes sent - bytes received over the ranks (/ bytes sent)",
+              abs(sent - received) / max(sent, 1.0), 1e-12)
+    chk.true(f"{tag}: exchange.json: bytes move between ranks only", (sent > 0) == (ranks > 1), f"({sent:.0f} B)")
+    chk.true(f"{tag}: exchange.json: every time finite and not negative",
+             all(math.isfinite(t) and t >= 0 for k, v in r["perRank"].items() if k.endswith("Time") for t in v))
 
 
 ref_case, ref_log = make_case("serial-allreduce", 1, None, None, "allreduce")
