@@ -18,6 +18,8 @@ before the speed work in the same invocation, on the same developed bed.
    1e-4 s) lets it settle into the bed's pressure field before the window.
 4. --levers: the DEM levers one by one (neighbour skin, neighbour checks, atom sorting,
    walls, dumps), each against the case's DEM script in the same round.
+5. --contention: what a second busy core costs one run: serial alone, two serial copies at
+   once, np 2 (paper-contention.json).
 
 Writes tests/benchmarks/results/paper-speed.json (and paper-levers.json with --levers)
 and paper-speed.png.
@@ -288,6 +290,16 @@ LEVERS = {
                                      "\n        nCellsInCoarsestLevel 200;"
                                      "\n        tolerance       1e-8;\n        relTol          0.01;"),
     "p tolerance 1e-6": _p_tolerance(1e-6),
+    # the coarsest GAMG level of all ranks gathered on the first (OpenFOAM's masterCoarsest
+    # processor agglomeration): its solve then needs no halo swap per iteration; the same
+    # tolerances, so the same answer to them
+    "p GAMG masterCoarsest": _p_solver("\n        solver          GAMG;\n        smoother        DIC;"
+                                       "\n        processorAgglomerator masterCoarsest;"
+                                       "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p GAMG masterCoarsest direct": _p_solver("\n        solver          GAMG;\n        smoother        DIC;"
+                                              "\n        processorAgglomerator masterCoarsest;"
+                                              "\n        directSolveCoarsest yes;"
+                                              "\n        tolerance       1e-8;\n        relTol          0.01;"),
 }
 
 
@@ -332,6 +344,52 @@ CHOSEN = dict(dt=1e-5, ci=20, kn=640.0)
 REFERENCE = dict(dt=1e-6, ci=100, kn=800.0)
 
 
+def contention_study(work, build, restart, repeats):
+    """what the second core costs: the chosen setting run serially alone, two serial copies
+    at once (independent processes sharing the machine's caches and memory), and at np 2
+    (one run cut in two); the phases of each (`cfdDem timing`), best of `repeats`, every
+    round in that order"""
+    from concurrent.futures import ThreadPoolExecutor
+    serial, np2 = Setting("chosen", np=1, **CHOSEN), Setting("chosen_np2", **CHOSEN)
+    runs = {"alone": prepare(ROOT, build, work, "contention-alone", serial, restart),
+            "pair_a": prepare(ROOT, build, work, "contention-pair-a", serial, restart),
+            "pair_b": prepare(ROOT, build, work, "contention-pair-b", serial, restart),
+            "np2": prepare(ROOT, build, work, "contention-np2", np2, restart)}
+    best = {}
+
+    def keep(name, w, ph):
+        log(f"  {name:8s} {w:7.1f} wall s per simulated s, DEM {ph.get('dem', 0):.2f} s, gas {ph.get('cfd', 0):.2f} s")
+        if name not in best or w < best[name]["wall_s_per_simulated_s"]:
+            best[name] = {"wall_s_per_simulated_s": w, "phases": ph}
+
+    hold(True)
+    for r in range(repeats):
+        log(f"round {r + 1}")
+        keep("alone", *timed_run(runs["alone"], 1, ROOT, build))
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            pair = list(pool.map(lambda n: timed_run(runs[n], 1, ROOT, build), ("pair_a", "pair_b")))
+        # the slower of the two: the pair's throughput is set by both finishing
+        keep("pair", *max(pair, key=lambda x: x[0]))
+        keep("np2", *timed_run(runs["np2"], 2, ROOT, build))
+    hold(False)
+    phases = ("dem", "exchange", "locate", "voidage", "force", "cfd", "total")
+    a, p, n = (best[k]["phases"] for k in ("alone", "pair", "np2"))
+    return {
+        "what": "the paper's developed dry bed at the chosen setting: serial alone, two serial runs at once, np 2; "
+                "best of repeats by wall time; phases are `cfdDem timing` [s] over the run",
+        "setting": CHOSEN, "repeats": repeats, "runs": best,
+        # > 1: a serial run is slower when the other core is busy (shared caches, memory)
+        "pair_over_alone": {k: p[k] / a[k] for k in phases if a.get(k)},
+        # per phase, serial alone against two ranks: 1 = halved
+        "np2_efficiency": {k: a[k] / (2 * n[k]) for k in phases if n.get(k)},
+        # the same against a serial run that shares the machine: the decomposition's own loss
+        "np2_efficiency_against_pair": {k: p[k] / (2 * n[k]) for k in phases if n.get(k)},
+        "np2_efficiency_wall": best["alone"]["wall_s_per_simulated_s"] / (2 * best["np2"]["wall_s_per_simulated_s"]),
+        "np2_efficiency_wall_against_pair":
+            best["pair"]["wall_s_per_simulated_s"] / (2 * best["np2"]["wall_s_per_simulated_s"]),
+    }
+
+
 def speed_study(work, builds, restart, repeats):
     """{build: {measurement: best wall s per simulated s}}, all interleaved per round"""
     meas = {
@@ -367,6 +425,8 @@ def main():
     ap.add_argument("--base", default=BASE, help="the commit of the build before (default %(default)s)")
     ap.add_argument("--developed", default=None, help="a LIGGGHTS restart of the developed bed to use")
     ap.add_argument("--levers", action="store_true", help="the DEM levers instead of the speed figures")
+    ap.add_argument("--contention", action="store_true",
+                    help="serial alone, two serial runs at once and np 2 (paper-contention.json)")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json", help="levers: the result file's name")
@@ -385,6 +445,15 @@ def main():
     else:
         restart = developed_bed(work, build, chosen)
     os.makedirs(a.out, exist_ok=True)
+    if a.contention:
+        doc = contention_study(work, build, restart, a.repeats)
+        path = os.path.join(a.out, "paper-contention.json")
+        json.dump(doc, open(path, "w"), indent=1)
+        log("wrote " + path)
+        plot_contention(doc, os.path.join(a.out, "paper-contention.png"))
+        for k in ("pair_over_alone", "np2_efficiency", "np2_efficiency_against_pair"):
+            log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
+        return 0
     if a.levers:
         only = [x for x in a.only.split(",") if x]
         unknown = [x for x in only if x not in LEVERS]
@@ -425,6 +494,32 @@ def main():
             f"serial {d['wall_s_per_simulated_s_serial']:.0f}, np2 efficiency {d['np2_efficiency']:.2f}, "
             f"wet/dry {d['wet_over_dry']:.2f}")
     return 0
+
+
+def plot_contention(doc, path):
+    """per phase: a serial run slowed by a busy second core, and np 2's efficiency against a
+    serial run alone and against one sharing the machine"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    phases = [k for k in ("dem", "force", "voidage", "exchange", "cfd", "total") if k in doc["np2_efficiency"]]
+    label = {"dem": "DEM", "force": "force", "voidage": "voidage", "exchange": "exchange", "cfd": "gas", "total": "total"}
+    series = [("pair_over_alone", "serial with the other core busy / serial alone"),
+              ("np2_efficiency", "np 2 efficiency against serial alone"),
+              ("np2_efficiency_against_pair", "np 2 efficiency against serial with the other core busy")]
+    fig, ax = plt.subplots(figsize=(8, 4), dpi=120)
+    for i, (key, lab) in enumerate(series):
+        ax.bar([x + 0.27 * i for x in range(len(phases))], [doc[key][k] for k in phases], width=0.25, label=lab)
+    ax.axhline(1.0, color="k", lw=0.6)
+    ax.axhline(0.9, color="r", ls="--", lw=0.8, label="target np 2 efficiency 0.9")
+    ax.set_xticks([x + 0.27 for x in range(len(phases))])
+    ax.set_xticklabels([label[k] for k in phases])
+    ax.set_ylim(0.5, 1.4)
+    ax.legend(fontsize=7, loc="upper center", ncol=2)
+    ax.set_title("the paper's developed dry bed, chosen setting, best of %d: what a second busy core costs"
+                 % doc["repeats"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
 
 
 def plot(doc, path):
