@@ -7,7 +7,8 @@
      --previous: the settings of an earlier campaign's CSV (its runs, made on another machine
      or at another time) that are not in --only and have no run folder keep their row; the
      default is run again ("anchor") and this campaign's CPU times are scaled by the ratio of
-     its two costs, so that costs from machines of different load compare)
+     its two costs, so that costs from machines of different load compare; the CSV's
+     campaign column numbers them, 1 being the reference's)
 
 Every setting is the case cases/fluidized-bed-dry made by its own Allrun (--prepare
 --dt --ci), from the same settled bed, run for tgas s of gas from the settled bed: the
@@ -69,6 +70,17 @@ SETTINGS = {
     # 0.2 mm, orders the pair sums differently)
     "anchor":         (1e-5, 20, 200, "divided", 640, "anchor"),
 }
+# the rest of the grid DEM dt x CFD step x cells in height: the corners the settings above
+# leave out (named dt<dt>_cfd<step>, with _cells8mm for 8 mm cells; the paper's stiffness
+# k_n 800 N/m where dt resolves its collision with 10 steps, 640 N/m at 1e-5 s)
+for _dt, _kn in ((1e-6, 800), (2e-6, 800), (5e-6, 800), (1e-5, 640)):
+    for _cfd in (1e-4, 2e-4, 5e-4):
+        for _nz, _tail in ((200, ""), (100, "_cells8mm")):
+            _ci = round(_cfd / _dt)
+            if any(s[:3] == (_dt, _ci, _nz) and s[3] == "divided" and s[5] == "" for s in SETTINGS.values()):
+                continue
+            _name = "dt%s_cfd%s%s" % (("%.0e" % _dt).replace("e-0", "e-"), ("%.0e" % _cfd).replace("e-0", "e-"), _tail)
+            SETTINGS[_name] = (_dt, _ci, _nz, "divided", _kn, "")
 NOISE_OF = "dt1e-5_cfd2e-4"     # the setting the second realisation repeats (the default)
 COST_NOISE = 0.05               # costs closer than this are not told apart
 # the error budget (the statistics a study reports; the noise floor is printed beside)
@@ -188,6 +200,7 @@ def errors(row, ref):
                 dp_frequency_err=rel("dp_frequency_Hz"))
 
 
+LEGACY_CAMPAIGN = {"earlier": 1, "this": 2}
 # the columns' earlier names
 RENAMED = {"session": "campaign", "cpu_s_per_sim_s_ref_session": "cpu_s_per_sim_s_ref_campaign"}
 
@@ -209,6 +222,9 @@ def read_previous(path):
                 except (TypeError, ValueError):
                     row[k] = v
             row["within_budget"] = r.get("within_budget") == "True"
+            # the campaign that ran it, numbered (a CSV written before the numbers says
+            # 'earlier' for the reference's campaign, 1, and 'this' for the one after it, 2)
+            row["campaign_number"] = int(LEGACY_CAMPAIGN.get(r["campaign"], r["campaign"]))
             row["campaign"] = "earlier"
             rows[r["setting"]] = row
     return rows
@@ -254,8 +270,10 @@ def main(a):
         if not (anchor and anchor["status"] == "ok" and NOISE_OF in earlier):
             raise SystemExit("--previous: the anchor (the default run again) did not finish: cannot compare costs")
         scale = earlier[NOISE_OF]["cpu_s_per_sim_s"] / anchor["cpu_s_per_sim_s"]
+    number = 1 + max((r.get("campaign_number", 0) for r in rows), default=0)
     for r in rows:
         if r["campaign"] == "this":
+            r["campaign_number"] = number
             r["cpu_s_per_sim_s_ref_campaign"] = r["cpu_s_per_sim_s"] * scale
         if r["status"] == "ok":
             r.update(errors(r, ref))
@@ -276,7 +294,8 @@ def main(a):
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         for r in rows:
-            w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, "")) for k in keys})
+            w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, "")) for k in keys}
+                       | {"campaign": r["campaign_number"]})
         if floor:
             w.writerow({"setting": "noise floor (realisation 2 against 1 of %s)" % NOISE_OF, "status": "floor",
                         **{k: "%.4g" % v for k, v in floor.items()}})
@@ -294,7 +313,8 @@ def main(a):
               % (best["setting"], 100 * (best["speedup_vs_ref"] / default["speedup_vs_ref"] - 1), NOISE_OF,
                  100 * COST_NOISE))
         best = default
-    plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper.png"))
+    plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper.png"),
+         floors=((floor, "noise floor (realisation 2 of the default against 1)"), (floor3, "realisation 3 against 1")))
     print("wrote " + path)
     if floor:
         print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
@@ -303,42 +323,97 @@ def main(a):
     return 0
 
 
-def plot(rows, floor, tgas, path):
+def worst_error(r):
+    """the largest of a run's errors, each in units of its budget (<= 1: within the budget)"""
+    return max(r[k] / v for k, v in BUDGET.items())
+
+
+def plot(rows, floor, tgas, path, floors=()):
+    """the Pareto figure: each run's worst error (in units of its budget) against its cost,
+    the non-dominated runs joined; below it, the four statistics one by one"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    colour = {1e-4: "C0", 2e-4: "C1", 5e-4: "C3"}            # by CFD step
+    marker = {1e-6: "o", 2e-6: "s", 5e-6: "^", 1e-5: "D"}     # by DEM step
+    cost = lambda r: r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])   # noqa: E731
+    ref = next(r for r in rows if r["setting"] == "ref")
+    fig = plt.figure(figsize=(16, 10), dpi=110)
+    grid = fig.add_gridspec(2, 4, height_ratios=(1.5, 1))
+    top = fig.add_subplot(grid[0, :])
+    bottom = [fig.add_subplot(grid[1, k]) for k in range(4)]
+
+    def draw(ax, r, y, label):
+        fine = r["cell_dz_mm"] < 6
+        c = colour.get(round(r["cfd_dt"], 6), "k")
+        special = r["voidage"] != "divided" or r["setting"] in ("ptol1e-6",)
+        ax.scatter(cost(r), y, marker="*" if special else marker.get(r["dem_dt"], "o"), s=70 if special else 42,
+                   facecolors=c if fine else "none", edgecolors=c, linewidths=1.4,
+                   alpha=0.6 if r["setting"] in ("noise", "anchor") else 1.0, zorder=3)
+        if label:
+            ax.annotate(r["setting"], (cost(r), y), xytext=(4, 3), textcoords="offset points", fontsize=6.5)
+
+    runs = [r for r in rows if r["setting"] != "ref"]
+    ok = [r for r in runs if r["status"] == "ok"]
+    for r in ok:
+        draw(top, r, worst_error(r), True)
+    # the runs the guard stopped: at their cost until then, above the axis' errors
+    for r in runs:
+        if r["status"] != "ok" and r["status"] != "floor":
+            draw(top, r, 12.0, False)
+            top.annotate(r["setting"] + ": unstable", (cost(r), 12.0), xytext=(4, -9), textcoords="offset points",
+                         fontsize=6.5, color="C3")
+    # the Pareto front: the runs no cheaper run beats (the realisations of the default aside)
+    front, best = [], float("inf")
+    for r in sorted((r for r in ok if r["setting"] not in ("noise", "anchor")), key=cost):
+        if worst_error(r) < best:
+            best = worst_error(r)
+            front.append(r)
+    top.step([cost(r) for r in front], [worst_error(r) for r in front], where="post", color="k", lw=0.8,
+             alpha=0.5, label="Pareto front")
+    top.axhline(1.0, color="r", ls="--", lw=1.0, label="budget (every statistic within its own)")
+    # the noise floor in the same units: a second realisation of the default against the first
+    for (f, lab), x in zip(floors, (5.2e2, 1.7e3)):
+        if f:
+            y = max(f[k] / v for k, v in BUDGET.items())
+            top.axhline(y, color="grey", ls=":", lw=0.9)
+            top.annotate(lab, (x, y), fontsize=6.5, color="grey", xytext=(0, 2), textcoords="offset points")
+    top.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6)
+    top.annotate("reference (dt 1e-6 s, CFD 1e-4 s, 4 mm)", (ref["cpu_s_per_sim_s"], 0.02), rotation=90,
+                 fontsize=7, xytext=(-9, 0), textcoords="offset points")
+    top.set_xscale("log")
+    top.set_yscale("log")
+    top.set_xlim(500, 6e3)
+    top.set_ylim(0.01, 30)
+    top.set_xlabel("CPU s per simulated s (whole run, serial)")
+    top.set_ylabel("worst error / its budget")
+    top.grid(alpha=0.3, which="both")
+    keys = [Line2D([], [], color=c, marker="o", ls="", label="CFD step %.0e s" % k) for k, c in colour.items()]
+    keys += [Line2D([], [], color="k", marker=m, ls="", mfc="none", label="DEM dt %.0e s" % k) for k, m in marker.items()]
+    keys += [Line2D([], [], color="k", marker="o", ls="", label="4 mm cells (filled)"),
+             Line2D([], [], color="k", marker="o", mfc="none", ls="", label="8 mm cells (open)"),
+             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6")]
+    top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
               ("dp_std_err", "dP fluctuation |std / std_ref - 1|"), ("mixing_time_err", "mixing time |t / t_ref - 1|")]
-    fig, axes = plt.subplots(1, 4, figsize=(16, 4.2), dpi=120)
-    for ax, (key, lab) in zip(axes, panels):
-        for r in rows:
-            if r["status"] != "ok" or r["setting"] == "ref":
-                continue
-            cost = r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])
-            y = max(r[key], 1.2e-3)     # an error of 0 (the same mixing time) on the axis
-            ax.scatter(cost, y, marker="x" if r["setting"] in ("noise", "anchor") else "o",
-                       color="C1" if r["within_budget"] else "C0")
-            ax.annotate(r["setting"], (cost, y), fontsize=7)
+    for ax, (key, lab) in zip(bottom, panels):
+        for r in ok:
+            draw(ax, r, max(r[key], 1.2e-3), False)     # an error of 0 (the same mixing time) on the axis
         ax.axhline(BUDGET[key], color="r", ls="--", lw=0.8, label="budget")
         if floor:
             ax.axhline(max(floor[key], 1e-4), color="grey", ls=":", lw=0.8, label="noise floor")
-        ref = next(r for r in rows if r["setting"] == "ref")
-        ax.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6, label="reference's cost")
+        ax.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6)
         ax.set_yscale("log")
         ax.set_xscale("log")
         ax.set_ylim(1e-3, 1.0)
-        ax.set_xlim(200, 2e4)
-        ax.set_xlabel("CPU s per simulated s (whole run)")
+        ax.set_xlim(500, 6e3)
+        ax.set_xlabel("CPU s per simulated s")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
     fig.suptitle("speed vs error over a whole run of the paper's dry bed (%g s of gas, statistics from %g s; "
-                 "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); orange: within the budget, x: second "
-                 "realisation; the costs of a later campaign are scaled by its run of the default" % (tgas, T_FROM),
-                 fontsize=8)
-    notes = ["%s: %s (%.2f s of gas reached)" % (r["setting"], r["status"], r["gas_time_reached"])
-             for r in rows if r["status"] != "ok"]
-    if notes:
-        fig.text(0.01, 0.01, "not shown: " + "; ".join(notes), fontsize=7, color="r")
-    fig.tight_layout(rect=(0, 0.05, 1, 0.95))
+                 "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); the costs of a later campaign are scaled by its "
+                 "run of the default" % (tgas, T_FROM), fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(path)
