@@ -339,10 +339,10 @@ def plot(rows, floor, tgas, path, floors=()):
     marker = {1e-6: "o", 2e-6: "s", 5e-6: "^", 1e-5: "D"}     # by DEM step
     cost = lambda r: r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])   # noqa: E731
     ref = next(r for r in rows if r["setting"] == "ref")
-    fig = plt.figure(figsize=(16, 10), dpi=110)
-    grid = fig.add_gridspec(2, 4, height_ratios=(1.5, 1))
+    fig = plt.figure(figsize=(18, 10), dpi=110)
+    grid = fig.add_gridspec(2, 5, height_ratios=(1.5, 1))
     top = fig.add_subplot(grid[0, :])
-    bottom = [fig.add_subplot(grid[1, k]) for k in range(4)]
+    bottom = [fig.add_subplot(grid[1, k]) for k in range(5)]
 
     def draw(ax, r, y, label):
         fine = r["cell_dz_mm"] < 6
@@ -352,7 +352,9 @@ def plot(rows, floor, tgas, path, floors=()):
                    facecolors=c if fine else "none", edgecolors=c, linewidths=1.4,
                    alpha=0.6 if r["setting"] in ("noise", "anchor") else 1.0, zorder=3)
         if label:
-            ax.annotate(r["setting"], (cost(r), y), xytext=(4, 3), textcoords="offset points", fontsize=6.5)
+            # the marker says the cells (open: 8 mm), the label the steps
+            ax.annotate(r["setting"].replace("_cells8mm", ""), (cost(r), y), xytext=(4, 3),
+                        textcoords="offset points", fontsize=6.5)
 
     runs = [r for r in rows if r["setting"] != "ref"]
     ok = [r for r in runs if r["status"] == "ok"]
@@ -362,7 +364,7 @@ def plot(rows, floor, tgas, path, floors=()):
     for r in runs:
         if r["status"] != "ok" and r["status"] != "floor":
             draw(top, r, 12.0, False)
-            top.annotate(r["setting"] + ": unstable", (cost(r), 12.0), xytext=(4, -9), textcoords="offset points",
+            top.annotate(r["setting"].replace("_cells8mm", "") + ": unstable", (cost(r), 12.0), xytext=(4, -9), textcoords="offset points",
                          fontsize=6.5, color="C3")
     # the Pareto front: the runs no cheaper run beats (the realisations of the default aside)
     front, best = [], float("inf")
@@ -396,7 +398,8 @@ def plot(rows, floor, tgas, path, floors=()):
              Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6")]
     top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
-              ("dp_std_err", "dP fluctuation |std / std_ref - 1|"), ("mixing_time_err", "mixing time |t / t_ref - 1|")]
+              ("dp_std_err", "dP fluctuation |std / std_ref - 1|"),
+              ("height_std_err", "H fluctuation |std / std_ref - 1|"), ("mixing_time_err", "mixing time |t / t_ref - 1|")]
     for ax, (key, lab) in zip(bottom, panels):
         for r in ok:
             draw(ax, r, max(r[key], 1.2e-3), False)     # an error of 0 (the same mixing time) on the axis
