@@ -114,7 +114,7 @@ def last_dump(path):
     return out
 
 
-def figures(case, log, tag):
+def figures(case, log, tag, nprocs):
     rows = ck.read_table(f"{case}/coupling.dat")
     created = sum(int(m) for m in re.findall(r"Created (\d+) atoms", open(f"{case}/log.liggghts").read()))
     Vin = (created - 1) * math.pi / 6 * D ** 3
@@ -127,12 +127,12 @@ def figures(case, log, tag):
     chk.true(f"{tag}: the particle outside the mesh counted once, every interval",
              all(int(r[10]) == 1 for r in rows), f"(lost {[int(r[10]) for r in rows]})")
     chk.true(f"{tag}: outside-the-mesh warning printed", "outside the CFD mesh" in log)
-    report(case, tag, len(rows), created)
+    report(case, tag, nprocs, len(rows), created)
     return rows, last_dump(f"{case}/drag.dump")
 
 
-def report(case, tag, intervals, created):
-    """postProcessing/exchange.json against the run's own figures (its decomposition, the
+def report(case, tag, nprocs, intervals, created):
+    """postProcessing/exchange.json against the run's own figures (its ranks and mesh, the
     particles LIGGGHTS created, the intervals in coupling.dat)"""
     path = f"{case}/postProcessing/exchange.json"
     chk.true(f"{tag}: {path} written", os.path.exists(path))
@@ -140,6 +140,7 @@ def report(case, tag, intervals, created):
         return
     r = json.load(open(path))
     ranks = r["ranks"]
+    chk.true(f"{tag}: exchange.json: the run's ranks", ranks == nprocs, f"({ranks} vs {nprocs})")
     rank_sum = lambda k: sum(r["perRank"][k])     # noqa: E731  (per coupling, summed over the ranks)
     chk.true(f"{tag}: exchange.json: one entry per rank for every figure",
              all(len(v) == ranks for v in r["perRank"].values()), f"({ranks} ranks)")
@@ -163,7 +164,7 @@ def report(case, tag, intervals, created):
 
 
 ref_case, ref_log = make_case("serial-allreduce", 1, None, None, "allreduce")
-ref_rows, ref_drag = figures(ref_case, ref_log, "serial allreduce")
+ref_rows, ref_drag = figures(ref_case, ref_log, "serial allreduce", 1)
 scale_f = max(math.hypot(*r[7:10]) for r in ref_rows)
 fmax = max(math.hypot(*f) for f in ref_drag.values())
 chk.true("serial: drag is not trivially zero", scale_f > 1e-9 and fmax > 0, f"(|sum f| {scale_f:.3g} N)")
@@ -171,7 +172,7 @@ print(f"[reference] serial allreduce: {len(ref_drag)} particles, |sum f| {scale_
 
 if which == "np2":
     case, log = make_case("serial-manyToMany", 1, None, None, "manyToMany")
-    rows, drag = figures(case, log, "serial manyToMany")
+    rows, drag = figures(case, log, "serial manyToMany", 1)
     chk.true("serial manyToMany = serial allreduce bit for bit (coupling.dat, every interval)", rows == ref_rows)
     chk.true("serial manyToMany = serial allreduce bit for bit (each particle's drag)", drag == ref_drag)
 
@@ -179,7 +180,7 @@ for nprocs, dem_grid, cfd, exchange in runs:
     name = f"np{nprocs}-dem{dem_grid.replace(' ', '')}-{cfd[0]}{(cfd[1] or '').replace(' ', '').strip('()')}-{exchange}"
     tag = f"np {nprocs}, DEM {dem_grid}, CFD {cfd[0]} {cfd[1] or ''}, {exchange}"
     case, log = make_case(name, nprocs, dem_grid, cfd, exchange)
-    rows, drag = figures(case, log, tag)
+    rows, drag = figures(case, log, tag, nprocs)
     dv = max(abs(a[1] - b[1]) / b[1] for a, b in zip(rows, ref_rows))
     ds = max(math.dist(a[2:5], b[2:5]) / scale_f for a, b in zip(rows, ref_rows))
     de = max(abs(a[5] - b[5]) for a, b in zip(rows, ref_rows))
