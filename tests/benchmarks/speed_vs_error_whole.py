@@ -330,7 +330,7 @@ def worst_error(r):
 
 def plot(rows, floor, tgas, path, floors=()):
     """the Pareto figure: each run's worst error (in units of its budget) against its cost,
-    the non-dominated runs joined; below it, the four statistics one by one"""
+    the non-dominated runs joined; below it, the five statistics one by one"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -347,7 +347,7 @@ def plot(rows, floor, tgas, path, floors=()):
     def draw(ax, r, y, label):
         fine = r["cell_dz_mm"] < 6
         c = colour.get(round(r["cfd_dt"], 6), "k")
-        special = r["voidage"] != "divided" or r["setting"] in ("ptol1e-6",)
+        special = r["voidage"] != "divided" or r["setting"] == "ptol1e-6"
         ax.scatter(cost(r), y, marker="*" if special else marker.get(r["dem_dt"], "o"), s=70 if special else 42,
                    facecolors=c if fine else "none", edgecolors=c, linewidths=1.4,
                    alpha=0.6 if r["setting"] in ("noise", "anchor") else 1.0, zorder=3)
@@ -360,9 +360,10 @@ def plot(rows, floor, tgas, path, floors=()):
     ok = [r for r in runs if r["status"] == "ok"]
     for r in ok:
         draw(top, r, worst_error(r), True)
-    # the runs the guard stopped: at their cost until then, above the axis' errors
+    # the runs the guard stopped: at their cost until then, above the axis' errors (a run
+    # that did not finish for another reason is not drawn)
     for r in runs:
-        if r["status"] != "ok" and r["status"] != "floor":
+        if r["status"].startswith("stopped by the guard"):
             draw(top, r, 12.0, False)
             top.annotate(r["setting"].replace("_cells8mm", "") + ": unstable", (cost(r), 12.0), xytext=(4, -9), textcoords="offset points",
                          fontsize=6.5, color="C3")
@@ -378,7 +379,7 @@ def plot(rows, floor, tgas, path, floors=()):
     # the noise floor in the same units: a second realisation of the default against the first
     for (f, lab), x in zip(floors, (5.2e2, 1.7e3)):
         if f:
-            y = max(f[k] / v for k, v in BUDGET.items())
+            y = worst_error(f)
             top.axhline(y, color="grey", ls=":", lw=0.9)
             top.annotate(lab, (x, y), fontsize=6.5, color="grey", xytext=(0, 2), textcoords="offset points")
     top.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6)
