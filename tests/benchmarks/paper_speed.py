@@ -266,6 +266,13 @@ def _p_solver(entries):
             lambda t: re.sub(r"(?s)(\n    p\n    \{).*?(\n    \})", lambda m: m.group(1) + entries + m.group(2), t, count=1))
 
 
+def _p_gamg(smoother, *controls):
+    """_p_solver with GAMG, `smoother` and the case's tolerances, `controls` (entries) added"""
+    return _p_solver("\n        solver          GAMG;\n        smoother        %s;" % smoother
+                     + "".join("\n        " + c for c in controls)
+                     + "\n        tolerance       1e-8;\n        relTol          0.01;")
+
+
 def _p_tolerance(tol):
     return ("system/fvSolution", lambda t: with_pressure_tolerance(t, "%g" % tol))
 
@@ -284,22 +291,15 @@ LEVERS = {
     # the gas: the pressure solver (the same tolerances), its final tolerance
     "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;"
                            "\n        tolerance       1e-8;\n        relTol          0.01;"),
-    "p GAMG GaussSeidel": _p_solver("\n        solver          GAMG;\n        smoother        GaussSeidel;"
-                                    "\n        tolerance       1e-8;\n        relTol          0.01;"),
-    "p GAMG coarsest 200": _p_solver("\n        solver          GAMG;\n        smoother        DIC;"
-                                     "\n        nCellsInCoarsestLevel 200;"
-                                     "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p GAMG GaussSeidel": _p_gamg("GaussSeidel"),
+    "p GAMG coarsest 200": _p_gamg("DIC", "nCellsInCoarsestLevel 200;"),
     "p tolerance 1e-6": _p_tolerance(1e-6),
     # the coarsest GAMG level of all ranks gathered on the first (OpenFOAM's masterCoarsest
     # processor agglomeration): its solve then needs no halo swap per iteration; the same
     # tolerances, so the same answer to them
-    "p GAMG masterCoarsest": _p_solver("\n        solver          GAMG;\n        smoother        DIC;"
-                                       "\n        processorAgglomerator masterCoarsest;"
-                                       "\n        tolerance       1e-8;\n        relTol          0.01;"),
-    "p GAMG masterCoarsest direct": _p_solver("\n        solver          GAMG;\n        smoother        DIC;"
-                                              "\n        processorAgglomerator masterCoarsest;"
-                                              "\n        directSolveCoarsest yes;"
-                                              "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p GAMG masterCoarsest": _p_gamg("DIC", "processorAgglomerator masterCoarsest;"),
+    "p GAMG masterCoarsest direct": _p_gamg("DIC", "processorAgglomerator masterCoarsest;",
+                                            "directSolveCoarsest yes;"),
 }
 
 
