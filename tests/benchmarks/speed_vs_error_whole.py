@@ -5,7 +5,7 @@
                           [--previous CSV]
     (--keep: a setting whose run folder in --work has a log is analysed as it is, not run;
      --previous: the settings of an earlier campaign's CSV (its runs, made on another machine
-     or at another time) that are not in --only and have no run folder keep their row; the
+     or at another time) that are not in --only keep their row, run folder or not; the
      default is run again ("anchor") and this campaign's CPU times are scaled by the ratio of
      its two costs, so that costs from machines of different load compare; the CSV's
      campaign column numbers them, 1 being the reference's)
@@ -246,13 +246,15 @@ def main(a):
     todo, earlier = [], {}
     for n in names:
         run = os.path.join(work, n, "run", "dry")
-        if os.path.exists(os.path.join(run, "log.cfdDemFoam")) and (a.keep or n in previous):
-            # finished, stopped by the guard, or still running elsewhere: analysed as it is
-            print(f"  {n:16s} kept ({run})", flush=True)
-            continue
         if n in previous and n not in (a.only.split(",") if a.only else ()):
+            # the earlier campaign's row, even where its run folder is still in --work: that
+            # folder is the run the row came from, not one of this campaign
             earlier[n] = previous[n]
             print(f"  {n:16s} from {a.previous}", flush=True)
+            continue
+        if os.path.exists(os.path.join(run, "log.cfdDemFoam")) and a.keep:
+            # finished, stopped by the guard, or still running elsewhere: analysed as it is
+            print(f"  {n:16s} kept ({run})", flush=True)
             continue
         todo.append((n, prepare(n, work, tgas, settled)))
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
