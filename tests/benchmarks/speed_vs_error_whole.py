@@ -168,10 +168,13 @@ def statistics(name, run, t_end):
     times = [float(x) for x in re.findall(r"(?m)^Time = ([0-9.eE+-]+)$", log)]
     cpu = [float(x) for x in re.findall(r"(?m)^ExecutionTime = ([0-9.eE+-]+) s", log)]
     reached = times[-1] if times else 0.0
+    # the solver's largest Courant number of the interstitial gas, the guard's fluid CFL
+    courant = [float(x) for x in re.findall(r"(?m)^Courant Number mean: \S+ max: ([0-9.eE+-]+)$", log)]
     stopped = re.search(r"cfdDem guard: (.*?) at DEM step \d+ \(t = ([0-9.eE+-]+) s\)", log)
     row = dict(setting=name, dem_dt=dt, coupling_interval=ci, cfd_dt=dt * ci, cell_dz_mm=800.0 / nz,
                voidage=voidage, normal_stiffness=kn, realisation={"sort": 2, "anchor": 3}.get(extra, 1),
-               gas_time_reached=reached, cpu_s_per_sim_s=cpu[-1] / reached if cpu and reached else float("nan"))
+               gas_time_reached=reached, cpu_s_per_sim_s=cpu[-1] / reached if cpu and reached else float("nan"),
+               courant_max=max(courant, default=float("nan")))
     if stopped and not finished(run):
         row["status"] = "stopped by the guard (%s at t = %s s)" % (stopped.group(1), stopped.group(2))
         return row
@@ -286,7 +289,7 @@ def main(a):
     floor = errors(noise, base) if noise["status"] == "ok" and base["status"] == "ok" else {}
     floor3 = errors(anchor, base) if anchor and anchor["status"] == "ok" and base["status"] == "ok" else {}
     keys = ["setting", "status", "campaign", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage",
-            "normal_stiffness", "realisation", "gas_time_reached", "cpu_s_per_sim_s", "cpu_s_per_sim_s_ref_campaign",
+            "normal_stiffness", "realisation", "gas_time_reached", "courant_max", "cpu_s_per_sim_s", "cpu_s_per_sim_s_ref_campaign",
             "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
             "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
             "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err", "within_budget"]
