@@ -282,6 +282,10 @@ LEVERS = {
     "skin 0.4 mm": _skin(0.0004),
     "skin 0.5 mm": _skin(0.0005),
     "sort off": _sort(0),
+    # more frequent sorting: neighbours closer in memory, less traffic to the shared cache
+    # and memory that np 2's two busy cores contend for
+    "sort every 100 steps": _sort(100),
+    "sort every 250 steps": _sort(250),
     "no particle dumps": lambda t: re.sub(r"(?m)^dump(_modify)?\s.*$", "", t),
     # neighbour bins: in.fluidize sets them to the cut-off (d + skin = 1.4 mm: a 3^3 stencil),
     # measured against LIGGGHTS' default of half the cut-off (a 5^3 stencil of mostly empty
@@ -300,6 +304,12 @@ LEVERS = {
     "p GAMG masterCoarsest": _p_gamg("DIC", "processorAgglomerator masterCoarsest;"),
     "p GAMG masterCoarsest direct": _p_gamg("DIC", "processorAgglomerator masterCoarsest;",
                                             "directSolveCoarsest yes;"),
+    # the coarsest GAMG level solved only to 5 % of its residual (OpenFOAM's coarsestLevelCorr):
+    # by default its PCG takes the pressure's own tolerance and relTol, i.e. for pFinal it is
+    # converged to 1e-8 in every V-cycle, with two reductions per iteration across the ranks;
+    # the V-cycles still stop at the same final tolerance
+    "p GAMG coarsest relTol 0.05": _p_gamg("DIC", "coarsestLevelCorr { solver PCG; preconditioner DIC; "
+                                           "tolerance 1e-8; relTol 0.05; }"),
 }
 
 

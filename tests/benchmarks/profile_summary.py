@@ -4,11 +4,20 @@
     perf record -F 999 -g -p $(pgrep cfdDemFoam) -o perf.data -- sleep 60
     profile_summary.py perf.data [--json out.json]
 
+    perf record -F 250 --call-graph dwarf,16384 -o perf.data -- mpirun -np 2 cfdDemFoam -parallel
+    profile_summary.py --mpi-waits perf.data [--json out.json]
+
 Self time per symbol (`perf report --no-children --sort dso,symbol`), grouped into the
 phases of docs/performance.md: LIGGGHTS' pair force, neighbour lists, walls, integration,
 the implicit coupling force, the coupling library (locate, voidage, smoothing, guard,
 exchange) and the gas solver (OpenFOAM). Debian's libraries carry no frame pointers,
 so call chains are not used.
+
+--mpi-waits: where a parallel run's ranks sit in MPI (busy-waiting for the other rank or
+moving data). Needs a recording with DWARF call chains; each sample whose innermost frame
+is in Open MPI is charged to the first frame above it in LIGGGHTS, OpenFOAM or the coupling
+library (OpenFOAM's Pstream and libc are looked through), and to its three first such
+frames (the call site).
 """
 import json
 import re
@@ -53,7 +62,64 @@ def summary(perf_data):
     return shares, symbols
 
 
+MPI_LEAF = re.compile(r"mca_|libopen-pal|libopen-rte|libmpi\.")
+OWN_CODE = re.compile(r"libliggghts|libcfddem_coupling|libOpenFOAM|libfiniteVolume|libmeshTools|/cfdDemFoam$")
+
+
+def mpi_waits(perf_data):
+    """(samples of cfdDemFoam, samples in MPI, {first own frame: samples}, {call site: samples})"""
+    out = subprocess.run(["perf", "script", "-i", perf_data, "-F", "comm,ip,sym,dso"],
+                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
+    n, n_mpi, callers, sites = 0, 0, {}, {}
+
+    def sample(frames):
+        nonlocal n, n_mpi
+        n += 1
+        if not frames or not MPI_LEAF.search(frames[0][1]):
+            return
+        n_mpi += 1
+        own = [f for f in frames if OWN_CODE.search(f[1])]
+        key = own[0][0][:90] if own else "(no frame of LIGGGHTS, OpenFOAM or the coupling)"
+        callers[key] = callers.get(key, 0) + 1
+        site = " < ".join(f[0][:60] for f in own[:3]) if own else key
+        sites[site] = sites.get(site, 0) + 1
+
+    frames = None
+    for line in out.splitlines():
+        if not line.startswith("\t"):
+            if frames is not None:
+                sample(frames)
+            frames = [] if line.startswith("cfdDemFoam") else None
+            continue
+        m = re.match(r"\t\s*[0-9a-f]+ (.*) \((.*)\)$", line)
+        if frames is not None and m:
+            frames.append((m.group(1), m.group(2)))
+    if frames is not None:
+        sample(frames)
+    return n, n_mpi, callers, sites
+
+
+def main_mpi_waits(args):
+    n, n_mpi, callers, sites = mpi_waits(args[0])
+    if n == 0:
+        print(f"profile_summary: no cfdDemFoam samples in {args[0]}")
+        return 1
+    print("samples of cfdDemFoam %d, in MPI %d (%.1f %%)" % (n, n_mpi, 100.0 * n_mpi / n))
+    for what, d in (("first frame above MPI", callers), ("call site", sites)):
+        print("\n%s (share of the MPI samples):" % what)
+        for k, v in sorted(d.items(), key=lambda kv: -kv[1])[:15]:
+            print("%5.1f %%  %s" % (100.0 * v / max(n_mpi, 1), k))
+    if "--json" in args:
+        top = lambda d: [[v, k] for k, v in sorted(d.items(), key=lambda kv: -kv[1])[:25]]   # noqa: E731
+        json.dump({"samples": n, "samples_in_mpi": n_mpi, "mpi_percent": 100.0 * n_mpi / n,
+                   "by_first_frame_above_mpi": top(callers), "by_call_site": top(sites)},
+                  open(args[args.index("--json") + 1], "w"), indent=1)
+    return 0
+
+
 def main():
+    if len(sys.argv) > 2 and sys.argv[1] == "--mpi-waits":
+        return main_mpi_waits(sys.argv[2:])
     if len(sys.argv) < 2:
         print(__doc__)
         return 2
