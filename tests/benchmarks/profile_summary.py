@@ -19,6 +19,7 @@ is in Open MPI is charged to the first frame above it in LIGGGHTS, OpenFOAM or t
 library (OpenFOAM's Pstream and libc are looked through), and to its three first such
 frames (the call site).
 """
+import collections
 import json
 import re
 import subprocess
@@ -67,10 +68,10 @@ OWN_CODE = re.compile(r"libliggghts|libcfddem_coupling|libOpenFOAM|libfiniteVolu
 
 
 def mpi_waits(perf_data):
-    """(samples of cfdDemFoam, samples in MPI, {first own frame: samples}, {call site: samples})"""
+    """(samples of cfdDemFoam, samples in MPI, Counter of the first own frame, Counter of the call site)"""
     out = subprocess.run(["perf", "script", "-i", perf_data, "-F", "comm,ip,sym,dso"],
                          stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
-    n, n_mpi, callers, sites = 0, 0, {}, {}
+    n, n_mpi, callers, sites = 0, 0, collections.Counter(), collections.Counter()
 
     def sample(frames):
         nonlocal n, n_mpi
@@ -80,9 +81,9 @@ def mpi_waits(perf_data):
         n_mpi += 1
         own = [f for f in frames if OWN_CODE.search(f[1])]
         key = own[0][0][:90] if own else "(no frame of LIGGGHTS, OpenFOAM or the coupling)"
-        callers[key] = callers.get(key, 0) + 1
+        callers[key] += 1
         site = " < ".join(f[0][:60] for f in own[:3]) if own else key
-        sites[site] = sites.get(site, 0) + 1
+        sites[site] += 1
 
     frames = None
     for line in out.splitlines():
@@ -107,12 +108,12 @@ def main_mpi_waits(args):
     print("samples of cfdDemFoam %d, in MPI %d (%.1f %%)" % (n, n_mpi, 100.0 * n_mpi / n))
     for what, d in (("first frame above MPI", callers), ("call site", sites)):
         print("\n%s (share of the MPI samples):" % what)
-        for k, v in sorted(d.items(), key=lambda kv: -kv[1])[:15]:
+        for k, v in d.most_common(15):
             print("%5.1f %%  %s" % (100.0 * v / max(n_mpi, 1), k))
     if "--json" in args:
-        top = lambda d: [[v, k] for k, v in sorted(d.items(), key=lambda kv: -kv[1])[:25]]   # noqa: E731
         json.dump({"samples": n, "samples_in_mpi": n_mpi, "mpi_percent": 100.0 * n_mpi / n,
-                   "by_first_frame_above_mpi": top(callers), "by_call_site": top(sites)},
+                   "by_first_frame_above_mpi": [[v, k] for k, v in callers.most_common(25)],
+                   "by_call_site": [[v, k] for k, v in sites.most_common(25)]},
                   open(args[args.index("--json") + 1], "w"), indent=1)
     return 0
 
