@@ -29,6 +29,7 @@ import json
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import time
@@ -173,11 +174,15 @@ def timed_run(run, np, src_root, build):
         time.sleep(0.05)
     if p.returncode != 0 or "w1" not in marks:
         raise SystemExit(f"paper_speed: cfdDemFoam failed in {run} (see {logf})")
-    phases, t, cpu = {}, None, []
+    phases, t, cpu, its = {}, None, [], []
     for line in open(logf):
         m = re.match(r"Time = ([0-9.eE+-]+)$", line)
         if m:
             t = float(m.group(1))
+            its.append([])
+        m = re.search(r"Solving for p, .* No Iterations (\d+)", line)
+        if m and t is not None and t >= WARMUP - 1e-12:
+            its[-1].append(int(m.group(1)))
         m = re.match(r"ExecutionTime = ([0-9.eE+-]+) s", line)
         if m and t is not None and t >= WARMUP - 1e-12:
             cpu.append((t, float(m.group(1))))
@@ -187,6 +192,11 @@ def timed_run(run, np, src_root, build):
     # the CPU time of (the first rank's) process over the window: on a shared machine it
     # moves less than the wall time with the other load
     phases["cpu_s_per_simulated_s"] = (cpu[-1][1] - cpu[0][1]) / (cpu[-1][0] - cpu[0][0])
+    # the pressure solver's iterations (V-cycles for GAMG) per CFD step over the window, all
+    # correctors: a count, free of the machine's noise
+    steps = [n for n in its if n]
+    if steps:
+        phases["p_iterations_per_cfd_step"] = sum(map(sum, steps)) / len(steps)
     return (marks["w1"] - marks["w0"]) / (marks["t1"] - marks["t0"]), phases
 
 
@@ -310,6 +320,12 @@ LEVERS = {
     # the V-cycles still stop at the same final tolerance
     "p GAMG coarsest relTol 0.05": _p_gamg("DIC", "coarsestLevelCorr { solver PCG; preconditioner DIC; "
                                            "tolerance 1e-8; relTol 0.05; }"),
+    # cells agglomerated by the matrix's coefficients instead of the faces' areas: the
+    # pressure's coefficient (eps_f/A of the drag-laden momentum equation) jumps by orders of
+    # magnitude at the bed's surface and around every bubble, which agglomeration by geometry
+    # does not see
+    "p GAMG algebraicPair": _p_gamg("DIC", "agglomerator algebraicPair;"),
+    "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
 }
 
 
@@ -319,6 +335,7 @@ def lever_study(work, build, restart, s, repeats, only):
     lever); serial runs are ranked by CPU time, parallel ones by wall time"""
     names = ["case"] + [n for n in LEVERS if not only or n in only]
     best = {n: None for n in names}
+    gas_per_dem = {n: {} for n in names}    # {round: the gas phase over the DEM phase}
     runs = {n: prepare(ROOT, build, work, "lever-" + re.sub(r"\W+", "_", n), s, restart,
                        None if n == "case" else LEVERS[n]) for n in names}
     hold(True)
@@ -333,11 +350,14 @@ def lever_study(work, build, restart, s, repeats, only):
                 continue
             c = ph["cpu_s_per_simulated_s"]
             log(f"  round {r + 1} {n:20s} {w:7.1f} wall s, {c:7.1f} CPU s per simulated s, DEM {ph.get('dem', 0):.1f} s"
-                f", gas {ph.get('cfd', 0):.2f} s")
+                f", gas {ph.get('cfd', 0):.2f} s, p iterations per CFD step {ph.get('p_iterations_per_cfd_step', 0):.2f}")
+            if ph.get("cfd") and ph.get("dem"):
+                gas_per_dem[n][r] = ph["cfd"] / ph["dem"]
             key = "cpu_s_per_simulated_s" if s.np == 1 else "wall_s_per_simulated_s"
             if best[n] is None or "failed" not in best[n] and (c if s.np == 1 else w) < best[n][key]:
                 best[n] = {"cpu_s_per_simulated_s": c, "wall_s_per_simulated_s": w, "dem_s": ph.get("dem"),
-                           "cfd_s": ph.get("cfd"), "total_s": ph.get("total")}
+                           "cfd_s": ph.get("cfd"), "total_s": ph.get("total"),
+                           "p_iterations_per_cfd_step": ph.get("p_iterations_per_cfd_step")}
     hold(False)
     for n in names:
         if best[n] and "failed" not in best[n]:
@@ -345,6 +365,14 @@ def lever_study(work, build, restart, s, repeats, only):
                 best[n][k + "_ratio_to_case"] = best[n][k + "_s_per_simulated_s"] / best["case"][k + "_s_per_simulated_s"]
             if best["case"].get("cfd_s") and best[n].get("cfd_s"):
                 best[n]["gas_phase_ratio_to_case"] = best[n]["cfd_s"] / best["case"]["cfd_s"]
+            # a gas lever's ratio that the machine's speed from run to run cancels out of: in
+            # each round the lever's gas/DEM over the case's, the median over the rounds (the
+            # DEM phase is the same work in both)
+            pairs = [gas_per_dem[n][r] / gas_per_dem["case"][r] for r in sorted(gas_per_dem[n])
+                     if r in gas_per_dem["case"]]
+            if pairs:
+                best[n]["gas_over_dem_ratio_to_case_median"] = statistics.median(pairs)
+                best[n]["gas_over_dem_ratio_to_case_rounds"] = pairs
     return best
 
 
