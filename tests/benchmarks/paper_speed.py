@@ -276,8 +276,12 @@ def _p_solver(entries):
             lambda t: re.sub(r"(?s)(\n    p\n    \{).*?(\n    \})", lambda m: m.group(1) + entries + m.group(2), t, count=1))
 
 
-def _p_gamg(smoother, *controls):
-    """_p_solver with GAMG, `smoother` and the case's tolerances, `controls` (entries) added"""
+def _p_gamg(smoother, *controls, coarsest_on_master=True):
+    """_p_solver with GAMG, `smoother` and the case's tolerances, `controls` (entries) added;
+    the coarsest level gathered on the first rank as in the case, unless not
+    `coarsest_on_master`"""
+    if coarsest_on_master:
+        controls = ("processorAgglomerator masterCoarsest;",) + controls
     return _p_solver("\n        solver          GAMG;\n        smoother        %s;" % smoother
                      + "".join("\n        " + c for c in controls)
                      + "\n        tolerance       1e-8;\n        relTol          0.01;")
@@ -308,12 +312,13 @@ LEVERS = {
     "p GAMG GaussSeidel": _p_gamg("GaussSeidel"),
     "p GAMG coarsest 200": _p_gamg("DIC", "nCellsInCoarsestLevel 200;"),
     "p tolerance 1e-6": _p_tolerance(1e-6),
-    # the coarsest GAMG level of all ranks gathered on the first (OpenFOAM's masterCoarsest
-    # processor agglomeration): its solve then needs no halo swap per iteration; the same
-    # tolerances, so the same answer to them
-    "p GAMG masterCoarsest": _p_gamg("DIC", "processorAgglomerator masterCoarsest;"),
-    "p GAMG masterCoarsest direct": _p_gamg("DIC", "processorAgglomerator masterCoarsest;",
-                                            "directSolveCoarsest yes;"),
+    # the cases gather the coarsest GAMG level of all ranks on the first (OpenFOAM's
+    # masterCoarsest processor agglomeration): its solve then needs no halo swap per
+    # iteration. This lever is the setting before, every rank's coarsest level solved by one
+    # PCG across the ranks; the same tolerances, so the same answer to them. Measured as
+    # "p GAMG masterCoarsest" (and "... direct") against it, before it became the default
+    "p GAMG coarsest on every rank": _p_gamg("DIC", coarsest_on_master=False),
+    "p GAMG coarsest direct": _p_gamg("DIC", "directSolveCoarsest yes;"),
     # the coarsest GAMG level solved only to 5 % of its residual (OpenFOAM's coarsestLevelCorr):
     # by default its PCG takes the pressure's own tolerance and relTol, i.e. for pFinal it is
     # converged to 1e-8 in every V-cycle, with two reductions per iteration across the ranks;
