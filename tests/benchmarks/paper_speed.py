@@ -315,8 +315,9 @@ LEVERS = {
     # the cases gather the coarsest GAMG level of all ranks on the first (OpenFOAM's
     # masterCoarsest processor agglomeration): its solve then needs no halo swap per
     # iteration. This lever is the setting before, every rank's coarsest level solved by one
-    # PCG across the ranks; the same tolerances, so the same answer to them. Measured as
-    # "p GAMG masterCoarsest" (and "... direct") against it, before it became the default
+    # PCG across the ranks; the same tolerances, so the same answer to them. Before it became
+    # the default, masterCoarsest was measured against it as the lever "p GAMG masterCoarsest"
+    # (and "p GAMG masterCoarsest direct")
     "p GAMG coarsest on every rank": _p_gamg("DIC", coarsest_on_master=False),
     "p GAMG coarsest direct": _p_gamg("DIC", "directSolveCoarsest yes;"),
     # the coarsest GAMG level solved only to 5 % of its residual (OpenFOAM's coarsestLevelCorr):
