@@ -319,6 +319,7 @@ LEVERS = {
     # the default, masterCoarsest was measured against it as the lever "p GAMG masterCoarsest"
     # (and "p GAMG masterCoarsest direct")
     "p GAMG coarsest on every rank": _p_gamg("DIC", coarsest_on_master=False),
+    # the gathered coarsest level solved directly on the first rank instead of by its PCG
     "p GAMG coarsest direct": _p_gamg("DIC", "directSolveCoarsest yes;"),
     # the coarsest GAMG level solved only to 5 % of its residual (OpenFOAM's coarsestLevelCorr):
     # by default its PCG takes the pressure's own tolerance and relTol, i.e. for pFinal it is

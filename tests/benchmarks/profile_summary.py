@@ -4,7 +4,7 @@
     perf record -F 999 -g -p $(pgrep cfdDemFoam) -o perf.data -- sleep 60
     profile_summary.py perf.data [--json out.json]
 
-    perf record -F 250 --call-graph dwarf,16384 -o perf.data -- mpirun -np 2 cfdDemFoam -parallel
+    perf record -F 250 --call-graph dwarf,16384 -o perf.data -- mpirun --oversubscribe -np 2 cfdDemFoam -parallel
     profile_summary.py --mpi-waits perf.data [--json out.json]
 
 Self time per symbol (`perf report --no-children --sort dso,symbol`), grouped into the

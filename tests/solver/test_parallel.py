@@ -13,7 +13,7 @@ import foamio
 
 results = {}
 CUTS = {2: None, 4: '(2 1 2)'}      # None: the template's own
-for np_ in (1, 2, 4):
+for np_ in (1, *CUTS):
     case = st.case_dir('parallel-np%d' % np_, st.TEMPLATE)
     cp = 'constant/couplingProperties'
     st.set_entry(case, cp, 'couplingModel', 'prescribedBedSurface')
