@@ -17,7 +17,8 @@ before the speed work in the same invocation, on the same developed bed.
    The gas starts from rest on the developed particles: WARMUP (5 ms, 50 CFD steps at
    1e-4 s) lets it settle into the bed's pressure field before the window.
 4. --levers: the DEM levers one by one (neighbour skin, neighbour checks, atom sorting,
-   walls, dumps), each against the case's DEM script in the same round.
+   walls, dumps), each against the case's DEM script in the same round; --variant wet
+   measures them on the paper's wet bed (phi 1e-3) on the same particles.
 5. --contention: what a second busy core costs one run: serial alone, two serial copies at
    once, np 2 (paper-contention.json).
 
@@ -264,6 +265,10 @@ def _skin(m):
     return lambda t: re.sub(r"(?m)^neighbor\s+\S+\s+bin", "neighbor        %g bin" % m, t)
 
 
+def _skin_variable(m):
+    return lambda t: re.sub(r"(?m)^(variable\s+neighbourSkin\s+index)\s+\S+", r"\g<1> %g" % m, t)
+
+
 def _sort(every):
     # after read_restart (the box exists)
     return lambda t: re.sub(r"(?m)^(neighbor\s.*)$", r"\1\natom_modify     sort %d 0.0" % every, t)
@@ -295,6 +300,13 @@ LEVERS = {
     "skin 0.3 mm": _skin(0.0003),
     "skin 0.4 mm": _skin(0.0004),
     "skin 0.5 mm": _skin(0.0005),
+    # the case's skin variable (in.fluidize's neighbourSkin), so the bins follow it (d + skin)
+    # and a wet contact file still widens it to its rupture distance: the lever for the wet
+    # bed (--variant wet), whose particles move together in agglomerates
+    "neighbourSkin 0.2 mm": _skin_variable(0.0002),
+    "neighbourSkin 0.3 mm": _skin_variable(0.0003),
+    "neighbourSkin 0.5 mm": _skin_variable(0.0005),
+    "neighbourSkin 0.6 mm": _skin_variable(0.0006),
     "sort off": _sort(0),
     # more frequent sorting: neighbours closer in memory, less traffic to the shared cache
     # and memory that np 2's two busy cores contend for
@@ -380,6 +392,8 @@ def lever_study(work, build, restart, s, repeats, only):
             if pairs:
                 best[n]["gas_over_dem_ratio_to_case_median"] = statistics.median(pairs)
                 best[n]["gas_over_dem_ratio_to_case_rounds"] = pairs
+                # the same pairs for a DEM lever (the gas phase is then the same work in both)
+                best[n]["dem_over_gas_ratio_to_case_median"] = statistics.median(1 / x for x in pairs)
     return best
 
 
@@ -475,6 +489,8 @@ def main():
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json", help="levers: the result file's name")
+    ap.add_argument("--variant", default="dry", choices=("dry", "wet"),
+                    help="levers: the paper's dry bed or its wet one (phi 1e-3, bridges live) on the same particles")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
     ap.add_argument("--hold", default=None, help="a command run as 'CMD STOP' before the timed runs and "
                     "'CMD CONT' after (to pause other work on a shared machine)")
@@ -504,11 +520,11 @@ def main():
         unknown = [x for x in only if x not in LEVERS]
         if unknown:
             raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
-        s = Setting("chosen", np=a.np, **CHOSEN)
+        s = Setting("chosen", np=a.np, variant=a.variant, **CHOSEN)
         res = lever_study(work, build, restart, s, a.repeats, only)
-        doc = {"what": f"levers on the paper's developed dry bed, np {a.np}, each against the case's own "
+        doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
                        "scripts in the same round; best of repeats (serial by CPU time, parallel by wall time)",
-               "setting": CHOSEN, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
+               "setting": CHOSEN, "variant": a.variant, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
         path = os.path.join(a.out, a.levers_file)
         json.dump(doc, open(path, "w"), indent=1)
         log("wrote " + path)
