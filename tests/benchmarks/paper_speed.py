@@ -520,6 +520,14 @@ def main():
         unknown = [x for x in only if x not in LEVERS]
         if unknown:
             raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
+        if a.variant == "wet":
+            # the wet contact file sets the neighbour skin again after in.fluidize's line that the
+            # 'skin' levers edit, so they would change nothing the run uses
+            dry_only = [n for n in (only or LEVERS) if n.startswith("skin ")]
+            if only and dry_only:
+                raise SystemExit(f"paper_speed: --variant wet: the levers {dry_only} edit a line the wet contact "
+                                 "file overrides; use the 'neighbourSkin' levers")
+            only = [n for n in (only or LEVERS) if n not in dry_only]
         s = Setting("chosen", np=a.np, variant=a.variant, **CHOSEN)
         res = lever_study(work, build, restart, s, a.repeats, only)
         doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
