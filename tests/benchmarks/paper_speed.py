@@ -21,6 +21,8 @@ before the speed work in the same invocation, on the same developed bed.
    measures them on the paper's wet bed (phi 1e-3) on the same particles.
 5. --contention: what a second busy core costs one run: serial alone, two serial copies at
    once, np 2 (paper-contention.json).
+6. --wet-split: the dry and the wet bed, serial and np 2: how much of the wet/dry ratio is
+   the wet bed's work and how much np 2 loses on it (paper-wet-split.json, .png).
 
 Writes tests/benchmarks/results/paper-speed.json (and paper-levers.json with --levers)
 and paper-speed.png.
@@ -449,6 +451,66 @@ def contention_study(work, build, restart, repeats):
     }
 
 
+def wet_split_study(work, build, restart, repeats):
+    """the wet/dry cost ratio split into the work (serial wet over serial dry) and what np 2
+    loses on each bed: the dry and the wet bed (phi 1e-3, bridges live) of the chosen setting,
+    serial and np 2, best of `repeats` by wall time, every round in that order"""
+    meas = {"dry_serial": Setting("dry_serial", np=1, **CHOSEN), "dry_np2": Setting("dry_np2", **CHOSEN),
+            "wet_serial": Setting("wet_serial", np=1, variant="wet", **CHOSEN),
+            "wet_np2": Setting("wet_np2", variant="wet", **CHOSEN)}
+    runs = {n: prepare(ROOT, build, work, "split-" + n, s, restart) for n, s in meas.items()}
+    best = {}
+    hold(True)
+    for r in range(repeats):
+        for n, s in meas.items():
+            w, ph = timed_run(runs[n], s.np, ROOT, build)
+            log(f"  round {r + 1} {n:10s} {w:7.1f} wall s per simulated s, DEM {ph.get('dem', 0):.2f} s, "
+                f"gas {ph.get('cfd', 0):.2f} s")
+            e = best.setdefault(n, {"repeats": []})
+            e["repeats"].append(w)
+            if "wall_s_per_simulated_s" not in e or w < e["wall_s_per_simulated_s"]:
+                e.update(wall_s_per_simulated_s=w, phases=ph)
+    hold(False)
+    wall = {n: best[n]["wall_s_per_simulated_s"] for n in meas}
+    phases = ("dem", "force", "voidage", "exchange", "cfd", "total")
+    ph = {n: best[n]["phases"] for n in meas}
+    return {
+        "what": "the paper's developed bed at the chosen setting, dry and wet (phi 1e-3, bridges live) on the same "
+                "particles, serial and np 2; best of repeats by wall time; phases are `cfdDem timing` [s] over the run "
+                "(at np 2 the first rank's)",
+        "setting": CHOSEN, "repeats": repeats, "runs": best,
+        "wet_over_dry_serial": wall["wet_serial"] / wall["dry_serial"],
+        "wet_over_dry_np2": wall["wet_np2"] / wall["dry_np2"],
+        "np2_efficiency_dry": wall["dry_serial"] / (2 * wall["dry_np2"]),
+        "np2_efficiency_wet": wall["wet_serial"] / (2 * wall["wet_np2"]),
+        "wet_over_dry_serial_phases": {k: ph["wet_serial"][k] / ph["dry_serial"][k] for k in phases},
+        "wet_over_dry_np2_phases": {k: ph["wet_np2"][k] / ph["dry_np2"][k] for k in phases},
+    }
+
+
+def plot_wet_split(doc, path):
+    """per phase: the wet bed's cost over the dry one's, serial and at np 2"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    phases = ("dem", "force", "voidage", "exchange", "cfd", "total")
+    label = {"dem": "DEM", "force": "force", "voidage": "voidage", "exchange": "exchange", "cfd": "gas", "total": "total"}
+    fig, ax = plt.subplots(figsize=(8, 4), dpi=120)
+    for i, (key, lab) in enumerate((("wet_over_dry_serial_phases", "serial"), ("wet_over_dry_np2_phases", "np 2"))):
+        ax.bar([x + 0.4 * i for x in range(len(phases))], [doc[key][k] for k in phases], width=0.38,
+               label=f"wet / dry, {lab} (wall: {doc['wet_over_dry_' + ('serial' if i == 0 else 'np2')]:.2f})")
+    ax.axhline(1.0, color="k", lw=0.6)
+    ax.axhline(1.25, color="r", ls="--", lw=0.8, label="target wet / dry 1.25")
+    ax.set_xticks([x + 0.2 for x in range(len(phases))])
+    ax.set_xticklabels([label[k] for k in phases])
+    ax.set_ylabel("wet phase time / dry phase time")
+    ax.legend(fontsize=8)
+    ax.set_title("the paper's developed bed, chosen setting, best of %d; np 2 efficiency dry %.2f, wet %.2f"
+                 % (doc["repeats"], doc["np2_efficiency_dry"], doc["np2_efficiency_wet"]), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+
+
 def speed_study(work, builds, restart, repeats):
     """{build: {measurement: best wall s per simulated s}}, all interleaved per round"""
     meas = {
@@ -486,6 +548,8 @@ def main():
     ap.add_argument("--levers", action="store_true", help="the DEM levers instead of the speed figures")
     ap.add_argument("--contention", action="store_true",
                     help="serial alone, two serial runs at once and np 2 (paper-contention.json)")
+    ap.add_argument("--wet-split", action="store_true",
+                    help="dry and wet, serial and np 2: the wet/dry ratio's work and parallel parts (paper-wet-split.json)")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json", help="levers: the result file's name")
@@ -514,6 +578,15 @@ def main():
         plot_contention(doc, os.path.join(a.out, "paper-contention.png"))
         for k in ("pair_over_alone", "np2_efficiency", "np2_efficiency_against_pair"):
             log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
+        return 0
+    if a.wet_split:
+        doc = wet_split_study(work, build, restart, a.repeats)
+        path = os.path.join(a.out, "paper-wet-split.json")
+        json.dump(doc, open(path, "w"), indent=1)
+        log("wrote " + path)
+        plot_wet_split(doc, os.path.join(a.out, "paper-wet-split.png"))
+        log(f"wet/dry serial {doc['wet_over_dry_serial']:.2f}, np 2 {doc['wet_over_dry_np2']:.2f}; np 2 efficiency "
+            f"dry {doc['np2_efficiency_dry']:.2f}, wet {doc['np2_efficiency_wet']:.2f}")
         return 0
     if a.levers:
         only = [x for x in a.only.split(",") if x]
