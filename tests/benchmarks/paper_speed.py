@@ -570,21 +570,22 @@ def main():
     else:
         restart = developed_bed(work, build, chosen)
     os.makedirs(a.out, exist_ok=True)
-    if a.contention:
-        doc = contention_study(work, build, restart, a.repeats)
-        path = os.path.join(a.out, "paper-contention.json")
+    def write(doc, name, plotter):
+        """doc as <out>/<name>.json, its figure as <name>.png"""
+        path = os.path.join(a.out, name + ".json")
         json.dump(doc, open(path, "w"), indent=1)
         log("wrote " + path)
-        plot_contention(doc, os.path.join(a.out, "paper-contention.png"))
+        plotter(doc, os.path.join(a.out, name + ".png"))
+
+    if a.contention:
+        doc = contention_study(work, build, restart, a.repeats)
+        write(doc, "paper-contention", plot_contention)
         for k in ("pair_over_alone", "np2_efficiency", "np2_efficiency_against_pair"):
             log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
         return 0
     if a.wet_split:
         doc = wet_split_study(work, build, restart, a.repeats)
-        path = os.path.join(a.out, "paper-wet-split.json")
-        json.dump(doc, open(path, "w"), indent=1)
-        log("wrote " + path)
-        plot_wet_split(doc, os.path.join(a.out, "paper-wet-split.png"))
+        write(doc, "paper-wet-split", plot_wet_split)
         log(f"wet/dry serial {doc['wet_over_dry_serial']:.2f}, np 2 {doc['wet_over_dry_np2']:.2f}; np 2 efficiency "
             f"dry {doc['np2_efficiency_dry']:.2f}, wet {doc['np2_efficiency_wet']:.2f}")
         return 0
