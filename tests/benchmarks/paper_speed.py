@@ -458,19 +458,7 @@ def wet_split_study(work, build, restart, repeats):
     meas = {"dry_serial": Setting("dry_serial", np=1, **CHOSEN), "dry_np2": Setting("dry_np2", **CHOSEN),
             "wet_serial": Setting("wet_serial", np=1, variant="wet", **CHOSEN),
             "wet_np2": Setting("wet_np2", variant="wet", **CHOSEN)}
-    runs = {n: prepare(ROOT, build, work, "split-" + n, s, restart) for n, s in meas.items()}
-    best = {}
-    hold(True)
-    for r in range(repeats):
-        for n, s in meas.items():
-            w, ph = timed_run(runs[n], s.np, ROOT, build)
-            log(f"  round {r + 1} {n:10s} {w:7.1f} wall s per simulated s, DEM {ph.get('dem', 0):.2f} s, "
-                f"gas {ph.get('cfd', 0):.2f} s")
-            e = best.setdefault(n, {"repeats": []})
-            e["repeats"].append(w)
-            if "wall_s_per_simulated_s" not in e or w < e["wall_s_per_simulated_s"]:
-                e.update(wall_s_per_simulated_s=w, phases=ph)
-    hold(False)
+    best = speed_study(work, {"split": (ROOT, build)}, restart, repeats, meas)["split"]
     wall = {n: best[n]["wall_s_per_simulated_s"] for n in meas}
     phases = ("dem", "force", "voidage", "exchange", "cfd", "total")
     ph = {n: best[n]["phases"] for n in meas}
@@ -511,9 +499,10 @@ def plot_wet_split(doc, path):
     fig.savefig(path)
 
 
-def speed_study(work, builds, restart, repeats):
-    """{build: {measurement: best wall s per simulated s}}, all interleaved per round"""
-    meas = {
+def speed_study(work, builds, restart, repeats, meas=None):
+    """{build: {measurement: best wall s per simulated s, its rounds, the best run's phases}}, all
+    interleaved per round; `meas` {name: Setting}, by default the headline's measurements"""
+    meas = meas or {
         "chosen_np2": Setting("chosen_np2", **CHOSEN),
         "chosen_serial": Setting("chosen_serial", np=1, **CHOSEN),
         "dt1e-6_np2": Setting("dt1e-6_np2", **REFERENCE),
@@ -531,7 +520,8 @@ def speed_study(work, builds, restart, repeats):
             for name, s in per[b].items():
                 run = runs[(b, name)]
                 w, ph = timed_run(run, s.np, src, build)
-                log(f"  round {r + 1} {b:8s} {name:16s} {w:8.1f} wall s per simulated s")
+                log(f"  round {r + 1} {b:8s} {name:16s} {w:8.1f} wall s per simulated s, DEM {ph.get('dem', 0):.2f} s, "
+                    f"gas {ph.get('cfd', 0):.2f} s")
                 e = out[b].setdefault(name, {"wall_s_per_simulated_s": w, "repeats": []})
                 e["repeats"].append(w)
                 if w <= e["wall_s_per_simulated_s"]:
@@ -627,10 +617,7 @@ def main():
             doc[b]["wall_s_per_simulated_s_np2_shipped_decomposition_1x1x2"] = \
                 r["chosen_np2_shipped_decomposition"]["wall_s_per_simulated_s"]
     doc["speedup_np2_vs_base"] = doc["base"]["wall_s_per_simulated_s_np2"] / doc["current"]["wall_s_per_simulated_s_np2"]
-    path = os.path.join(a.out, "paper-speed.json")
-    json.dump(doc, open(path, "w"), indent=1)
-    plot(doc, os.path.join(a.out, "paper-speed.png"))
-    log("wrote " + path)
+    write(doc, "paper-speed", plot)
     for b in ("base", "current"):
         d = doc[b]
         log(f"{b:8s} np2 {d['wall_s_per_simulated_s_np2']:.0f} s/s (dt 1e-6: {d['wall_s_per_simulated_s_np2_dt1e-6']:.0f}), "
