@@ -48,6 +48,16 @@ WARMUP = 0.005              # [s] of gas before the measured window
 DEVELOPED_T = 0.3           # [s] of gas of the developed bed
 
 
+def measured_build():
+    """the commit this checkout's build was measured at, whether its tree had changes, and when"""
+    def git(*args):
+        r = subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True, text=True)
+        return r.stdout.strip() if r.returncode == 0 else None
+    status = git("status", "--porcelain", "--untracked-files=no")
+    return {"commit": git("rev-parse", "--short", "HEAD"), "uncommitted_changes": bool(status) if status is not None else None,
+            "date": time.strftime("%Y-%m-%d", time.gmtime())}
+
+
 def log(msg):
     print("[paper-speed] " + msg, flush=True)
 
@@ -562,6 +572,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     def write(doc, name, plotter):
         """doc as <out>/<name>.json, its figure as <name>.png"""
+        doc["measured"] = measured_build()
         path = os.path.join(a.out, name + ".json")
         json.dump(doc, open(path, "w"), indent=1)
         log("wrote " + path)
@@ -597,6 +608,7 @@ def main():
         doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
                        "scripts in the same round; best of repeats (serial by CPU time, parallel by wall time)",
                "setting": CHOSEN, "variant": a.variant, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
+        doc["measured"] = measured_build()
         path = os.path.join(a.out, a.levers_file)
         json.dump(doc, open(path, "w"), indent=1)
         log("wrote " + path)
