@@ -121,6 +121,7 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     gap_(Mikami::FULL_GAP),
     wallForm_(WALL_SEED),
     wantPartners_(false),
+    partnersEvery_(1.0),
     hsetup_(hsetup),
     surfaceTension_(0.0),
     piGamma_(0.0),
@@ -158,7 +159,11 @@ void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
     static const char *walls[] = { "seed", "bounded" };       // order of WALL_*
     registerEnum(settings, "mikami_wall", wallForm_, walls, 2, "seed");
     // the pair style records the partners (and resets the walls' flags)
-    if (!is_wall_) settings.registerOnOff("mikami_partners", wantPartners_, false);
+    if (!is_wall_)
+    {
+        settings.registerOnOff("mikami_partners", wantPartners_, false);
+        settings.registerDoubleSetting("mikami_partners_every", partnersEvery_, 1.0);
+    }
 }
 
 // liquidContent, or liquidWeightFraction with liquidDensity: one or the other
@@ -401,10 +406,27 @@ void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, Contac
 {
     liquidBridges();
     // at pair_style, before the walls and dumps: a wall cannot add a fix while it is being made
-    if (wantPartners_ && !is_wall_)
+    if (is_wall_) return;
+    const double every = partnersEvery_;
+    if (!(every >= 1.0) || every != double(int(every)))
     {
-        perAtomFix("bridgePartners", PARTNER_SLOTS, true);
-        perAtomFix("wallBridges", WALL_COLUMNS, true);
+        char msg[200];
+        snprintf(msg, sizeof(msg), "%s: mikami_partners_every %g: need a whole number of steps >= 1", CALLER, every);
+        error->all(FLERR, msg);
+    }
+    if (!wantPartners_ && every != 1.0)
+    {
+        char msg[200];
+        snprintf(msg, sizeof(msg), "%s: mikami_partners_every %g without mikami_partners on: there are no partners "
+                 "to record", CALLER, every);
+        error->all(FLERR, msg);
+    }
+    if (wantPartners_)
+    {
+        // the steps the partners hold values on: LIGGGHTS refuses a dump, variable or
+        // compute that reads them on any other
+        perAtomFix("bridgePartners", PARTNER_SLOTS, true)->peratom_freq = int(every);
+        perAtomFix("wallBridges", WALL_COLUMNS, true)->peratom_freq = int(every);
     }
 }
 
@@ -418,12 +440,13 @@ void CohesionModel<COHESION_MIKAMI>::beginPass(SurfacesIntersectData &sidata, Fo
     count_ = bridges_->array_atom[0];      // LAMMPS' 2-d arrays are one contiguous block
     nlocal_ = atom->nlocal;
     for (int i = 0; i < 2*nlocal_; ++i) count_[i] = 0.0;
-    if (partnerFix_ && partnerFix_->array_atom)
+    // the partners and the walls' flags only on the steps they are recorded (mikami_partners_every)
+    if (partnerFix_ && partnerFix_->array_atom && update->ntimestep % partnerFix_->peratom_freq == 0)
     {
         partners_ = partnerFix_->array_atom[0];
         for (int i = 0; i < PARTNER_SLOTS*nlocal_; ++i) partners_[i] = 0.0;
     }
-    if (wallFlags_ && wallFlags_->array_atom)
+    if (wallFlags_ && wallFlags_->array_atom && update->ntimestep % wallFlags_->peratom_freq == 0)
     {
         double *flags = wallFlags_->array_atom[0];
         for (int i = 0; i < WALL_COLUMNS*nlocal_; ++i) flags[i] = 0.0;

@@ -27,6 +27,11 @@
         mikami_partners       on|off          per-atom bridge partners
                                               (bridgePartners, wallBridges;
                                               pair style only)
+        mikami_partners_every N               record them only on steps that
+                                              are multiples of N (default 1;
+                                              the fixes' peratom_freq, so a
+                                              dump or variable that reads them
+                                              on other steps is refused)
     The count of live bridges is kept per atom in fix property/atom
     liquidBridges (f_liquidBridges[1] particle-particle, [2] particle-wall);
     with mikami_partners on the partners' ids in bridgePartners (16 columns,
@@ -49,6 +54,7 @@ COHESION_MODEL(COHESION_MIKAMI,mikami,23)
 #include "comm.h"
 #include "atom.h"
 #include "force.h"
+#include "update.h"
 #include "mikami_bridge.h"
 
 #include <string>
@@ -198,7 +204,8 @@ private:
         if (d.is_wall)
         {
             if (bridges_ && d.computeflag) bridges_->array_atom[d.i][1] += 1.0;
-            if (wallFlags_ && d.computeflag) wallFlags_->array_atom[d.i][wallColumn_] = 1.0;
+            if (wallFlags_ && d.computeflag && update->ntimestep % wallFlags_->peratom_freq == 0)
+                wallFlags_->array_atom[d.i][wallColumn_] = 1.0;
             return;
         }
         if (!count_ || !d.computeflag) return;
@@ -234,6 +241,7 @@ private:
     int gap_;                     // Mikami::GapConvention
     int wallForm_;                // WALL_SEED | WALL_BOUNDED
     bool wantPartners_;           // mikami_partners on
+    double partnersEvery_;        // mikami_partners_every: steps between recordings of the partners
     IContactHistorySetup *hsetup_;// the pair style or the fix wall/gran
     double surfaceTension_;
     double piGamma_;              // pi gamma

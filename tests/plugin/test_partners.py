@@ -15,6 +15,12 @@ expected pairs, the empty slots are 0, the pp counts agree; the wall columns; wi
 mikami_partners off (the default) no bridgePartners fix and the same trajectory
 bit for bit; the keyword on a wall is refused.  Overflow: a large sphere touched by
 18 small ones counts 18 bridges and lists 16 of them.
+mikami_partners_every N: two spheres approaching touch first at step 4; recorded every 2
+steps and dumped every 2, the dumps of steps 0, 2, 4, 6 are those of recording every
+step, bit for bit (the pair appears at step 4, not at 3, so a recording one step off
+would show); the static scene's walls flag their bridges on those steps too; a dump
+every 3 is refused by LIGGGHTS ("not computed at compatible times"), and so are N = 0,
+N = 1.5 and N without mikami_partners on.
 """
 import os
 
@@ -119,9 +125,69 @@ def overflow(c):
                                                                   for i in range(2, n + 2)))
 
 
+def snapshots(path):
+    """{step: {id: {column: value}}} of every snapshot of a dump file"""
+    lines = open(path).read().splitlines()
+    out = {}
+    for k, l in enumerate(lines):
+        if l.startswith("ITEM: TIMESTEP"):
+            step = int(lines[k + 1])
+        elif l.startswith("ITEM: ATOMS"):
+            cols = l.split()[2:]
+            out[step] = {}
+            for row in lines[k + 1:]:
+                if row.startswith("ITEM:"):
+                    break
+                w = row.split()
+                out[step][int(w[0])] = dict(zip(cols, (float(v) for v in w)))
+    return out
+
+
+def approaching(every, dump_every, name, partners="on", expect_error=False):
+    """two spheres 7 nm apart closing at 2 nm per step (dt 1e-7 s, 0.01 m/s each): the
+    surfaces touch first at step 4 and the bridge forms there; 6 steps"""
+    gap, v = 7e-9, 0.01
+    x = R + gap / 2
+    kw = "mikami_partners %s" % partners
+    if every is not None:
+        kw += " mikami_partners_every %s" % every
+    lines = L.header(keywords=kw, dt=1e-7) + L.atoms([(-x, 0.0, 0.0), (x, 0.0, 0.0)])
+    lines += ["velocity a1 set %r 0.0 0.0 units box" % v, "velocity a2 set %r 0.0 0.0 units box" % -v,
+              "fix integr all nve/sphere"]
+    cols = "id x vx f_liquidBridges[1] f_bridgePartners[1] f_bridgePartners[2]"
+    dump = os.path.join(L.WORK, "dump.%s" % name)
+    lines += ["dump d all custom %d %s %s" % (dump_every, dump, cols),
+              "dump_modify d sort id format \"%s\"" % " ".join(["%d"] + ["%.17g"] * (len(cols.split()) - 1)),
+              "thermo 1", "run 6"]
+    _, log = L.run(lines, name, expect_error=expect_error)
+    return (None if expect_error else snapshots(dump)), log
+
+
+def every_n(c):
+    each, _ = approaching(None, 1, "every1")
+    c.true("every step: no partner at step 3, the pair 1-2 at step 4 (the scene tells the steps apart)",
+           each[3][1]["f_bridgePartners[1]"] == 0 and each[4][1]["f_bridgePartners[1]"] == 2
+           and each[4][2]["f_bridgePartners[1]"] == 1,
+           "step 3: %g, step 4: %g" % (each[3][1]["f_bridgePartners[1]"], each[4][1]["f_bridgePartners[1]"]))
+    second, _ = approaching(2, 2, "every2")
+    c.true("mikami_partners_every 2, dump every 2: steps 0, 2, 4, 6 dumped", sorted(second) == [0, 2, 4, 6],
+           str(sorted(second)))
+    c.true("mikami_partners_every 2: those dumps are the every-step ones, every column bit for bit",
+           all(second[t] == each[t] for t in second))
+    for n, dump_every, partners, what in ((2, 3, "on", "a dump every 3 steps of partners recorded every 2"),
+                                          (0, 1, "on", "mikami_partners_every 0"),
+                                          (1.5, 1, "on", "mikami_partners_every 1.5"),
+                                          (2, 2, "off", "mikami_partners_every 2 with mikami_partners off")):
+        _, log = approaching(n, dump_every, "every-bad", partners=partners, expect_error=True)
+        want = "not computed at compatible times" if dump_every == 3 else "mikami_partners_every"
+        c.true("%s: refused" % what, "ERROR" in log and want in log,
+               next((l for l in log.splitlines() if "ERROR" in l), "no ERROR"))
+
+
 def main():
     c = L.Checks()
     overflow(c)
+    every_n(c)
     lines, dump = script(name="serial")
     L.run(lines, "serial")
     serial = last_snapshot(dump)
@@ -134,6 +200,11 @@ def main():
     np2 = last_snapshot(dump)
     check_partners(c, "np 2", np2)
     c.true("np 2: atom 1 and its partner 2 on different ranks (x1 < 0 < x2)", np2[1]["x"] < 0 < np2[2]["x"])
+    # recorded every 2 steps (the dump's 2): the walls write their flags on those steps too
+    lines, dump = script(partners="on mikami_partners_every 2", name="every2walls")
+    L.run(lines, "every2walls")
+    c.true("mikami_partners_every 2: the step-2 snapshot (partners, wall flags, counts) is the every-step one",
+           last_snapshot(dump) == serial)
 
     # off (the default): no partner fix, the same trajectory bit for bit
     lines, dump = script(partners=None, name="default", extra_dump=False)
