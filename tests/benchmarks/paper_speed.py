@@ -308,6 +308,16 @@ def _p_tolerance(tol):
     return ("system/fvSolution", lambda t: with_pressure_tolerance(t, "%g" % tol))
 
 
+def _no_bridge_partners(t):
+    """DEM/contact-wet.liggghts without the bridge partners: mikami_partners off (no
+    bridgePartners, no wallBridges: 24 columns per particle cleared and written on the steps
+    they are recorded, every step before mikami_partners_every)
+    and the dumps' bridge columns the counts alone. What a wet scene that needs no
+    agglomerates pays for them"""
+    t = re.sub(r"(?m)^(pair_style\s.*)mikami_partners on( mikami_partners_every \S+)?", r"\1mikami_partners off", t)
+    return re.sub(r'(?m)^(variable\s+bridgeColumns\s+string\s+)".*"$', r'\1"f_liquidBridges[1] f_liquidBridges[2]"', t)
+
+
 LEVERS = {
     "skin 0.3 mm": _skin(0.0003),
     "skin 0.4 mm": _skin(0.0004),
@@ -357,7 +367,10 @@ LEVERS = {
     # does not see
     "p GAMG algebraicPair": _p_gamg("DIC", "agglomerator algebraicPair;"),
     "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
+    # the wet bed only (--variant wet): its contact file without the bridge partners
+    "no bridge partners": ("DEM/contact-wet.liggghts", _no_bridge_partners),
 }
+WET_ONLY = ("no bridge partners",)      # levers of the wet contact file, which a dry run does not read
 
 
 def lever_study(work, build, restart, s, repeats, only):
@@ -603,6 +616,12 @@ def main():
                 raise SystemExit(f"paper_speed: --variant wet: the levers {dry_only} edit a line the wet contact "
                                  "file overrides; use the 'neighbourSkin' levers")
             only = [n for n in (only or LEVERS) if n not in dry_only]
+        else:
+            wet_only = [n for n in only if n in WET_ONLY]
+            if wet_only:
+                raise SystemExit(f"paper_speed: the levers {wet_only} edit the wet contact file, which the dry "
+                                 "bed does not read; add --variant wet")
+            only = [n for n in (only or LEVERS) if n not in WET_ONLY]
         s = Setting("chosen", np=a.np, variant=a.variant, **CHOSEN)
         res = lever_study(work, build, restart, s, a.repeats, only)
         doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
