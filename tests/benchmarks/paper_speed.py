@@ -49,12 +49,14 @@ DEVELOPED_T = 0.3           # [s] of gas of the developed bed
 
 
 def measured_build():
-    """the commit this checkout's build was measured at, whether its tree had changes, and when"""
+    """the commit this checkout's build was measured at, the files its tree had changed, and when"""
     def git(*args):
         r = subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True, text=True)
-        return r.stdout.strip() if r.returncode == 0 else None
+        return r.stdout if r.returncode == 0 else None
     status = git("status", "--porcelain", "--untracked-files=no")
-    return {"commit": git("rev-parse", "--short", "HEAD"), "uncommitted_changes": bool(status) if status is not None else None,
+    commit = git("rev-parse", "--short", "HEAD")
+    return {"commit": commit.strip() if commit else None,
+            "uncommitted_changes": [l[3:] for l in status.splitlines()] if status is not None else None,
             "date": time.strftime("%Y-%m-%d", time.gmtime())}
 
 
