@@ -312,10 +312,9 @@ def _p_tolerance(tol):
 
 def _no_bridge_partners(t):
     """DEM/contact-wet.liggghts without the bridge partners: mikami_partners off (no
-    bridgePartners, no wallBridges: 24 columns per particle cleared and written on the steps
-    they are recorded, every step before mikami_partners_every)
-    and the dumps' bridge columns the counts alone. What a wet scene that needs no
-    agglomerates pays for them"""
+    bridgePartners and wallBridges, 24 columns per particle cleared and written on every
+    step they are recorded) and the dumps' bridge columns the counts alone: what the
+    partners cost a wet scene that needs no agglomerates"""
     t = re.sub(r"(?m)^(pair_style\s.*)mikami_partners on( mikami_partners_every \S+)?", r"\1mikami_partners off", t)
     return re.sub(r'(?m)^(variable\s+bridgeColumns\s+string\s+)".*"$', r'\1"f_liquidBridges[1] f_liquidBridges[2]"', t)
 
