@@ -203,8 +203,10 @@ def main():
     # recorded every 2 steps (the dump's 2): the walls write their flags on those steps too
     lines, dump = script(partners="on mikami_partners_every 2", name="every2walls")
     L.run(lines, "every2walls")
+    every2 = last_snapshot(dump)
+    check_partners(c, "mikami_partners_every 2", every2)
     c.true("mikami_partners_every 2: the step-2 snapshot (partners, wall flags, counts) is the every-step one",
-           last_snapshot(dump) == serial)
+           every2 == serial)
 
     # off (the default): no partner fix, the same trajectory bit for bit
     lines, dump = script(partners=None, name="default", extra_dump=False)
