@@ -23,9 +23,13 @@ every 3 is refused by LIGGGHTS ("not computed at compatible times"), and so are 
 N = 1.5 and N without mikami_partners on.
 """
 import os
+import sys
 
 import liggghts_run as L
 import mikami_reference as M
+
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT", "../.."), "tools"))
+from cfddem.post.dumps import read_dump  # noqa: E402
 
 R = M.R
 D = 2 * R - 1e-7              # touching with an overlap of 0.1 um
@@ -59,18 +63,19 @@ def script(partners="on", procs=None, name="partners", extra_dump=True):
     return lines, dump
 
 
+def snapshots(path):
+    """{step: {id: {column: value}}} of every snapshot of a dump file (the project's reader)"""
+    out = {}
+    for snap in read_dump(path):
+        ids = snap.col("id")
+        out[snap.step] = {int(i): dict(zip(snap.columns, (float(v) for v in row))) for i, row in zip(ids, snap.data)}
+    return out
+
+
 def last_snapshot(path):
     """{id: {column: value}} of the last snapshot of a dump file"""
-    lines = open(path).read().splitlines()
-    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[start].split()[2:]
-    out = {}
-    for l in lines[start + 1:]:
-        w = l.split()
-        if len(w) == len(cols):
-            row = dict(zip(cols, (float(v) for v in w)))
-            out[int(row["id"])] = row
-    return out
+    steps = snapshots(path)
+    return steps[max(steps)]
 
 
 def check_partners(c, label, snap):
@@ -123,24 +128,6 @@ def overflow(c):
     c.true("overflow: every small sphere lists the centre", all(snap[i]["f_bridgePartners[1]"] == 1 and
                                                                   snap[i]["f_liquidBridges[1]"] == 1
                                                                   for i in range(2, n + 2)))
-
-
-def snapshots(path):
-    """{step: {id: {column: value}}} of every snapshot of a dump file"""
-    lines = open(path).read().splitlines()
-    out = {}
-    for k, l in enumerate(lines):
-        if l.startswith("ITEM: TIMESTEP"):
-            step = int(lines[k + 1])
-        elif l.startswith("ITEM: ATOMS"):
-            cols = l.split()[2:]
-            out[step] = {}
-            for row in lines[k + 1:]:
-                if row.startswith("ITEM:"):
-                    break
-                w = row.split()
-                out[step][int(w[0])] = dict(zip(cols, (float(v) for v in w)))
-    return out
 
 
 def approaching(every, dump_every, name, partners="on", expect_error=False):
