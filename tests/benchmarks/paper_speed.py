@@ -24,8 +24,9 @@ before the speed work in the same invocation, on the same developed bed.
 6. --wet-split: the dry and the wet bed, serial and np 2: how much of the wet/dry ratio is
    the wet bed's work and how much np 2 loses on it (paper-wet-split.json, .png).
 
-Writes tests/benchmarks/results/paper-speed.json (and paper-levers.json with --levers)
-and paper-speed.png.
+Writes tests/benchmarks/results/paper-speed.json and paper-speed.png; with --levers
+paper-levers.json (or --levers-file) and its figure, each lever's ratio to the case.
+--plot FILE.json ... redraws the figure of result files this script wrote, running nothing.
 """
 import argparse
 import json
@@ -380,6 +381,7 @@ def lever_study(work, build, restart, s, repeats, only):
     lever); serial runs are ranked by CPU time, parallel ones by wall time"""
     names = ["case"] + [n for n in LEVERS if not only or n in only]
     best = {n: None for n in names}
+    rounds = {n: [] for n in names}         # every round's times, for the figure
     gas_per_dem = {n: {} for n in names}    # {round: the gas phase over the DEM phase}
     runs = {n: prepare(ROOT, build, work, "lever-" + re.sub(r"\W+", "_", n), s, restart,
                        None if n == "case" else LEVERS[n]) for n in names}
@@ -396,6 +398,8 @@ def lever_study(work, build, restart, s, repeats, only):
             c = ph["cpu_s_per_simulated_s"]
             log(f"  round {r + 1} {n:20s} {w:7.1f} wall s, {c:7.1f} CPU s per simulated s, DEM {ph.get('dem', 0):.1f} s"
                 f", gas {ph.get('cfd', 0):.2f} s, p iterations per CFD step {ph.get('p_iterations_per_cfd_step', 0):.2f}")
+            rounds[n].append({"round": r + 1, "cpu_s_per_simulated_s": c, "wall_s_per_simulated_s": w,
+                              "dem_s": ph.get("dem"), "cfd_s": ph.get("cfd")})
             if ph.get("cfd") and ph.get("dem"):
                 gas_per_dem[n][r] = ph["cfd"] / ph["dem"]
             key = "cpu_s_per_simulated_s" if s.np == 1 else "wall_s_per_simulated_s"
@@ -406,6 +410,7 @@ def lever_study(work, build, restart, s, repeats, only):
     hold(False)
     for n in names:
         if best[n] and "failed" not in best[n]:
+            best[n]["rounds"] = rounds[n]
             for k in ("cpu", "wall"):
                 best[n][k + "_ratio_to_case"] = best[n][k + "_s_per_simulated_s"] / best["case"][k + "_s_per_simulated_s"]
             if best["case"].get("cfd_s") and best[n].get("cfd_s"):
@@ -566,13 +571,18 @@ def main():
                     help="dry and wet, serial and np 2: the wet/dry ratio's work and parallel parts (paper-wet-split.json)")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
-    ap.add_argument("--levers-file", default="paper-levers.json", help="levers: the result file's name")
+    ap.add_argument("--levers-file", default="paper-levers.json",
+                    help="levers: the result file's name (.json; its figure: the same name, .png)")
     ap.add_argument("--variant", default="dry", choices=("dry", "wet"),
                     help="levers: the paper's dry bed or its wet one (phi 1e-3, bridges live) on the same particles")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
+    ap.add_argument("--plot", nargs="+", metavar="FILE.json", default=None,
+                    help="only redraw the figure (FILE.png) of result files this script wrote; runs nothing")
     ap.add_argument("--hold", default=None, help="a command run as 'CMD STOP' before the timed runs and "
                     "'CMD CONT' after (to pause other work on a shared machine)")
     a = ap.parse_args()
+    if a.plot:
+        return redraw(a.plot)
     global HOLD
     HOLD = a.hold
     build = os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build"))
@@ -628,10 +638,8 @@ def main():
         doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
                        "scripts in the same round; best of repeats (serial by CPU time, parallel by wall time)",
                "setting": CHOSEN, "variant": a.variant, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
-        doc["measured"] = measured_build()
-        path = os.path.join(a.out, a.levers_file)
-        json.dump(doc, open(path, "w"), indent=1)
-        log("wrote " + path)
+        name = a.levers_file[:-len(".json")] if a.levers_file.endswith(".json") else a.levers_file
+        write(doc, name, plot_levers)
         return 0
     builds = {"current": (ROOT, build), "base": build_base(a.base, work)}
     res = speed_study(work, builds, restart, a.repeats)
@@ -682,6 +690,94 @@ def plot_contention(doc, path):
                  % doc["repeats"], fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
+
+
+def plot_levers(doc, path):
+    """each lever's time over the case's: the best of the rounds (what the table cites), its
+    best run's DEM and gas phases, and where the file has them each round's own ratio (their
+    spread is the machine's noise) and each round's phase pair (DEM over gas, or gas over DEM
+    for a pressure lever) over the case's, from which the machine's speed cancels"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    serial = doc.get("np", 1) == 1
+    key = "cpu" if serial else "wall"
+    res = doc["levers"]
+    names = [n for n in res if n != "case"]
+    fig, ax = plt.subplots(figsize=(10.5, max(2.8, 1.2 + 0.5 * (len(names) + 1))), dpi=120)
+    shown = set()
+
+    def once(label):
+        """a legend entry the first time only"""
+        if label in shown:
+            return None
+        shown.add(label)
+        return label
+    for y, n in enumerate(names):
+        r = res[n]
+        if not r or "failed" in r:
+            ax.text(1.0, y, "  failed", va="center", fontsize=8, color="r")
+            continue
+        ax.barh(y, r[key + "_ratio_to_case"] - 1.0, left=1.0, height=0.5, color="tab:blue",
+                label=once("best of the rounds"))
+        if r.get("dem_s") and res["case"].get("dem_s"):
+            ax.plot(r["dem_s"] / res["case"]["dem_s"], y, "D", color="tab:orange", ms=5,
+                    label=once("DEM phase, best run"))
+        if r.get("cfd_s") and res["case"].get("cfd_s"):
+            ax.plot(r["cfd_s"] / res["case"]["cfd_s"], y, "s", color="tab:green", ms=5,
+                    label=once("gas phase, best run"))
+        # the machine's speed cancels out of a round's phase over the other phase (the DEM's
+        # for a gas lever, the gas's for the others: the same work in both runs)
+        gas_lever = n.startswith("p ")
+        pairs = r.get("gas_over_dem_ratio_to_case_rounds", [])
+        pairs = pairs if gas_lever else [1.0 / x for x in pairs]
+        if pairs:
+            ax.plot(pairs, [y + 0.3] * len(pairs), ".", color="tab:gray", ms=5,
+                    label=once("a round's %s over its %s, / the case's" % (("gas", "DEM") if gas_lever else ("DEM", "gas"))))
+            ax.plot(statistics.median(pairs), y + 0.3, "v", color="tab:red", ms=6,
+                    label=once("their median"))
+        case_rounds = {c["round"]: c for c in res["case"].get("rounds", [])}
+        own = [c[key + "_s_per_simulated_s"] / case_rounds[c["round"]][key + "_s_per_simulated_s"]
+               for c in r.get("rounds", []) if c["round"] in case_rounds]
+        if own:
+            ax.plot(own, [y] * len(own), "|", color="k", ms=12, label=once("each round"))
+    ax.axvline(1.0, color="k", lw=0.8)
+    ax.set_yticks(range(len(names)))
+    ax.set_yticklabels(names, fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel("time with the lever / the case's script in the same rounds (%s s per simulated s)"
+                  % ("CPU" if serial else "wall"), fontsize=8)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    case = res["case"]
+    ax.set_title("levers on the paper's developed %s bed, np %s, best of %s; the case: %.0f %s s per simulated s"
+                 % (doc.get("variant", "dry"), doc.get("np", 1), doc.get("repeats", "?"),
+                    case[key + "_s_per_simulated_s"], key), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+
+
+def redraw(files):
+    """the figure of each result file, FILE.png beside FILE.json, by what the file holds"""
+    for f in files:
+        try:
+            doc = json.load(open(f))
+        except (OSError, ValueError) as e:
+            raise SystemExit(f"paper_speed: --plot {f}: cannot read it as JSON ({e})")
+        if "levers" in doc:
+            plotter = plot_levers
+        elif "pair_over_alone" in doc:
+            plotter = plot_contention
+        elif "wet_over_dry_serial" in doc:
+            plotter = plot_wet_split
+        elif "current" in doc and "base" in doc:
+            plotter = plot
+        else:
+            raise SystemExit(f"paper_speed: --plot {f}: not a result file of this script (no levers, contention, "
+                             "wet split or headline figures in it)")
+        out = (f[:-len(".json")] if f.endswith(".json") else f) + ".png"
+        plotter(doc, out)
+        log("wrote " + out)
+    return 0
 
 
 def plot(doc, path):
