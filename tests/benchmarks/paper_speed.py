@@ -24,8 +24,9 @@ before the speed work in the same invocation, on the same developed bed.
 6. --wet-split: the dry and the wet bed, serial and np 2: how much of the wet/dry ratio is
    the wet bed's work and how much np 2 loses on it (paper-wet-split.json, .png).
 
-Writes tests/benchmarks/results/paper-speed.json and paper-speed.png; with --levers
-paper-levers.json (or --levers-file) and its figure, each lever's ratio to the case.
+Writes tests/benchmarks/results/paper-speed.json, paper-speed.png and paper-speed.log (what
+it printed: every round's times); with --levers paper-levers.json (or --levers-file), its
+figure (each lever's ratio to the case) and its log.
 --plot FILE.json ... redraws the figure of result files this script wrote, running nothing.
 """
 import argparse
@@ -61,8 +62,12 @@ def measured_build():
             "date": time.strftime("%Y-%m-%d", time.gmtime())}
 
 
+LOG = []    # what this invocation printed: kept beside its result file (every round's times)
+
+
 def log(msg):
-    print("[paper-speed] " + msg, flush=True)
+    LOG.append("[paper-speed] " + msg)
+    print(LOG[-1], flush=True)
 
 
 def sh(cmd, cwd, build_root, build, logfile=None, check=True):
@@ -601,6 +606,8 @@ def main():
         json.dump(doc, open(path, "w"), indent=1)
         log("wrote " + path)
         plotter(doc, os.path.join(a.out, name + ".png"))
+        log("wrote " + os.path.join(a.out, name + ".png") + " and this log, " + name + ".log")
+        open(os.path.join(a.out, name + ".log"), "w").write("\n".join(LOG) + "\n")
 
     if a.contention:
         doc = contention_study(work, build, restart, a.repeats)
