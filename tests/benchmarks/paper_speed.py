@@ -611,15 +611,15 @@ def main():
 
     if a.contention:
         doc = contention_study(work, build, restart, a.repeats)
-        write(doc, "paper-contention", plot_contention)
         for k in ("pair_over_alone", "np2_efficiency", "np2_efficiency_against_pair"):
             log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
+        write(doc, "paper-contention", plot_contention)
         return 0
     if a.wet_split:
         doc = wet_split_study(work, build, restart, a.repeats)
-        write(doc, "paper-wet-split", plot_wet_split)
         log(f"wet/dry serial {doc['wet_over_dry_serial']:.2f}, np 2 {doc['wet_over_dry_np2']:.2f}; np 2 efficiency "
             f"dry {doc['np2_efficiency_dry']:.2f}, wet {doc['np2_efficiency_wet']:.2f}")
+        write(doc, "paper-wet-split", plot_wet_split)
         return 0
     if a.levers:
         only = [x for x in a.only.split(",") if x]
@@ -664,12 +664,12 @@ def main():
             doc[b]["wall_s_per_simulated_s_np2_shipped_decomposition_1x1x2"] = \
                 r["chosen_np2_shipped_decomposition"]["wall_s_per_simulated_s"]
     doc["speedup_np2_vs_base"] = doc["base"]["wall_s_per_simulated_s_np2"] / doc["current"]["wall_s_per_simulated_s_np2"]
-    write(doc, "paper-speed", plot)
     for b in ("base", "current"):
         d = doc[b]
         log(f"{b:8s} np2 {d['wall_s_per_simulated_s_np2']:.0f} s/s (dt 1e-6: {d['wall_s_per_simulated_s_np2_dt1e-6']:.0f}), "
             f"serial {d['wall_s_per_simulated_s_serial']:.0f}, np2 efficiency {d['np2_efficiency']:.2f}, "
             f"wet/dry {d['wet_over_dry']:.2f}")
+    write(doc, "paper-speed", plot)
     return 0
 
 
