@@ -342,9 +342,11 @@ LEVERS = {
     "sort every 100 steps": _sort(100),
     "sort every 250 steps": _sort(250),
     "no particle dumps": lambda t: re.sub(r"(?m)^dump(_modify)?\s.*$", "", t),
-    # neighbour bins: in.fluidize sets them to the cut-off (d + skin = 1.4 mm: a 3^3 stencil),
-    # measured against LIGGGHTS' default of half the cut-off (a 5^3 stencil of mostly empty
-    # bins; paper-levers-bins.json, made before the default changed) and 1 mm
+    # neighbour bins: in.fluidize sets them to the cut-off for a dry bed (d + skin = 1.4 mm: a
+    # 3^3 stencil), measured against LIGGGHTS' default of half the cut-off (a 5^3 stencil of
+    # mostly empty bins; paper-levers-bins.json, made before the default changed) and 1 mm.
+    # The wet contact files ask for half the cut-off (paper-levers-wet-bins*.json, made before
+    # they did): their lever is "bins of the cut-off"
     "bins half the cut-off": lambda t: re.sub(r"(?m)^neigh_modify\s+binsize .*$", "", t),
     "bins 1.0 mm": lambda t: re.sub(r"(?m)^(neigh_modify\s+binsize) .*$", r"\1 0.001", t),
     # the gas: the pressure solver (the same tolerances), its final tolerance
@@ -376,8 +378,13 @@ LEVERS = {
     "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
     # the wet bed only (--variant wet): its contact file without the bridge partners
     "no bridge partners": ("DEM/contact-wet.liggghts", _no_bridge_partners),
+    # the wet bed only: in.fluidize's bins of the cut-off instead of the wet file's half
+    "bins of the cut-off": ("DEM/contact-wet.liggghts",
+                            lambda t: re.sub(r"(?m)^(variable\s+neighbourBins\s+index)\s+half$", r"\1 cutoff", t)),
 }
-WET_ONLY = ("no bridge partners",)      # levers of the wet contact file, which a dry run does not read
+WET_ONLY = ("no bridge partners", "bins of the cut-off")   # levers of the wet contact file, which a dry run does not read
+# levers of a line the wet contact file overrides: on the wet bed they would change nothing it runs
+DRY_ONLY = ("bins half the cut-off",)
 
 
 def lever_study(work, build, restart, s, repeats, only):
@@ -628,11 +635,11 @@ def main():
             raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
         if a.variant == "wet":
             # the wet contact file sets the neighbour skin again after in.fluidize's line that the
-            # 'skin' levers edit, so they would change nothing the run uses
-            dry_only = [n for n in (only or LEVERS) if n.startswith("skin ")]
+            # 'skin' levers edit, and its own bins (DRY_ONLY), so they would change nothing the run uses
+            dry_only = [n for n in (only or LEVERS) if n.startswith("skin ") or n in DRY_ONLY]
             if only and dry_only:
                 raise SystemExit(f"paper_speed: --variant wet: the levers {dry_only} edit a line the wet contact "
-                                 "file overrides; use the 'neighbourSkin' levers")
+                                 "file overrides; use the 'neighbourSkin' and 'bins of the cut-off' levers")
             only = [n for n in (only or LEVERS) if n not in dry_only]
         else:
             wet_only = [n for n in only if n in WET_ONLY]
