@@ -349,6 +349,8 @@ LEVERS = {
     # they did): their lever is "bins of the cut-off"
     "bins half the cut-off": lambda t: re.sub(r"(?m)^neigh_modify\s+binsize .*$", "", t),
     "bins 1.0 mm": lambda t: re.sub(r"(?m)^(neigh_modify\s+binsize) .*$", r"\1 0.001", t),
+    # a third of the cut-off (1.4 mm / 3): a 7^3 stencil, finer than the wet bed's half
+    "bins 0.47 mm": lambda t: re.sub(r"(?m)^(neigh_modify\s+binsize) .*$", r"\1 0.000467", t),
     # the gas: the pressure solver (the same tolerances), its final tolerance
     "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;"
                            "\n        tolerance       1e-8;\n        relTol          0.01;"),
