@@ -385,8 +385,9 @@ LEVERS = {
                             lambda t: re.sub(r"(?m)^(variable\s+neighbourBins\s+index)\s+half$", r"\1 cutoff", t)),
 }
 WET_ONLY = ("no bridge partners", "bins of the cut-off")   # levers of the wet contact file, which a dry run does not read
-# levers of a line the wet contact file overrides: on the wet bed they would change nothing it runs
-DRY_ONLY = ("bins half the cut-off",)
+# levers of a line the wet contact file overrides (the neighbour skin, the bins): on the wet bed
+# they would change nothing it runs
+DRY_ONLY = tuple(n for n in LEVERS if n.startswith("skin ")) + ("bins half the cut-off",)
 
 
 def lever_study(work, build, restart, s, repeats, only):
@@ -636,9 +637,7 @@ def main():
         if unknown:
             raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
         if a.variant == "wet":
-            # the wet contact file sets the neighbour skin again after in.fluidize's line that the
-            # 'skin' levers edit, and its own bins (DRY_ONLY), so they would change nothing the run uses
-            dry_only = [n for n in (only or LEVERS) if n.startswith("skin ") or n in DRY_ONLY]
+            dry_only = [n for n in (only or LEVERS) if n in DRY_ONLY]
             if only and dry_only:
                 raise SystemExit(f"paper_speed: --variant wet: the levers {dry_only} edit a line the wet contact "
                                  "file overrides; use the 'neighbourSkin' and 'bins of the cut-off' levers")
