@@ -316,6 +316,13 @@ def _p_tolerance(tol):
     return ("system/fvSolution", lambda t: with_pressure_tolerance(t, "%g" % tol))
 
 
+def _piso_correctors(n):
+    """system/fvSolution: PIMPLE's nCorrectors (the case: 2), the pressure corrections per CFD step;
+    the last is always solved to pFinal (1e-8), so continuity holds to the same tolerance"""
+    return ("system/fvSolution",
+            lambda t: re.sub(r"(?m)^(\s*nCorrectors\s+)\d+;", r"\g<1>%d;" % n, t, count=1))
+
+
 def _no_bridge_partners(t):
     """DEM/contact-wet.liggghts without the bridge partners: mikami_partners off (no
     bridgePartners and wallBridges, 24 columns per particle cleared and written on every
@@ -378,6 +385,11 @@ LEVERS = {
     # does not see
     "p GAMG algebraicPair": _p_gamg("DIC", "agglomerator algebraicPair;"),
     "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
+    # PISO's pressure corrections per CFD step (the case: 2): one saves the first pressure
+    # solve (relTol 0.01) and a reconstruction of U; the accuracy it costs over a whole run is
+    # the setting ncorr1 of speed_vs_error_whole.py
+    "PISO 1 corrector": _piso_correctors(1),
+    "PISO 3 correctors": _piso_correctors(3),
     # the wet bed only (--variant wet): its contact file without the bridge partners
     "no bridge partners": ("DEM/contact-wet.liggghts", _no_bridge_partners),
     # the wet bed only: in.fluidize's bins of the cut-off instead of the wet file's half

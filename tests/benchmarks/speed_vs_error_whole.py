@@ -65,6 +65,10 @@ SETTINGS = {
     "noise":          (1e-5, 20, 200, "divided", 640, "sort"),
     # the default with the pressure solved to 1e-6 instead of 1e-8 (the gas lever at np 2)
     "ptol1e-6":       (1e-5, 20, 200, "divided", 640, "ptol1e-6"),
+    # the default with one or three PISO pressure corrections per CFD step instead of two
+    # (PIMPLE's nCorrectors; the gas lever "PISO 1 corrector" of paper_speed.py)
+    "ncorr1":         (1e-5, 20, 200, "divided", 640, "ncorr1"),
+    "ncorr3":         (1e-5, 20, 200, "divided", 640, "ncorr3"),
     # the default again, in a later campaign with --previous: the cost anchor of that
     # campaign's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
     # 0.2 mm, orders the pair sums differently)
@@ -130,6 +134,9 @@ def prepare(name, work, tgas, settled_root):
         fv = os.path.join(run, "system", "fvSolution")
         text = with_pressure_tolerance(open(fv).read(), extra[4:], fv)
         open(fv, "w").write(text)
+    if extra.startswith("ncorr"):
+        # PISO's pressure corrections per CFD step (the case's PIMPLE dictionary: 2)
+        set_entry(os.path.join(run, "system", "fvSolution"), "nCorrectors", extra[5:])
     return run
 
 
@@ -352,7 +359,7 @@ def plot(rows, floor, tgas, path, floors=()):
     def draw(ax, r, y, label):
         fine = r["cell_dz_mm"] < 6
         c = colour.get(round(r["cfd_dt"], 6), "k")
-        special = r["voidage"] != "divided" or r["setting"] == "ptol1e-6"
+        special = r["voidage"] != "divided" or r["setting"] in ("ptol1e-6", "ncorr1", "ncorr3")
         ax.scatter(cost(r), y, marker="*" if special else marker.get(r["dem_dt"], "o"), s=70 if special else 42,
                    facecolors=c if fine else "none", edgecolors=c, linewidths=1.4,
                    alpha=0.6 if r["setting"] in ("noise", "anchor") else 1.0, zorder=3)
@@ -401,7 +408,7 @@ def plot(rows, floor, tgas, path, floors=()):
     keys += [Line2D([], [], color="k", marker=m, ls="", mfc="none", label="DEM dt %.0e s" % k) for k, m in marker.items()]
     keys += [Line2D([], [], color="k", marker="o", ls="", label="4 mm cells (filled)"),
              Line2D([], [], color="k", marker="o", mfc="none", ls="", label="8 mm cells (open)"),
-             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6")]
+             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6 / 1 or 3 PISO correctors")]
     top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
               ("dp_std_err", "dP fluctuation |std / std_ref - 1|"),
