@@ -385,9 +385,10 @@ LEVERS = {
     # does not see
     "p GAMG algebraicPair": _p_gamg("DIC", "agglomerator algebraicPair;"),
     "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
-    # PISO's pressure corrections per CFD step (the case: 2): one saves the first pressure
-    # solve (relTol 0.01) and a reconstruction of U; the accuracy it costs over a whole run is
-    # the setting ncorr1 of speed_vs_error_whole.py
+    # PISO's pressure corrections per CFD step (the case: 2): one drops the first pressure
+    # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
+    # takes as many V-cycles as the two (paper-levers-np2-piso.json); the accuracy it costs
+    # over a whole run is the setting ncorr1 of speed_vs_error_whole.py
     "PISO 1 corrector": _piso_correctors(1),
     "PISO 3 correctors": _piso_correctors(3),
     # the wet bed only (--variant wet): its contact file without the bridge partners
