@@ -43,7 +43,7 @@ ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dir
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.case.parameters import contact      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import set_entry, with_pressure_tolerance   # noqa: E402
+from speed_vs_error import set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
@@ -316,13 +316,6 @@ def _p_tolerance(tol):
     return ("system/fvSolution", lambda t: with_pressure_tolerance(t, "%g" % tol))
 
 
-def _piso_correctors(n):
-    """system/fvSolution: PIMPLE's nCorrectors (the case: 2), the pressure corrections per CFD step;
-    the last is always solved to pFinal (1e-8), so continuity holds to the same tolerance"""
-    return ("system/fvSolution",
-            lambda t: re.sub(r"(?m)^(\s*nCorrectors\s+)\d+;", r"\g<1>%d;" % n, t, count=1))
-
-
 def _no_bridge_partners(t):
     """DEM/contact-wet.liggghts without the bridge partners: mikami_partners off (no
     bridgePartners and wallBridges, 24 columns per particle cleared and written on every
@@ -389,8 +382,8 @@ LEVERS = {
     # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
     # takes as many V-cycles as the two (paper-levers-np2-piso.json); the accuracy it costs
     # over a whole run is the setting ncorr1 of speed_vs_error_whole.py
-    "PISO 1 corrector": _piso_correctors(1),
-    "PISO 3 correctors": _piso_correctors(3),
+    "PISO 1 corrector": ("system/fvSolution", lambda t: with_piso_correctors(t, 1)),
+    "PISO 3 correctors": ("system/fvSolution", lambda t: with_piso_correctors(t, 3)),
     # the wet bed only (--variant wet): its contact file without the bridge partners
     "no bridge partners": ("DEM/contact-wet.liggghts", _no_bridge_partners),
     # the wet bed only: in.fluidize's bins of the cut-off instead of the wet file's half

@@ -99,6 +99,15 @@ def with_pressure_tolerance(text, tol, where="system/fvSolution"):
     return new
 
 
+def with_piso_correctors(text, n, where="system/fvSolution"):
+    """fvSolution's text with `n` PISO pressure corrections per CFD step (PIMPLE's
+    nCorrectors; the last is always solved to pFinal, so continuity holds to its tolerance)"""
+    new, k = re.subn(r"(?m)^(\s*nCorrectors\s+)\d+;", r"\g<1>%d;" % n, text, count=1)
+    if k != 1:
+        raise SystemExit(f"{where}: no 'nCorrectors' entry to change")
+    return new
+
+
 def prepare(name, setting, case, work, env, tgas):
     """The run folder of one setting: bed_prepare (cases/common/bedcase.sh) writes the
     DEM dt, couplingInterval, CFD step and dump intervals from BED_DT, BED_CI, BED_DUMP,

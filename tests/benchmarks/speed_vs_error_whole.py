@@ -45,7 +45,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.post.plots import read_csv          # noqa: E402
 from cfddem.post.report import mixing_time      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import set_entry, with_pressure_tolerance   # noqa: E402
+from speed_vs_error import set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 from mesh_independence import pressure          # noqa: E402
 
 PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
@@ -129,14 +129,13 @@ def prepare(name, work, tgas, settled_root):
     with open(par, "a") as f:
         if extra == "sort":
             f.write("atom_modify sort 500 0.0   # another order of the atoms: a round-off realisation\n")
+    fv = os.path.join(run, "system", "fvSolution")
     if extra.startswith("ptol"):
         # the pressure's final tolerance (the p dictionary's 'tolerance 1e-8', which pFinal takes)
-        fv = os.path.join(run, "system", "fvSolution")
-        text = with_pressure_tolerance(open(fv).read(), extra[4:], fv)
-        open(fv, "w").write(text)
+        open(fv, "w").write(with_pressure_tolerance(open(fv).read(), extra[4:], fv))
     if extra.startswith("ncorr"):
         # PISO's pressure corrections per CFD step (the case's PIMPLE dictionary: 2)
-        set_entry(os.path.join(run, "system", "fvSolution"), "nCorrectors", extra[5:])
+        open(fv, "w").write(with_piso_correctors(open(fv).read(), int(extra[5:]), fv))
     return run
 
 
@@ -359,7 +358,8 @@ def plot(rows, floor, tgas, path, floors=()):
     def draw(ax, r, y, label):
         fine = r["cell_dz_mm"] < 6
         c = colour.get(round(r["cfd_dt"], 6), "k")
-        special = r["voidage"] != "divided" or r["setting"] in ("ptol1e-6", "ncorr1", "ncorr3")
+        # the default with one thing changed (its voidage or a solver entry; not a realisation)
+        special = r["voidage"] != "divided" or SETTINGS[r["setting"]][5] not in ("", "sort", "anchor")
         ax.scatter(cost(r), y, marker="*" if special else marker.get(r["dem_dt"], "o"), s=70 if special else 42,
                    facecolors=c if fine else "none", edgecolors=c, linewidths=1.4,
                    alpha=0.6 if r["setting"] in ("noise", "anchor") else 1.0, zorder=3)
