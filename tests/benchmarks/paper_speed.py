@@ -312,6 +312,19 @@ def _p_gamg(smoother, *controls, coarsest_on_master=True):
                      + "\n        tolerance       1e-8;\n        relTol          0.01;")
 
 
+def _p_pcg_gamg(v_cycles):
+    """_p_solver with PCG preconditioned by the case's GAMG, `v_cycles` per iteration"""
+    return _p_solver("\n        solver          PCG;"
+                     "\n        preconditioner"
+                     "\n        {"
+                     "\n            preconditioner  GAMG;"
+                     "\n            smoother        DIC;"
+                     "\n            processorAgglomerator masterCoarsest;"
+                     "\n            nVcycles        %d;"
+                     "\n        }"
+                     "\n        tolerance       1e-8;\n        relTol          0.01;" % v_cycles)
+
+
 def _p_tolerance(tol):
     return ("system/fvSolution", lambda t: with_pressure_tolerance(t, "%g" % tol))
 
@@ -378,6 +391,21 @@ LEVERS = {
     # does not see
     "p GAMG algebraicPair": _p_gamg("DIC", "agglomerator algebraicPair;"),
     "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
+    # conjugate gradients preconditioned by the case's GAMG (its smoother, agglomeration and
+    # gathered coarsest level), 1 or 2 V-cycles per iteration (OpenFOAM's nVcycles, default
+    # 2). The GAMG alone keeps about 0.41 of its residual per V-cycle; with CG it needs more
+    # V-cycles, not fewer (17.5 and 19.8 against 16.7, paper-levers-p-pcg.json): OpenFOAM's
+    # V-cycle is not symmetric. Its p iterations are CG iterations: the V-cycles are nVcycles
+    # times them
+    "p PCG GAMG 1 V-cycle": _p_pcg_gamg(1),
+    "p PCG GAMG 2 V-cycles": _p_pcg_gamg(2),
+    # the V-cycle's sweeps (OpenFOAM's defaults: none before the coarse correction, 2 after,
+    # 2 on the finest level). More smoothing per cycle leaves the cycles at 16.0-16.7
+    # (paper-levers-p-sweeps.json): the coarse correction sets their count
+    "p GAMG nPreSweeps 1": _p_gamg("DIC", "nPreSweeps 1;"),
+    "p GAMG nFinestSweeps 4": _p_gamg("DIC", "nFinestSweeps 4;"),
+    "p GAMG nPostSweeps 4": _p_gamg("DIC", "nPostSweeps 4;"),
+    "p GAMG symGaussSeidel": _p_gamg("symGaussSeidel"),
     # PISO's pressure corrections per CFD step (the case: 2): one drops the first pressure
     # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
     # takes as many V-cycles as the two (paper-levers-np2-piso.json); the accuracy it costs
