@@ -379,6 +379,14 @@ LEVERS = {
     "p GAMG coarsest on every rank": _p_gamg("DIC", coarsest_on_master=False),
     # the gathered coarsest level solved directly on the first rank instead of by its PCG
     "p GAMG coarsest direct": _p_gamg("DIC", "directSolveCoarsest yes;"),
+    # the ranks' levels gathered onto one rank as soon as a rank holds fewer than N cells
+    # (OpenFOAM's procFaces processor agglomeration), not only the coarsest: the coarse levels
+    # below it then need no halo swaps, at the price of one rank smoothing them alone. At np 2
+    # 1.015 and 0.991 of the case's wall time (paper-levers-np2-gather.json): not the gas's loss
+    "p GAMG ranks gathered below 1000 cells": _p_gamg("DIC", "processorAgglomerator procFaces;",
+                                                      "nAgglomeratingCells 1000;", coarsest_on_master=False),
+    "p GAMG ranks gathered below 250 cells": _p_gamg("DIC", "processorAgglomerator procFaces;",
+                                                     "nAgglomeratingCells 250;", coarsest_on_master=False),
     # the coarsest GAMG level solved only to 5 % of its residual (OpenFOAM's coarsestLevelCorr):
     # by default its PCG takes the pressure's own tolerance and relTol, i.e. for pFinal it is
     # converged to 1e-8 in every V-cycle, with two reductions per iteration across the ranks;
