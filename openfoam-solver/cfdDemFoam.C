@@ -21,6 +21,7 @@ Description
 #include "fvCFD.H"
 #include "pimpleControl.H"
 #include "couplingModel.H"
+#include "profiling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -50,14 +51,22 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readTimeControls.H"
+        // each part of a step is an OpenFOAM profiling trigger: with `profiling
+        // { active true; }` in system/controlDict, <time>/uniform/profiling holds its
+        // calls and seconds on every rank (docs/performance.md); inactive, it costs nothing
+        addProfiling(gasCourant, "cfdDemFoam::CourantNumber");
         #include "gasCourantNo.H"
+        endProfiling(gasCourant);
         #include "setDeltaT.H"
 
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // Particles over this step: eps, Ksl, Us from the last gas solution
-        coupling->evolve(U, p, voidfraction, Ksl, Us);
+        {
+            addProfiling(particles, "cfdDemFoam::coupling (DEM, exchange, voidage, drag)");
+            coupling->evolve(U, p, voidfraction, Ksl, Us);
+        }
         #include "checkCouplingFields.H"
 
         if (firstStep)
@@ -70,10 +79,13 @@ int main(int argc, char *argv[])
 
         while (pimple.loop())
         {
+            addProfiling(gasMomentum, "cfdDemFoam::momentum");
             #include "UEqn.H"
+            endProfiling(gasMomentum);
 
             while (pimple.correct())
             {
+                addProfiling(gasPressure, "cfdDemFoam::pressureCorrector");
                 #include "pEqn.H"
             }
         }

@@ -6,10 +6,57 @@ processor boundaries, run serially, with `mpirun -np 2 cfdDemFoam -parallel`
 meet at an edge, and the pressure's coarsest level, gathered on the first
 rank, comes from three others). After 50 CFD steps U, p and the voidfraction
 agree to solver tolerance (p solved to 1e-11): max |difference| <= 1e-8 of
-the field's range."""
+the field's range.
+
+The same runs have OpenFOAM's profiling switched on (it changes no result): on every
+rank, the solver's triggers count each CFD step once (the particles' coupling, the
+momentum matrix, the Courant number) and each pressure corrector once (nCorrectors per
+step), the pressure solves sit inside the correctors and the correctors beside the
+momentum matrix, not inside it."""
+import os
+import re
 import numpy as np
 import solvertest as st
 import foamio
+
+
+def profiling_triggers(path):
+    """{description: (calls, total s, parent's description)} of <time>/uniform/profiling"""
+    blocks = re.findall(r'trigger\d+\s*\{(.*?)\}', open(path).read(), re.S)
+    rows = {}
+    for b in blocks:
+        get = dict(re.findall(r'(\w+)\s+("[^"]*"|[^;\s]+);', b))
+        rows[int(get['id'])] = (get['description'].strip('"'), int(get['calls']),
+                                float(get['totalTime']), int(get.get('parentId', -1)))
+    return {d: (calls, total, rows[parent][0] if parent in rows else None)
+            for d, calls, total, parent in rows.values()}
+
+
+def check_profiling(case, np_, t, steps, correctors):
+    dirs = [case] if np_ == 1 else [os.path.join(case, 'processor%d' % i) for i in range(np_)]
+    for rank, d in enumerate(dirs):
+        tr = profiling_triggers(os.path.join(d, t, 'uniform', 'profiling'))
+        loop = [k for k in tr if k.startswith('time.run()')]
+        where = 'np %d rank %d: ' % (np_, rank)
+        if not st.check(where + 'one time loop in the profiling', len(loop), 1, 0, relative=False):
+            continue
+        expect = {'cfdDemFoam::coupling (DEM, exchange, voidage, drag)': (steps, loop[0]),
+                  'cfdDemFoam::momentum': (steps, loop[0]),
+                  'cfdDemFoam::CourantNumber': (steps, loop[0]),
+                  'cfdDemFoam::pressureCorrector': (steps * correctors, loop[0]),
+                  'fvMatrix::solve.p': (steps * correctors, 'cfdDemFoam::pressureCorrector')}
+        for name, (calls, parent) in expect.items():
+            if name not in tr:
+                st.check(where + name + ' present', 0, 1, 0, relative=False)
+                continue
+            st.check(where + name + ' calls', tr[name][0], calls, 0, relative=False)
+            ok = tr[name][2] == parent
+            print('%-58s inside %s  %s' % (where + name, tr[name][2], 'ok' if ok else 'FAIL (expected %s)' % parent))
+            if not ok:
+                st._failures.append(where + name + ' parent')
+        st.check_below(where + 'correctors + momentum + coupling - time loop [s]',
+                       sum(tr[k][1] for k in expect if k in tr and tr[k][2] == loop[0]) - tr[loop[0]][1], 0)
+
 
 results = {}
 CUTS = {2: None, 4: '(2 1 2)'}      # None: the template's own
@@ -28,10 +75,15 @@ for np_ in (1, *CUTS):
     for solver in ('p', 'pFinal'):
         st.set_entry(case, 'system/fvSolution', 'solvers.%s.tolerance' % solver, 1e-11)
         st.set_entry(case, 'system/fvSolution', 'solvers.%s.relTol' % solver, 0)
+    st.set_entry(case, 'system/controlDict', 'profiling',
+                 '{ active true; cpuInfo false; memInfo false; sysInfo false; }')
     st.mesh(case)
     st.solve(case, np_)
     m = foamio.Mesh(case)
     t = foamio.times(case)[-1]
+    fvs = open(os.path.join(case, 'system', 'fvSolution')).read()
+    check_profiling(case, np_, t, steps=round(0.005 / 1e-4),
+                    correctors=int(re.search(r'(?m)^\s*nCorrectors\s+(\d+);', fvs).group(1)))
     results[np_] = {f: foamio.read_field(case, t, f, m.nCells) for f in ('U', 'p', 'voidfraction')}
     print('np %d: time %s, max |U| %.4f m/s, p range %.4f m2/s2'
           % (np_, t, np.abs(results[np_]['U']).max(), np.ptp(results[np_]['p'])))
