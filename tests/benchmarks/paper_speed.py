@@ -23,6 +23,9 @@ before the speed work in the same invocation, on the same developed bed.
    once, np 2 (paper-contention.json).
 6. --wet-split: the dry and the wet bed, serial and np 2: how much of the wet/dry ratio is
    the wet bed's work and how much np 2 loses on it (paper-wet-split.json, .png).
+7. --gas-profile: the dry bed serial and at np 2 with OpenFOAM's profiling switched on: each
+   part of the solver's step (the particles, the gas's momentum, its pressure correctors and
+   their pressure solves) on every rank, and how well each scales (paper-gas-profile.json).
 
 Writes tests/benchmarks/results/paper-speed.json, paper-speed.png and paper-speed.log (what
 it printed: every round's times); with --levers paper-levers.json (or --levers-file), its
@@ -537,6 +540,108 @@ def contention_study(work, build, restart, repeats):
     }
 
 
+# the solver's profiling triggers (openfoam-solver/cfdDemFoam.C) and OpenFOAM's pressure solve
+# nested in the pressure corrector; "pressure corrector without the p solve" is derived
+GAS_PARTS = ("cfdDemFoam::coupling (DEM, exchange, voidage, drag)", "cfdDemFoam::momentum",
+             "cfdDemFoam::pressureCorrector", "fvMatrix::solve.p", "cfdDemFoam::CourantNumber")
+REST_OF_CORRECTOR = "pressure corrector without the p solve"
+
+
+def _profiling_on(text):
+    """system/controlDict with OpenFOAM's profiling active (times only)"""
+    if re.search(r"(?m)^profiling\b", text):
+        raise SystemExit("paper_speed: the case's controlDict already has a profiling entry")
+    return text + "\nprofiling\n{\n    active true;\n    cpuInfo false;\n    memInfo false;\n    sysInfo false;\n}\n"
+
+
+def read_profiling(path):
+    """{description: (calls, total s)} of an OpenFOAM <time>/uniform/profiling file"""
+    try:
+        text = open(path).read()
+    except OSError as e:
+        raise SystemExit(f"paper_speed: no profiling output {path} ({e})")
+    out = {}
+    for m in re.finditer(r'description\s+"([^"]+)";\s*calls\s+(\d+);\s*totalTime\s+([0-9.eE+-]+);', text):
+        out[m.group(1)] = (int(m.group(2)), float(m.group(3)))
+    missing = [k for k in GAS_PARTS if k not in out]
+    if missing:
+        raise SystemExit(f"paper_speed: {path} has no trigger {missing} (a solver built before its profiling triggers?)")
+    return out
+
+
+def gas_profile_study(work, build, restart, repeats):
+    """the dry bed at the chosen setting, serial and np 2, `repeats` interleaved rounds, OpenFOAM's
+    profiling on: per part of the step, each rank's seconds over the run; the efficiency of a part
+    is its serial time over twice the slower rank's at np 2 (best and median of the rounds)"""
+    meas = {"serial": Setting("gas_profile_serial", np=1, **CHOSEN), "np2": Setting("gas_profile_np2", **CHOSEN)}
+    runs = {n: prepare(ROOT, build, work, "gas-profile-" + n, s, restart, ("system/controlDict", _profiling_on))
+            for n, s in meas.items()}
+    rounds = {n: [] for n in meas}
+    hold(True)
+    for r in range(repeats):
+        for n, s in meas.items():
+            run = runs[n]
+            w, ph = timed_run(run, s.np, ROOT, build)
+            dirs = [run] if s.np == 1 else [os.path.join(run, "processor%d" % i) for i in range(s.np)]
+            ranks = []
+            for d in dirs:
+                last = max((x for x in os.listdir(d) if re.fullmatch(r"[0-9.eE+-]+", x)), key=float)
+                prof = read_profiling(os.path.join(d, last, "uniform", "profiling"))
+                parts = {k: prof[k][1] for k in GAS_PARTS}
+                parts[REST_OF_CORRECTOR] = parts["cfdDemFoam::pressureCorrector"] - parts["fvMatrix::solve.p"]
+                parts["calls"] = {k: prof[k][0] for k in GAS_PARTS}
+                ranks.append(parts)
+            rounds[n].append({"round": r + 1, "wall_s_per_simulated_s": w, "phases": ph, "ranks": ranks})
+            log(f"  round {r + 1} {n:6s} {w:7.1f} wall s per simulated s; " + ", ".join(
+                "%s %.3f s" % (k.split("::")[-1].split(" (")[0], max(x[k] for x in ranks))
+                for k in GAS_PARTS + (REST_OF_CORRECTOR,)))
+    hold(False)
+    parts = {}
+    for k in GAS_PARTS + (REST_OF_CORRECTOR,):
+        ser = [x["ranks"][0][k] for x in rounds["serial"]]
+        par = [max(y[k] for y in x["ranks"]) for x in rounds["np2"]]
+        parts[k] = {"serial_s_best": min(ser), "serial_s_median": statistics.median(ser),
+                    "np2_slower_rank_s_best": min(par), "np2_slower_rank_s_median": statistics.median(par),
+                    "np2_efficiency_best": min(ser) / (2 * min(par)),
+                    "np2_efficiency_median": statistics.median(ser) / (2 * statistics.median(par))}
+    return {"what": "the paper's developed dry bed at the chosen setting, serial and np 2, with OpenFOAM's profiling "
+                    "(system/controlDict profiling { active true; }): each part's seconds over the whole run (start-up "
+                    "included); np 2: the slower rank; efficiency: serial / (2 x np 2)",
+            "setting": CHOSEN, "repeats": repeats, "gas_profile": parts, "rounds": rounds}
+
+
+def plot_gas_profile(doc, path):
+    """each part's serial time against twice its np 2 time (perfect scaling: equal bars)"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    label = {"cfdDemFoam::coupling (DEM, exchange, voidage, drag)": "particles: DEM, exchange,\nvoidage, drag",
+             "cfdDemFoam::momentum": "gas: momentum matrix", "cfdDemFoam::pressureCorrector": "gas: pressure correctors",
+             "fvMatrix::solve.p": "correctors: p solves", REST_OF_CORRECTOR: "correctors: the rest",
+             "cfdDemFoam::CourantNumber": "gas: Courant number"}
+    names = [k for k in label if k in doc["gas_profile"]]
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4), dpi=120, gridspec_kw={"width_ratios": (1, 2.2)})
+    for ax, sel in ((axs[0], names[:1]), (axs[1], names[1:])):
+        y = range(len(sel))
+        g = doc["gas_profile"]
+        ax.barh([i + 0.2 for i in y], [g[k]["serial_s_median"] for k in sel], height=0.38, label="serial")
+        ax.barh([i - 0.2 for i in y], [2 * g[k]["np2_slower_rank_s_median"] for k in sel], height=0.38,
+                label="np 2: 2 x the slower rank")
+        for i, k in zip(y, sel):
+            ax.text(max(g[k]["serial_s_median"], 2 * g[k]["np2_slower_rank_s_median"]) * 1.02, i,
+                    "%.2f" % g[k]["np2_efficiency_median"], va="center", fontsize=8)
+        ax.set_yticks(list(y))
+        ax.set_yticklabels([label.get(k, k) for k in sel], fontsize=8)
+        ax.invert_yaxis()
+        ax.set_xlabel("s over the run (median of the rounds)")
+        ax.set_xlim(0, ax.get_xlim()[1] * 1.12)
+    axs[1].legend(fontsize=8, loc="lower right")
+    fig.suptitle("the paper's developed dry bed, OpenFOAM's profiling, %d rounds; number: np 2 efficiency "
+                 "(serial / 2 x np 2)" % doc["repeats"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+
+
 def wet_split_study(work, build, restart, repeats):
     """the wet/dry cost ratio split into the work (serial wet over serial dry) and what np 2
     loses on each bed: the dry and the wet bed (phi 1e-3, bridges live) of the chosen setting,
@@ -626,6 +731,8 @@ def main():
                     help="serial alone, two serial runs at once and np 2 (paper-contention.json)")
     ap.add_argument("--wet-split", action="store_true",
                     help="dry and wet, serial and np 2: the wet/dry ratio's work and parallel parts (paper-wet-split.json)")
+    ap.add_argument("--gas-profile", action="store_true",
+                    help="the dry bed serial and np 2 with OpenFOAM's profiling: each part of the step (paper-gas-profile.json)")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json",
@@ -666,6 +773,13 @@ def main():
         for k in ("pair_over_alone", "np2_efficiency", "np2_efficiency_against_pair"):
             log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
         write(doc, "paper-contention", plot_contention)
+        return 0
+    if a.gas_profile:
+        doc = gas_profile_study(work, build, restart, a.repeats)
+        for k, v in doc["gas_profile"].items():
+            log(f"{k}: serial {v['serial_s_median']:.3f} s, np 2 {v['np2_slower_rank_s_median']:.3f} s, "
+                f"efficiency {v['np2_efficiency_median']:.2f} (best of the rounds {v['np2_efficiency_best']:.2f})")
+        write(doc, "paper-gas-profile", plot_gas_profile)
         return 0
     if a.wet_split:
         doc = wet_split_study(work, build, restart, a.repeats)
@@ -826,11 +940,13 @@ def redraw(files):
             plotter = plot_contention
         elif "wet_over_dry_serial" in doc:
             plotter = plot_wet_split
+        elif "gas_profile" in doc:
+            plotter = plot_gas_profile
         elif "current" in doc and "base" in doc:
             plotter = plot
         else:
             raise SystemExit(f"paper_speed: --plot {f}: not a result file of this script (no levers, contention, "
-                             "wet split or headline figures in it)")
+                             "wet split, gas profile or headline figures in it)")
         out = (f[:-len(".json")] if f.endswith(".json") else f) + ".png"
         plotter(doc, out)
         log("wrote " + out)
