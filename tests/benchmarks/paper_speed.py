@@ -44,7 +44,9 @@ import time
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem.case.foamdict import DictError, time_folders   # noqa: E402
 from cfddem.case.parameters import contact      # noqa: E402
+from cfddem.post import profiling               # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from speed_vs_error import set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 
@@ -304,6 +306,10 @@ def _p_solver(entries):
             lambda t: re.sub(r"(?s)(\n    p\n    \{).*?(\n    \})", lambda m: m.group(1) + entries + m.group(2), t, count=1))
 
 
+# the case's pressure tolerances (pFinal is $p with relTol 0: its final tolerance stays 1e-8)
+_P_TOLERANCES = "\n        tolerance       1e-8;\n        relTol          0.01;"
+
+
 def _p_gamg(smoother, *controls, coarsest_on_master=True):
     """_p_solver with GAMG, `smoother` and the case's tolerances, `controls` (entries) added;
     the coarsest level gathered on the first rank as in the case, unless not
@@ -312,7 +318,7 @@ def _p_gamg(smoother, *controls, coarsest_on_master=True):
         controls = ("processorAgglomerator masterCoarsest;",) + controls
     return _p_solver("\n        solver          GAMG;\n        smoother        %s;" % smoother
                      + "".join("\n        " + c for c in controls)
-                     + "\n        tolerance       1e-8;\n        relTol          0.01;")
+                     + _P_TOLERANCES)
 
 
 def _p_pcg_gamg(v_cycles):
@@ -325,7 +331,7 @@ def _p_pcg_gamg(v_cycles):
                      "\n            processorAgglomerator masterCoarsest;"
                      "\n            nVcycles        %d;"
                      "\n        }"
-                     "\n        tolerance       1e-8;\n        relTol          0.01;" % v_cycles)
+                     % v_cycles + _P_TOLERANCES)
 
 
 def _p_tolerance(tol):
@@ -368,8 +374,7 @@ LEVERS = {
     # a third of the cut-off (1.4 mm / 3): a 7^3 stencil, finer than the wet bed's half
     "bins 0.47 mm": lambda t: re.sub(r"(?m)^(neigh_modify\s+binsize) .*$", r"\1 0.000467", t),
     # the gas: the pressure solver (the same tolerances), its final tolerance
-    "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;"
-                           "\n        tolerance       1e-8;\n        relTol          0.01;"),
+    "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;" + _P_TOLERANCES),
     "p GAMG GaussSeidel": _p_gamg("GaussSeidel"),
     "p GAMG coarsest 200": _p_gamg("DIC", "nCellsInCoarsestLevel 200;"),
     "p tolerance 1e-6": _p_tolerance(1e-6),
@@ -555,14 +560,12 @@ def _profiling_on(text):
 
 
 def read_profiling(path):
-    """{description: (calls, total s)} of an OpenFOAM <time>/uniform/profiling file"""
+    """profiling.triggers of an OpenFOAM <time>/uniform/profiling file, which must hold the
+    solver's own triggers"""
     try:
-        text = open(path).read()
-    except OSError as e:
-        raise SystemExit(f"paper_speed: no profiling output {path} ({e})")
-    out = {}
-    for m in re.finditer(r'description\s+"([^"]+)";\s*calls\s+(\d+);\s*totalTime\s+([0-9.eE+-]+);', text):
-        out[m.group(1)] = (int(m.group(2)), float(m.group(3)))
+        out = profiling.triggers(path)
+    except DictError as e:
+        raise SystemExit(f"paper_speed: no profiling output: {e}")
     missing = [k for k in GAS_PARTS if k not in out]
     if missing:
         raise SystemExit(f"paper_speed: {path} has no trigger {missing} (a solver built before its profiling triggers?)")
@@ -585,8 +588,7 @@ def gas_profile_study(work, build, restart, repeats):
             dirs = [run] if s.np == 1 else [os.path.join(run, "processor%d" % i) for i in range(s.np)]
             ranks = []
             for d in dirs:
-                last = max((x for x in os.listdir(d) if re.fullmatch(r"[0-9.eE+-]+", x)), key=float)
-                prof = read_profiling(os.path.join(d, last, "uniform", "profiling"))
+                prof = read_profiling(os.path.join(d, time_folders(d)[-1], "uniform", "profiling"))
                 parts = {k: prof[k][1] for k in GAS_PARTS}
                 parts[REST_OF_CORRECTOR] = parts["cfdDemFoam::pressureCorrector"] - parts["fvMatrix::solve.p"]
                 parts["calls"] = {k: prof[k][0] for k in GAS_PARTS}

@@ -42,6 +42,12 @@ def set_entry(case, file, entry, value):
         case, 'foamDictionary')
 
 
+def get_entry(case, file, entry):
+    """foamDictionary -entry <entry> -value <file>: the entry's value as text."""
+    path = run(['foamDictionary', '-entry', entry, '-value', os.path.join(case, file)], case, 'foamDictionary')
+    return open(path).read().strip()
+
+
 def mesh(case):
     run(['blockMesh'], case, 'blockMesh')
 
@@ -73,6 +79,15 @@ def check(name, value, reference, tol, relative=True):
 def check_below(name, value, bound):
     ok = value <= bound
     print('%-58s %14.6g  bound %12.6g  %s' % (name, value, bound, 'ok' if ok else 'FAIL'))
+    if not ok:
+        _failures.append(name)
+    return ok
+
+
+def check_same(name, value, reference):
+    """Print a non-numeric outcome against its reference; remember a mismatch."""
+    ok = value == reference
+    print('%-58s %s  %s' % (name, value, 'ok' if ok else 'FAIL (expected %s)' % (reference,)))
     if not ok:
         _failures.append(name)
     return ok

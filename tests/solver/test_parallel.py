@@ -14,28 +14,18 @@ momentum matrix, the Courant number) and each pressure corrector once (nCorrecto
 step), the pressure solves sit inside the correctors and the correctors beside the
 momentum matrix, not inside it."""
 import os
-import re
 import numpy as np
 import solvertest as st
 import foamio
+from cfddem.post import profiling  # noqa: E402  (tools/, on the path through foamio)
 
-
-def profiling_triggers(path):
-    """{description: (calls, total s, parent's description)} of <time>/uniform/profiling"""
-    blocks = re.findall(r'trigger\d+\s*\{(.*?)\}', open(path).read(), re.S)
-    rows = {}
-    for b in blocks:
-        get = dict(re.findall(r'(\w+)\s+("[^"]*"|[^;\s]+);', b))
-        rows[int(get['id'])] = (get['description'].strip('"'), int(get['calls']),
-                                float(get['totalTime']), int(get.get('parentId', -1)))
-    return {d: (calls, total, rows[parent][0] if parent in rows else None)
-            for d, calls, total, parent in rows.values()}
+END_TIME = 0.005        # [s]: 50 CFD steps of the template's deltaT 1e-4 s
 
 
 def check_profiling(case, np_, t, steps, correctors):
     dirs = [case] if np_ == 1 else [os.path.join(case, 'processor%d' % i) for i in range(np_)]
     for rank, d in enumerate(dirs):
-        tr = profiling_triggers(os.path.join(d, t, 'uniform', 'profiling'))
+        tr = profiling.triggers(os.path.join(d, t, 'uniform', 'profiling'))
         loop = [k for k in tr if k.startswith('time.run()')]
         where = 'np %d rank %d: ' % (np_, rank)
         if not st.check(where + 'one time loop in the profiling', len(loop), 1, 0, relative=False):
@@ -46,14 +36,10 @@ def check_profiling(case, np_, t, steps, correctors):
                   'cfdDemFoam::pressureCorrector': (steps * correctors, loop[0]),
                   'fvMatrix::solve.p': (steps * correctors, 'cfdDemFoam::pressureCorrector')}
         for name, (calls, parent) in expect.items():
-            if name not in tr:
-                st.check(where + name + ' present', 0, 1, 0, relative=False)
+            if not st.check_same(where + name + ' present', name in tr, True):
                 continue
             st.check(where + name + ' calls', tr[name][0], calls, 0, relative=False)
-            ok = tr[name][2] == parent
-            print('%-58s inside %s  %s' % (where + name, tr[name][2], 'ok' if ok else 'FAIL (expected %s)' % parent))
-            if not ok:
-                st._failures.append(where + name + ' parent')
+            st.check_same(where + name + ' inside', tr[name][2], parent)
         st.check_below(where + 'correctors + momentum + coupling - time loop [s]',
                        sum(tr[k][1] for k in expect if k in tr and tr[k][2] == loop[0]) - tr[loop[0]][1], 0)
 
@@ -68,8 +54,8 @@ for np_ in (1, *CUTS):
     st.set_entry(case, cp, 'prescribedBedSurfaceProps.amplitude', 0.01)
     st.set_entry(case, cp, 'prescribedBedSurfaceProps.frequency', 10)
     st.set_entry(case, '0/U', 'boundaryField.inlet.value', 'uniform (0 0 0.6)')
-    st.set_entry(case, 'system/controlDict', 'endTime', 0.005)
-    st.set_entry(case, 'system/controlDict', 'writeInterval', 0.005)
+    st.set_entry(case, 'system/controlDict', 'endTime', END_TIME)
+    st.set_entry(case, 'system/controlDict', 'writeInterval', END_TIME)
     if CUTS.get(np_):
         st.set_entry(case, 'system/decomposeParDict', 'coeffs.n', CUTS[np_])
     for solver in ('p', 'pFinal'):
@@ -81,9 +67,9 @@ for np_ in (1, *CUTS):
     st.solve(case, np_)
     m = foamio.Mesh(case)
     t = foamio.times(case)[-1]
-    fvs = open(os.path.join(case, 'system', 'fvSolution')).read()
-    check_profiling(case, np_, t, steps=round(0.005 / 1e-4),
-                    correctors=int(re.search(r'(?m)^\s*nCorrectors\s+(\d+);', fvs).group(1)))
+    dt = float(st.get_entry(case, 'system/controlDict', 'deltaT'))
+    check_profiling(case, np_, t, steps=round(END_TIME / dt),
+                    correctors=int(st.get_entry(case, 'system/fvSolution', 'PIMPLE.nCorrectors')))
     results[np_] = {f: foamio.read_field(case, t, f, m.nCells) for f in ('U', 'p', 'voidfraction')}
     print('np %d: time %s, max |U| %.4f m/s, p range %.4f m2/s2'
           % (np_, t, np.abs(results[np_]['U']).max(), np.ptp(results[np_]['p'])))
