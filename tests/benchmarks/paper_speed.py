@@ -547,7 +547,7 @@ def contention_study(work, build, restart, repeats):
 
 # the solver's profiling triggers (openfoam-solver/cfdDemFoam.C) and OpenFOAM's pressure solve
 # nested in the pressure corrector; "pressure corrector without the p solve" is derived
-GAS_PARTS = ("cfdDemFoam::coupling (DEM, exchange, voidage, drag)", "cfdDemFoam::momentum",
+STEP_PARTS = ("cfdDemFoam::coupling (DEM, exchange, voidage, drag)", "cfdDemFoam::momentum",
              "cfdDemFoam::pressureCorrector", "fvMatrix::solve.p", "cfdDemFoam::CourantNumber")
 REST_OF_CORRECTOR = "pressure corrector without the p solve"
 
@@ -566,7 +566,7 @@ def read_profiling(path):
         out = profiling.triggers(path)
     except DictError as e:
         raise SystemExit(f"paper_speed: no profiling output: {e}")
-    missing = [k for k in GAS_PARTS if k not in out]
+    missing = [k for k in STEP_PARTS if k not in out]
     if missing:
         raise SystemExit(f"paper_speed: {path} has no trigger {missing} (a solver built before its profiling triggers?)")
     return out
@@ -589,17 +589,17 @@ def gas_profile_study(work, build, restart, repeats):
             ranks = []
             for d in dirs:
                 prof = read_profiling(os.path.join(d, time_folders(d)[-1], "uniform", "profiling"))
-                parts = {k: prof[k][1] for k in GAS_PARTS}
+                parts = {k: prof[k][1] for k in STEP_PARTS}
                 parts[REST_OF_CORRECTOR] = parts["cfdDemFoam::pressureCorrector"] - parts["fvMatrix::solve.p"]
-                parts["calls"] = {k: prof[k][0] for k in GAS_PARTS}
+                parts["calls"] = {k: prof[k][0] for k in STEP_PARTS}
                 ranks.append(parts)
             rounds[n].append({"round": r + 1, "wall_s_per_simulated_s": w, "phases": ph, "ranks": ranks})
             log(f"  round {r + 1} {n:6s} {w:7.1f} wall s per simulated s; " + ", ".join(
                 "%s %.3f s" % (k.split("::")[-1].split(" (")[0], max(x[k] for x in ranks))
-                for k in GAS_PARTS + (REST_OF_CORRECTOR,)))
+                for k in STEP_PARTS + (REST_OF_CORRECTOR,)))
     hold(False)
     parts = {}
-    for k in GAS_PARTS + (REST_OF_CORRECTOR,):
+    for k in STEP_PARTS + (REST_OF_CORRECTOR,):
         ser = [x["ranks"][0][k] for x in rounds["serial"]]
         par = [max(y[k] for y in x["ranks"]) for x in rounds["np2"]]
         parts[k] = {"serial_s_best": min(ser), "serial_s_median": statistics.median(ser),
