@@ -26,6 +26,9 @@ before the speed work in the same invocation, on the same developed bed.
 7. --gas-profile: the dry bed serial and at np 2 with OpenFOAM's profiling switched on: each
    part of the solver's step (the particles, the gas's momentum, its pressure correctors and
    their pressure solves) on every rank, and how well each scales (paper-gas-profile.json).
+   With --half-cells also a serial run on 8 mm cells (16 x 2 x 100, the 3,200 cells of one
+   rank at np 2): what of np 2's loss is work that does not halve with the cells and what is
+   the parallel run's own (paper-gas-profile-half-cells.json).
 
 Writes tests/benchmarks/results/paper-speed.json, paper-speed.png and paper-speed.log (what
 it printed: every round's times); with --levers paper-levers.json (or --levers-file), its
@@ -94,11 +97,12 @@ def damping(kn):
 
 
 class Setting:
-    """a DEM dt, couplingInterval, normal stiffness [N/m] (None: the case's), variant"""
+    """a DEM dt, couplingInterval, normal stiffness [N/m] (None: the case's), variant, ranks,
+    decomposition, CFD cells (None: the case's)"""
 
-    def __init__(self, name, dt, ci, kn=None, variant="dry", np=2, decomposition=(2, 1, 1)):
+    def __init__(self, name, dt, ci, kn=None, variant="dry", np=2, decomposition=(2, 1, 1), cells=None):
         self.name, self.dt, self.ci, self.kn, self.variant = name, dt, ci, kn, variant
-        self.np, self.decomposition = np, decomposition
+        self.np, self.decomposition, self.cells = np, decomposition, cells
 
     def window(self):
         """the measured simulated time: >= 3000 DEM steps and >= 20 CFD steps"""
@@ -119,6 +123,8 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
     set_entry(cp, "writeInterval", "%.6g" % tgas)
     # a token settling (the particles are replaced by the developed bed below)
     set_entry(cp, "settleTime", "1e-4")
+    if s.cells:
+        set_entry(cp, "cells", "(%d %d %d)" % s.cells)
     for k in ("dumpInterval", "vtkInterval"):
         set_entry(cp, k, "%.6g" % tgas)
     sh(f"BED_SETTLED_ROOT={work}/settled ./Allrun --prepare --dt {s.dt:g} --ci {s.ci}", case, src_root, build,
@@ -572,13 +578,20 @@ def read_profiling(path):
     return out
 
 
-def gas_profile_study(work, build, restart, repeats):
+# one rank's share of the cells at np 2 (the case's 16 x 2 x 200 cut (2 1 1)) as a serial mesh
+HALF_CELLS = (16, 2, 100)
+
+
+def gas_profile_study(work, build, restart, repeats, half_cells=False):
     """the dry bed at the chosen setting, serial and np 2, `repeats` interleaved rounds, OpenFOAM's
     profiling on: per part of the step, each rank's seconds over the run; the efficiency of a part
-    is its serial time over twice the slower rank's at np 2 (best and median of the rounds)"""
+    is its serial time over twice the slower rank's at np 2 (best and median of the rounds).
+    half_cells: also serially on HALF_CELLS, the cells of one rank at np 2"""
     meas = {"serial": Setting("gas_profile_serial", np=1, **CHOSEN), "np2": Setting("gas_profile_np2", **CHOSEN)}
-    runs = {n: prepare(ROOT, build, work, "gas-profile-" + n, s, restart, ("system/controlDict", _profiling_on))
-            for n, s in meas.items()}
+    if half_cells:
+        meas["serial_half_cells"] = Setting("gas_profile_serial_half_cells", np=1, cells=HALF_CELLS, **CHOSEN)
+    runs = {n: prepare(ROOT, build, work, "gas-profile-" + n.replace("_", "-"), s, restart,
+                       ("system/controlDict", _profiling_on)) for n, s in meas.items()}
     rounds = {n: [] for n in meas}
     hold(True)
     for r in range(repeats):
@@ -594,7 +607,8 @@ def gas_profile_study(work, build, restart, repeats):
                 parts["calls"] = {k: prof[k][0] for k in STEP_PARTS}
                 ranks.append(parts)
             rounds[n].append({"round": r + 1, "wall_s_per_simulated_s": w, "phases": ph, "ranks": ranks})
-            log(f"  round {r + 1} {n:6s} {w:7.1f} wall s per simulated s; " + ", ".join(
+            log(f"  round {r + 1} {n:6s} {w:7.1f} wall s per simulated s, "
+                f"{ph.get('p_iterations_per_cfd_step', 0):.1f} V-cycles per CFD step; " + ", ".join(
                 "%s %.3f s" % (k.split("::")[-1].split(" (")[0], max(x[k] for x in ranks))
                 for k in STEP_PARTS + (REST_OF_CORRECTOR,)))
     hold(False)
@@ -606,10 +620,44 @@ def gas_profile_study(work, build, restart, repeats):
                     "np2_slower_rank_s_best": min(par), "np2_slower_rank_s_median": statistics.median(par),
                     "np2_efficiency_best": min(ser) / (2 * min(par)),
                     "np2_efficiency_median": statistics.median(ser) / (2 * statistics.median(par))}
-    return {"what": "the paper's developed dry bed at the chosen setting, serial and np 2, with OpenFOAM's profiling "
-                    "(system/controlDict profiling { active true; }): each part's seconds over the whole run (start-up "
-                    "included); np 2: the slower rank; efficiency: serial / (2 x np 2)",
-            "setting": CHOSEN, "repeats": repeats, "gas_profile": parts, "rounds": rounds}
+    doc = {"what": "the paper's developed dry bed at the chosen setting, serial and np 2, with OpenFOAM's profiling "
+                   "(system/controlDict profiling { active true; }): each part's seconds over the whole run (start-up "
+                   "included); np 2: the slower rank; efficiency: serial / (2 x np 2)",
+           "setting": CHOSEN, "repeats": repeats, "gas_profile": parts, "rounds": rounds}
+    if half_cells:
+        doc["half_cells"] = half_cells_split(rounds)
+    return doc
+
+
+def half_cells_split(rounds):
+    """the gas parts' np 2 loss split by the serial run on one rank's cells: with S serial on all
+    cells, H serial on one rank's, P the slower rank at np 2 (medians), of np 2's excess over
+    perfect halving, P - S/2, the part H - S/2 does not halve with the cells (each operation's
+    set-up) and P - H is the parallel run's own (halo swaps, waiting for the other rank, the
+    second busy core). The pressure solves are compared at np 2's V-cycles per CFD step (the
+    coarser mesh converges in fewer): S and H scaled by its count over theirs"""
+    cycles = {n: statistics.median(x["phases"]["p_iterations_per_cfd_step"] for x in rounds[n]) for n in rounds}
+    med = {n: {k: statistics.median(x["ranks"][0][k] if n != "np2" else max(y[k] for y in x["ranks"])
+                                    for x in rounds[n]) for k in STEP_PARTS + (REST_OF_CORRECTOR,)} for n in rounds}
+
+    def at_np2_cycles(n, k):
+        """part k of run n, its pressure solves scaled to np 2's V-cycles"""
+        solve = med[n]["fvMatrix::solve.p"] * cycles["np2"] / cycles[n]
+        return {"fvMatrix::solve.p": solve,
+                "cfdDemFoam::pressureCorrector": med[n][REST_OF_CORRECTOR] + solve}.get(k, med[n][k])
+    split = {}
+    for k in STEP_PARTS[1:] + (REST_OF_CORRECTOR,):       # the gas's parts: the particles are not halved
+        S, H, P = at_np2_cycles("serial", k), at_np2_cycles("serial_half_cells", k), med["np2"][k]
+        split[k] = {"serial_s": S, "serial_half_cells_s": H, "np2_slower_rank_s": P, "excess_over_halving_s": P - S / 2,
+                    "not_halving_with_cells_s": H - S / 2, "parallel_own_s": P - H}
+    return {"cells": HALF_CELLS, "np2_cells_per_rank": 16 * 2 * 200 // 2,
+            "what": "serial_half_cells: the same bed serially on 8 mm cells (16 x 2 x 100), as many cells as one rank "
+                    "holds at np 2. Per gas part, medians of the rounds: excess_over_halving_s = np 2 - serial/2; of "
+                    "it not_halving_with_cells_s = half cells - serial/2 (work that does not halve with the cells), "
+                    "parallel_own_s = np 2 - half cells (halo swaps, waiting, the second busy core). The pressure "
+                    "solves (and the correctors that hold them) at np 2's V-cycles per CFD step: the serial runs' "
+                    "solve times scaled by np 2's count over theirs",
+            "p_iterations_per_cfd_step_median": cycles, "split": split}
 
 
 def plot_gas_profile(doc, path):
@@ -626,11 +674,20 @@ def plot_gas_profile(doc, path):
     for ax, sel in ((axs[0], names[:1]), (axs[1], names[1:])):
         y = range(len(sel))
         g = doc["gas_profile"]
-        ax.barh([i + 0.2 for i in y], [g[k]["serial_s_median"] for k in sel], height=0.38, label="serial")
-        ax.barh([i - 0.2 for i in y], [2 * g[k]["np2_slower_rank_s_median"] for k in sel], height=0.38,
-                label="np 2: 2 x the slower rank")
+        # three bars with the run on one rank's cells (--half-cells), else two
+        split = doc.get("half_cells", {}).get("split", {})
+        half = sel[0] in split
+        h = 0.27 if half else 0.38
+        off = h if half else 0.2
+        ax.barh([i + off for i in y], [g[k]["serial_s_median"] for k in sel], height=h, label="serial", color="C0")
+        if half:
+            ax.barh(list(y), [2 * split[k]["serial_half_cells_s"] for k in sel], height=h, color="C2",
+                    label="serial on one rank's cells (8 mm), p solves at np 2's V-cycles: 2 x")
+        ax.barh([i - off for i in y], [2 * g[k]["np2_slower_rank_s_median"] for k in sel], height=h,
+                label="np 2: 2 x the slower rank", color="C1")
         for i, k in zip(y, sel):
-            ax.text(max(g[k]["serial_s_median"], 2 * g[k]["np2_slower_rank_s_median"]) * 1.02, i,
+            ax.text(max(g[k]["serial_s_median"], 2 * g[k]["np2_slower_rank_s_median"],
+                        2 * split.get(k, {}).get("serial_half_cells_s", 0.0)) * 1.02, i,
                     "%.2f" % g[k]["np2_efficiency_median"], va="center", fontsize=8)
         ax.set_yticks(list(y))
         ax.set_yticklabels([label.get(k, k) for k in sel], fontsize=8)
@@ -735,6 +792,9 @@ def main():
                     help="dry and wet, serial and np 2: the wet/dry ratio's work and parallel parts (paper-wet-split.json)")
     ap.add_argument("--gas-profile", action="store_true",
                     help="the dry bed serial and np 2 with OpenFOAM's profiling: each part of the step (paper-gas-profile.json)")
+    ap.add_argument("--half-cells", action="store_true",
+                    help="with --gas-profile: also serially on one rank's share of the cells (8 mm, 16 x 2 x 100): "
+                    "what of np 2's loss does not halve with the cells (paper-gas-profile-half-cells.json)")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json",
@@ -776,12 +836,21 @@ def main():
             log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
         write(doc, "paper-contention", plot_contention)
         return 0
+    if a.half_cells and not a.gas_profile:
+        raise SystemExit("paper_speed: --half-cells goes with --gas-profile")
     if a.gas_profile:
-        doc = gas_profile_study(work, build, restart, a.repeats)
+        doc = gas_profile_study(work, build, restart, a.repeats, a.half_cells)
         for k, v in doc["gas_profile"].items():
             log(f"{k}: serial {v['serial_s_median']:.3f} s, np 2 {v['np2_slower_rank_s_median']:.3f} s, "
                 f"efficiency {v['np2_efficiency_median']:.2f} (best of the rounds {v['np2_efficiency_best']:.2f})")
-        write(doc, "paper-gas-profile", plot_gas_profile)
+        if a.half_cells:
+            h = doc["half_cells"]
+            log("V-cycles per CFD step: " + ", ".join("%s %.1f" % kv for kv in h["p_iterations_per_cfd_step_median"].items()))
+            for k, v in h["split"].items():
+                log(f"{k}: on one rank's cells serially {v['serial_half_cells_s']:.3f} s; of np 2's "
+                    f"{v['excess_over_halving_s']:.3f} s over halving, {v['not_halving_with_cells_s']:.3f} s do not halve "
+                    f"with the cells, {v['parallel_own_s']:.3f} s are the parallel run's own")
+        write(doc, "paper-gas-profile-half-cells" if a.half_cells else "paper-gas-profile", plot_gas_profile)
         return 0
     if a.wet_split:
         doc = wet_split_study(work, build, restart, a.repeats)
