@@ -694,7 +694,10 @@ def plot_gas_profile(doc, path):
         ax.invert_yaxis()
         ax.set_xlabel("s over the run (median of the rounds)")
         ax.set_xlim(0, ax.get_xlim()[1] * 1.12)
-    axs[1].legend(fontsize=8, loc="lower right")
+    if "half_cells" in doc:     # three bars: the legend below the gas's parts
+        axs[1].legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.45, -0.16), ncol=2)
+    else:
+        axs[1].legend(fontsize=8, loc="lower right")
     fig.suptitle("the paper's developed dry bed, OpenFOAM's profiling, %d rounds; number: np 2 efficiency "
                  "(serial / 2 x np 2)" % doc["repeats"], fontsize=9)
     fig.tight_layout()
