@@ -47,7 +47,7 @@ import time
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from cfddem.case.foamdict import DictError, time_folders   # noqa: E402
+from cfddem.case.foamdict import DictError, numbers, read as read_dict, time_folders   # noqa: E402
 from cfddem.case.parameters import contact      # noqa: E402
 from cfddem.post import profiling               # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -578,18 +578,33 @@ def read_profiling(path):
     return out
 
 
-# one rank's share of the cells at np 2 (the case's 16 x 2 x 200 cut (2 1 1)) as a serial mesh
-HALF_CELLS = (16, 2, 100)
+def half_cells():
+    """as many cells as one rank holds at np 2, as a serial mesh: the dry case's cells with half
+    of them in height (16 x 2 x 100 for its 16 x 2 x 200, cut (2 1 1) at np 2)"""
+    cp = os.path.join(ROOT, "cases", "fluidized-bed-dry", "caseParameters")
+    try:
+        entries = read_dict(cp)
+    except DictError as e:
+        raise SystemExit(f"paper_speed: {e}")
+    try:
+        nx, ny, nz = (int(n) for n in numbers(entries["cells"].value))
+    except KeyError:
+        raise SystemExit(f"paper_speed: {cp}: no entry 'cells' (nx ny nz), which --half-cells halves in height")
+    except ValueError:
+        raise SystemExit(f"paper_speed: {cp}: entry 'cells' is not three whole numbers (nx ny nz)")
+    if nz % 2:
+        raise SystemExit(f"paper_speed: {cp}: cells ({nx} {ny} {nz}): an odd count in height cannot be halved")
+    return nx, ny, nz // 2
 
 
-def gas_profile_study(work, build, restart, repeats, half_cells=False):
+def gas_profile_study(work, build, restart, repeats, with_half_cells=False):
     """the dry bed at the chosen setting, serial and np 2, `repeats` interleaved rounds, OpenFOAM's
     profiling on: per part of the step, each rank's seconds over the run; the efficiency of a part
     is its serial time over twice the slower rank's at np 2 (best and median of the rounds).
-    half_cells: also serially on HALF_CELLS, the cells of one rank at np 2"""
+    with_half_cells: also serially on half_cells(), as many cells as one rank holds at np 2"""
     meas = {"serial": Setting("gas_profile_serial", np=1, **CHOSEN), "np2": Setting("gas_profile_np2", **CHOSEN)}
-    if half_cells:
-        meas["serial_half_cells"] = Setting("gas_profile_serial_half_cells", np=1, cells=HALF_CELLS, **CHOSEN)
+    if with_half_cells:
+        meas["serial_half_cells"] = Setting("gas_profile_serial_half_cells", np=1, cells=half_cells(), **CHOSEN)
     runs = {n: prepare(ROOT, build, work, "gas-profile-" + n.replace("_", "-"), s, restart,
                        ("system/controlDict", _profiling_on)) for n, s in meas.items()}
     rounds = {n: [] for n in meas}
@@ -624,12 +639,12 @@ def gas_profile_study(work, build, restart, repeats, half_cells=False):
                    "(system/controlDict profiling { active true; }): each part's seconds over the whole run (start-up "
                    "included); np 2: the slower rank; efficiency: serial / (2 x np 2)",
            "setting": CHOSEN, "repeats": repeats, "gas_profile": parts, "rounds": rounds}
-    if half_cells:
-        doc["half_cells"] = half_cells_split(rounds)
+    if with_half_cells:
+        doc["half_cells"] = half_cells_split(rounds, meas["serial_half_cells"].cells)
     return doc
 
 
-def half_cells_split(rounds):
+def half_cells_split(rounds, cells):
     """the gas parts' np 2 loss split by the serial run on one rank's cells: with S serial on all
     cells, H serial on one rank's, P the slower rank at np 2 (medians), of np 2's excess over
     perfect halving, P - S/2, the part H - S/2 does not halve with the cells (each operation's
@@ -650,9 +665,9 @@ def half_cells_split(rounds):
         S, H, P = at_np2_cycles("serial", k), at_np2_cycles("serial_half_cells", k), med["np2"][k]
         split[k] = {"serial_s": S, "serial_half_cells_s": H, "np2_slower_rank_s": P, "excess_over_halving_s": P - S / 2,
                     "not_halving_with_cells_s": H - S / 2, "parallel_own_s": P - H}
-    return {"cells": HALF_CELLS, "np2_cells_per_rank": 16 * 2 * 200 // 2,
-            "what": "serial_half_cells: the same bed serially on 8 mm cells (16 x 2 x 100), as many cells as one rank "
-                    "holds at np 2. Per gas part, medians of the rounds: excess_over_halving_s = np 2 - serial/2; of "
+    return {"cells": cells, "np2_cells_per_rank": cells[0] * cells[1] * cells[2],
+            "what": "serial_half_cells: the same bed serially on the case's cells with half of them in height, as many "
+                    "cells as one rank holds at np 2. Per gas part, medians of the rounds: excess_over_halving_s = np 2 - serial/2; of "
                     "it not_halving_with_cells_s = half cells - serial/2 (work that does not halve with the cells), "
                     "parallel_own_s = np 2 - half cells (halo swaps, waiting, the second busy core). The pressure "
                     "solves (and the correctors that hold them) at np 2's V-cycles per CFD step: the serial runs' "
