@@ -99,6 +99,20 @@ def with_pressure_tolerance(text, tol, where="system/fvSolution"):
     return new
 
 
+def with_gamg_merge_levels(text, n, where="system/fvSolution"):
+    """fvSolution's text with the pressure's GAMG coarsening `n` levels at once (its
+    mergeLevels, OpenFOAM's default 1), in the p dictionary, which pFinal takes"""
+    block = re.search(r"(?s)\n    p\n    \{.*?\n    \}", text)
+    if not block or not re.search(r"(?m)^\s*solver\s+GAMG;", block.group(0)):
+        raise SystemExit(f"{where}: no p dictionary with solver GAMG")
+    body = block.group(0)
+    if re.search(r"(?m)^\s*mergeLevels\s", body):
+        body = re.sub(r"(?m)^(\s*mergeLevels\s+)\d+;", r"\g<1>%d;" % n, body)
+    else:
+        body = re.sub(r"(?m)^(\s*solver\s+GAMG;)$", r"\1\n        mergeLevels     %d;" % n, body, count=1)
+    return text[:block.start()] + body + text[block.end():]
+
+
 def with_piso_correctors(text, n, where="system/fvSolution"):
     """fvSolution's text with `n` PISO pressure corrections per CFD step (PIMPLE's
     nCorrectors; the last is always solved to pFinal, so continuity holds to its tolerance)"""

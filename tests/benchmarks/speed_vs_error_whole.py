@@ -45,7 +45,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.post.plots import read_csv          # noqa: E402
 from cfddem.post.report import mixing_time      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
+from speed_vs_error import set_entry, with_gamg_merge_levels, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 from mesh_independence import pressure          # noqa: E402
 
 PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
@@ -69,6 +69,9 @@ SETTINGS = {
     # (PIMPLE's nCorrectors; the gas lever "PISO 1 corrector" of paper_speed.py)
     "ncorr1":         (1e-5, 20, 200, "divided", 640, "ncorr1"),
     "ncorr3":         (1e-5, 20, 200, "divided", 640, "ncorr3"),
+    # the default with the pressure's GAMG coarsening two levels at once (mergeLevels 2: half
+    # the levels, so half their halo swaps; the gas lever "p GAMG mergeLevels 2")
+    "merge2":         (1e-5, 20, 200, "divided", 640, "merge2"),
     # the default again, in a later campaign with --previous: the cost anchor of that
     # campaign's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
     # 0.2 mm, orders the pair sums differently)
@@ -130,12 +133,18 @@ def prepare(name, work, tgas, settled_root):
         if extra == "sort":
             f.write("atom_modify sort 500 0.0   # another order of the atoms: a round-off realisation\n")
     fv = os.path.join(run, "system", "fvSolution")
+    # the file is read before it is opened for writing (which empties it)
+    solution = open(fv).read()
     if extra.startswith("ptol"):
         # the pressure's final tolerance (the p dictionary's 'tolerance 1e-8', which pFinal takes)
-        open(fv, "w").write(with_pressure_tolerance(open(fv).read(), extra[4:], fv))
+        solution = with_pressure_tolerance(solution, extra[4:], fv)
     if extra.startswith("ncorr"):
         # PISO's pressure corrections per CFD step (the case's PIMPLE dictionary: 2)
-        open(fv, "w").write(with_piso_correctors(open(fv).read(), int(extra[5:]), fv))
+        solution = with_piso_correctors(solution, int(extra[5:]), fv)
+    if extra.startswith("merge"):
+        solution = with_gamg_merge_levels(solution, int(extra[5:]), fv)
+    with open(fv, "w") as f:
+        f.write(solution)
     return run
 
 
