@@ -428,6 +428,20 @@ LEVERS = {
     "p GAMG nFinestSweeps 4": _p_gamg("DIC", "nFinestSweeps 4;"),
     "p GAMG nPostSweeps 4": _p_gamg("DIC", "nPostSweeps 4;"),
     "p GAMG symGaussSeidel": _p_gamg("symGaussSeidel"),
+    # the V-cycle's own synchronisations: at np 2 three quarters of the gas's loss are halo
+    # swaps and the waits at them (paper-gas-profile-half-cells.json). Each level's correction
+    # is scaled by an energy-minimising factor (OpenFOAM's scaleCorrection, on for a symmetric
+    # matrix: a matrix product and two sums over the ranks per level and cycle); mergeLevels 2
+    # coarsens two levels at once (half the levels, so half their swaps, a coarser hierarchy);
+    # interpolateCorrection smooths the prolonged correction (more work per level). Measured
+    # (paper-levers-np2-gamg-sync.json, paper-levers-p-merge-serial.json): without the scaling
+    # 94.9 V-cycles per CFD step instead of 16.5; mergeLevels 2 19.6 cheaper ones, the gas 0.86
+    # at np 2 and 0.89 serially, mergeLevels 3 no gain; interpolateCorrection stops with a
+    # floating-point exception in OpenFOAM v1912's GAMGSolver::interpolate on this case
+    "p GAMG scaleCorrection off": _p_gamg("DIC", "scaleCorrection no;"),
+    "p GAMG mergeLevels 2": _p_gamg("DIC", "mergeLevels 2;"),
+    "p GAMG mergeLevels 3": _p_gamg("DIC", "mergeLevels 3;"),
+    "p GAMG interpolateCorrection": _p_gamg("DIC", "interpolateCorrection yes;"),
     # PISO's pressure corrections per CFD step (the case: 2): one drops the first pressure
     # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
     # takes as many V-cycles as the two (paper-levers-np2-piso.json); the accuracy it costs
