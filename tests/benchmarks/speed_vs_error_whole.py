@@ -296,7 +296,10 @@ def main(a):
             r["campaign_number"] = number
             r["cpu_s_per_sim_s_ref_campaign"] = r["cpu_s_per_sim_s"] * scale
         if r["status"] == "ok":
-            r.update(errors(r, ref))
+            # an earlier campaign's row against the same reference keeps the errors it was
+            # written with (from its unrounded statistics; the CSV keeps four digits)
+            if not (r["campaign"] == "earlier" and ref["campaign"] == "earlier" and "dp_err" in r):
+                r.update(errors(r, ref))
             r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])
             r["within_budget"] = all(r[k] <= v for k, v in BUDGET.items())
     base = next(r for r in rows if r["setting"] == NOISE_OF)
