@@ -316,10 +316,12 @@ def _p_solver(entries):
 _P_TOLERANCES = "\n        tolerance       1e-8;\n        relTol          0.01;"
 
 
-def _p_gamg(smoother, *controls, coarsest_on_master=True):
+def _p_gamg(smoother, *controls, coarsest_on_master=True, merge_levels=2):
     """_p_solver with GAMG, `smoother` and the case's tolerances, `controls` (entries) added;
-    the coarsest level gathered on the first rank as in the case, unless not
-    `coarsest_on_master`"""
+    as in the case, the coarsest level gathered on the first rank unless not
+    `coarsest_on_master`, and `merge_levels` levels coarsened at once (OpenFOAM's default: 1)"""
+    if merge_levels != 1:
+        controls = ("mergeLevels %d;" % merge_levels,) + controls
     if coarsest_on_master:
         controls = ("processorAgglomerator masterCoarsest;",) + controls
     return _p_solver("\n        solver          GAMG;\n        smoother        %s;" % smoother
@@ -439,8 +441,10 @@ LEVERS = {
     # at np 2 and 0.89 serially, mergeLevels 3 no gain; interpolateCorrection stops with a
     # floating-point exception in OpenFOAM v1912's GAMGSolver::interpolate on this case
     "p GAMG scaleCorrection off": _p_gamg("DIC", "scaleCorrection no;"),
-    "p GAMG mergeLevels 2": _p_gamg("DIC", "mergeLevels 2;"),
-    "p GAMG mergeLevels 3": _p_gamg("DIC", "mergeLevels 3;"),
+    # mergeLevels 2 is the cases' setting since it was measured as the lever "p GAMG
+    # mergeLevels 2"; this lever is the setting before
+    "p GAMG mergeLevels 1": _p_gamg("DIC", merge_levels=1),
+    "p GAMG mergeLevels 3": _p_gamg("DIC", merge_levels=3),
     "p GAMG interpolateCorrection": _p_gamg("DIC", "interpolateCorrection yes;"),
     # PISO's pressure corrections per CFD step (the case: 2): one drops the first pressure
     # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
