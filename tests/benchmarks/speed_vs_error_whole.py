@@ -420,7 +420,7 @@ def plot(rows, floor, tgas, path, floors=()):
     keys += [Line2D([], [], color="k", marker=m, ls="", mfc="none", label="DEM dt %.0e s" % k) for k, m in marker.items()]
     keys += [Line2D([], [], color="k", marker="o", ls="", label="4 mm cells (filled)"),
              Line2D([], [], color="k", marker="o", mfc="none", ls="", label="8 mm cells (open)"),
-             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6 / 1 or 3 PISO correctors")]
+             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6 / 1 or 3 PISO correctors / GAMG mergeLevels 2")]
     top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
               ("dp_std_err", "dP fluctuation |std / std_ref - 1|"),
