@@ -434,11 +434,12 @@ LEVERS = {
     # swaps and the waits at them (paper-gas-profile-half-cells.json). Each level's correction
     # is scaled by an energy-minimising factor (OpenFOAM's scaleCorrection, on for a symmetric
     # matrix: a matrix product and two sums over the ranks per level and cycle); mergeLevels 2
-    # coarsens two levels at once (half the levels, so half their swaps, a coarser hierarchy);
+    # coarsens two levels at once (half the levels: fewer swaps and less work per cycle);
     # interpolateCorrection smooths the prolonged correction (more work per level). Measured
     # (paper-levers-np2-gamg-sync.json, paper-levers-p-merge-serial.json): without the scaling
     # 94.9 V-cycles per CFD step instead of 16.5; mergeLevels 2 19.6 cheaper ones, the gas 0.86
-    # at np 2 and 0.89 serially, mergeLevels 3 no gain; interpolateCorrection stops with a
+    # at np 2 and 0.89 serially (the work, not the swaps: paper-gas-profile-half-cells-mergeLevels2.json),
+    # mergeLevels 3 no gain; interpolateCorrection stops with a
     # floating-point exception in OpenFOAM v1912's GAMGSolver::interpolate on this case
     "p GAMG scaleCorrection off": _p_gamg("DIC", "scaleCorrection no;"),
     # mergeLevels 2 is the cases' setting since it was measured as the lever "p GAMG
