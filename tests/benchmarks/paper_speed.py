@@ -51,7 +51,7 @@ from cfddem.case.foamdict import DictError, numbers, read as read_dict, time_fol
 from cfddem.case.parameters import contact      # noqa: E402
 from cfddem.post import profiling               # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
+from speed_vs_error import P_DICTIONARY, set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
@@ -309,7 +309,7 @@ def _p_solver(entries):
     """system/fvSolution: the pressure solver's dictionary `p` replaced by `entries`
     (pFinal is $p with relTol 0: the final tolerance stays 1e-8)"""
     return ("system/fvSolution",
-            lambda t: re.sub(r"(?s)(\n    p\n    \{).*?(\n    \})", lambda m: m.group(1) + entries + m.group(2), t, count=1))
+            lambda t: P_DICTIONARY.sub(lambda m: m.group(1) + entries + m.group(3), t, count=1))
 
 
 # the case's pressure tolerances (pFinal is $p with relTol 0: its final tolerance stays 1e-8)

@@ -99,10 +99,14 @@ def with_pressure_tolerance(text, tol, where="system/fvSolution"):
     return new
 
 
+# the pressure's dictionary `p` in a case's fvSolution: its opening, its entries, its closing
+P_DICTIONARY = re.compile(r"(?s)(\n    p\n    \{)(.*?)(\n    \})")
+
+
 def with_gamg_merge_levels(text, n, where="system/fvSolution"):
     """fvSolution's text with the pressure's GAMG coarsening `n` levels at once (its
     mergeLevels, OpenFOAM's default 1), in the p dictionary, which pFinal takes"""
-    block = re.search(r"(?s)\n    p\n    \{.*?\n    \}", text)
+    block = P_DICTIONARY.search(text)
     if not block or not re.search(r"(?m)^\s*solver\s+GAMG;", block.group(0)):
         raise SystemExit(f"{where}: no p dictionary with solver GAMG")
     body = block.group(0)

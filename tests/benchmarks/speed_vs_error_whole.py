@@ -70,7 +70,8 @@ SETTINGS = {
     "ncorr1":         (1e-5, 20, 200, "divided", 640, "ncorr1"),
     "ncorr3":         (1e-5, 20, 200, "divided", 640, "ncorr3"),
     # the default with the pressure's GAMG coarsening two levels at once (mergeLevels 2: half
-    # the levels, so half their halo swaps; the gas lever "p GAMG mergeLevels 2")
+    # the levels, less work per V-cycle; the gas lever "p GAMG mergeLevels 2"). The cases'
+    # setting since this run (part 7); the rows before it ran with mergeLevels 1
     "merge2":         (1e-5, 20, 200, "divided", 640, "merge2"),
     # the default again, in a later campaign with --previous: the cost anchor of that
     # campaign's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
