@@ -355,6 +355,16 @@ def _no_bridge_partners(t):
     return re.sub(r'(?m)^(variable\s+bridgeColumns\s+string\s+)".*"$', r'\1"f_liquidBridges[1] f_liquidBridges[2]"', t)
 
 
+def _optimisation_switch(name, value):
+    """system/controlDict with one of OpenFOAM's OptimisationSwitches set for this case
+    (Time reads the case's OptimisationSwitches over those of OpenFOAM's etc/controlDict)"""
+    def edit(t):
+        if re.search(r"(?m)^OptimisationSwitches\b", t):
+            raise SystemExit("paper_speed: the case's controlDict already has OptimisationSwitches")
+        return t + "\nOptimisationSwitches\n{\n    %s %s;\n}\n" % (name, value)
+    return ("system/controlDict", edit)
+
+
 LEVERS = {
     "skin 0.3 mm": _skin(0.0003),
     "skin 0.4 mm": _skin(0.0004),
@@ -447,6 +457,13 @@ LEVERS = {
     "p GAMG mergeLevels 1": _p_gamg("DIC", merge_levels=1),
     "p GAMG mergeLevels 3": _p_gamg("DIC", merge_levels=3),
     "p GAMG interpolateCorrection": _p_gamg("DIC", "interpolateCorrection yes;"),
+    # how OpenFOAM's processor boundaries swap their halos (its commsType, default
+    # nonBlocking: every patch's sends and receives posted at once, the interior computed
+    # while they travel): blocking sends and receives each patch in turn, scheduled follows
+    # a precomputed schedule of pairwise exchanges. Three quarters of the gas's np 2 loss are
+    # halo swaps and the waits at them (paper-gas-profile-half-cells.json)
+    "commsType blocking": _optimisation_switch("commsType", "blocking"),
+    "commsType scheduled": _optimisation_switch("commsType", "scheduled"),
     # PISO's pressure corrections per CFD step (the case: 2): one drops the first pressure
     # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
     # takes as many V-cycles as the two (paper-levers-np2-piso.json); the accuracy it costs
