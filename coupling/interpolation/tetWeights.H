@@ -7,9 +7,14 @@
   the particle's barycentric coordinates in it. OpenFOAM's cellPointWeight rebuilds the
   cell's list of tetrahedra for every particle (an allocation and the face
   decomposition, every coupling); the mesh does not move, so here the lists are built
-  once. The search, the tolerance and the fallback to the nearest tetrahedron are
-  cellPointWeight::findTetrahedron's, in its order: the weights and the interpolated
-  values are the same to the bit.
+  once, and with them the part of each tetrahedron's barycentric coordinates that
+  depends on the tetrahedron alone (the inverse of its edge matrix, its determinant
+  and its face's three points): a particle then costs a matrix-vector product per
+  tetrahedron tried. The search, the tolerance and the fallback to the nearest
+  tetrahedron are cellPointWeight::findTetrahedron's, in its order, and the
+  coordinates are tetrahedron::pointToBarycentric's operations in its order: the
+  weights and the interpolated values are the same to the bit (tetWeightsCheck).
+  Memory: about 120 bytes per tetrahedron, 12 tetrahedra per hexahedral cell.
 \*---------------------------------------------------------------------------*/
 #ifndef cfdDem_tetWeights_H
 #define cfdDem_tetWeights_H
@@ -53,8 +58,21 @@ public:
     }
 
 private:
+    //- a tetrahedron's position -> barycentric coordinates (pointToBarycentric's
+    //  inv(t, det t) and fourth point d) and the face points its weights go to
+    struct barycentricMap
+    {
+        tensor inverse;
+        point origin;
+        scalar det;
+        bool degenerate;    // |det t| < SMALL: pointToBarycentric's (1/4, 1/4, 1/4, 1/4)
+        triFace face;
+    };
+
     const fvMesh& mesh_;
     List<List<tetIndices>> cellTets_;     // per cell, built once
+    labelList cellStart_;                 // cell c's tetrahedra: maps_[cellStart_[c] .. cellStart_[c + 1])
+    List<barycentricMap> maps_;
 };
 
 } // namespace cfdDem
