@@ -29,6 +29,10 @@ before the speed work in the same invocation, on the same developed bed.
    With --half-cells also a serial run on 8 mm cells (16 x 2 x 100, the 3,200 cells of one
    rank at np 2): what of np 2's loss is work that does not halve with the cells and what is
    the parallel run's own (paper-gas-profile-half-cells.json).
+8. --against COMMIT: a code lever: this build against the build of COMMIT (built as the
+   base is), serial and np 2 at the chosen setting, interleaved rounds, each build on its
+   own run folder of the same restart; the last round's output files compared byte for
+   byte (paper-against-COMMIT.json, .png).
 
 Writes tests/benchmarks/results/paper-speed.json, paper-speed.png and paper-speed.log (what
 it printed: every round's times); with --levers paper-levers.json (or --levers-file), its
@@ -305,41 +309,74 @@ def _sort(every):
     return lambda t: re.sub(r"(?m)^(neighbor\s.*)$", r"\1\natom_modify     sort %d 0.0" % every, t)
 
 
-def _p_solver(entries):
-    """system/fvSolution: the pressure solver's dictionary `p` replaced by `entries`
-    (pFinal is $p with relTol 0: the final tolerance stays 1e-8)"""
-    return ("system/fvSolution",
-            lambda t: P_DICTIONARY.sub(lambda m: m.group(1) + entries + m.group(3), t, count=1))
+def _p_entries(text, where="system/fvSolution"):
+    """the entries of the case's pressure dictionary `p` in fvSolution's text, in order,
+    {keyword: value} (its comments left out; a sub-dictionary is not expected there)"""
+    block = P_DICTIONARY.search(text)
+    if not block:
+        raise SystemExit(f"paper_speed: {where}: no pressure dictionary 'p'")
+    body = re.sub(r"//[^\n]*", "", block.group(2))
+    if "{" in body:
+        raise SystemExit(f"paper_speed: {where}: the p dictionary has a sub-dictionary; the levers expect entries only")
+    entries = dict(re.findall(r"(\w+)\s+([^;]+);", body))
+    for key in ("solver", "tolerance", "relTol"):
+        if key not in entries:
+            raise SystemExit(f"paper_speed: {where}: the p dictionary has no '{key}' entry")
+    return entries
 
 
-# the case's pressure tolerances (pFinal is $p with relTol 0: its final tolerance stays 1e-8)
-_P_TOLERANCES = "\n        tolerance       1e-8;\n        relTol          0.01;"
+def _p_text(entries, indent=8):
+    """a dictionary's entries as fvSolution text (a value in braces is a sub-dictionary)"""
+    return "".join("\n" + " " * indent + ("%-15s %s" % (k, v) if v.startswith("{") else "%-15s %s;" % (k, v))
+                   for k, v in entries.items())
 
 
-def _p_gamg(smoother, *controls, coarsest_on_master=True, merge_levels=2):
-    """_p_solver with GAMG, `smoother` and the case's tolerances, `controls` (entries) added;
-    as in the case, the coarsest level gathered on the first rank unless not
-    `coarsest_on_master`, and `merge_levels` levels coarsened at once (OpenFOAM's default: 1)"""
-    if merge_levels != 1:
-        controls = ("mergeLevels %d;" % merge_levels,) + controls
-    if coarsest_on_master:
-        controls = ("processorAgglomerator masterCoarsest;",) + controls
-    return _p_solver("\n        solver          GAMG;\n        smoother        %s;" % smoother
-                     + "".join("\n        " + c for c in controls)
-                     + _P_TOLERANCES)
+def _p_solver(make):
+    """system/fvSolution: the pressure's dictionary `p` replaced by make(the case's
+    entries) -> entries (pFinal is $p with relTol 0: the final tolerance stays 1e-8)"""
+    def edit(t):
+        return P_DICTIONARY.sub(lambda m: m.group(1) + _p_text(make(_p_entries(t))) + m.group(3), t, count=1)
+    return ("system/fvSolution", edit)
+
+
+def _p_pcg_dic():
+    """_p_solver with PCG and the DIC preconditioner, at the case's tolerances"""
+    return _p_solver(lambda case: {"solver": "PCG", "preconditioner": "DIC",
+                                   "tolerance": case["tolerance"], "relTol": case["relTol"]})
+
+
+def _p_gamg(smoother=None, drop=(), **entries):
+    """_p_solver with the case's GAMG (its agglomeration, its gathered coarsest level,
+    its mergeLevels, its tolerances), `smoother` instead of the case's, the entries of
+    `drop` removed (OpenFOAM's defaults then) and `entries` set"""
+    def make(case):
+        if case["solver"] != "GAMG":
+            raise SystemExit("paper_speed: system/fvSolution: the case's pressure solver is "
+                             f"{case['solver']}; the GAMG levers edit a GAMG")
+        p = dict(case)
+        if smoother:
+            p["smoother"] = smoother
+        for key in drop:
+            if key not in p:
+                raise SystemExit(f"paper_speed: system/fvSolution: the case's p has no '{key}' to drop")
+            del p[key]
+        p.update(entries)
+        return p
+    return _p_solver(make)
 
 
 def _p_pcg_gamg(v_cycles):
-    """_p_solver with PCG preconditioned by the case's GAMG, `v_cycles` per iteration"""
-    return _p_solver("\n        solver          PCG;"
-                     "\n        preconditioner"
-                     "\n        {"
-                     "\n            preconditioner  GAMG;"
-                     "\n            smoother        DIC;"
-                     "\n            processorAgglomerator masterCoarsest;"
-                     "\n            nVcycles        %d;"
-                     "\n        }"
-                     % v_cycles + _P_TOLERANCES)
+    """_p_solver with PCG preconditioned by the case's GAMG (its smoother, agglomeration,
+    gathered coarsest level and mergeLevels), `v_cycles` per iteration, at the case's
+    tolerances (the preconditioner's own are OpenFOAM's defaults: its V-cycles are counted)"""
+    def make(case):
+        if case["solver"] != "GAMG":
+            raise SystemExit("paper_speed: system/fvSolution: the PCG-GAMG levers need the case's GAMG")
+        gamg = {k: v for k, v in case.items() if k not in ("solver", "tolerance", "relTol")}
+        pre = dict(preconditioner="GAMG", **gamg, nVcycles=str(v_cycles))
+        return {"solver": "PCG", "preconditioner": "{" + _p_text(pre, 12) + "\n        }",
+                "tolerance": case["tolerance"], "relTol": case["relTol"]}
+    return _p_solver(make)
 
 
 def _p_tolerance(tol):
@@ -392,9 +429,9 @@ LEVERS = {
     # a third of the cut-off (1.4 mm / 3): a 7^3 stencil, finer than the wet bed's half
     "bins 0.47 mm": lambda t: re.sub(r"(?m)^(neigh_modify\s+binsize) .*$", r"\1 0.000467", t),
     # the gas: the pressure solver (the same tolerances), its final tolerance
-    "p PCG DIC": _p_solver("\n        solver          PCG;\n        preconditioner  DIC;" + _P_TOLERANCES),
+    "p PCG DIC": _p_pcg_dic(),
     "p GAMG GaussSeidel": _p_gamg("GaussSeidel"),
-    "p GAMG coarsest 200": _p_gamg("DIC", "nCellsInCoarsestLevel 200;"),
+    "p GAMG coarsest 200": _p_gamg(nCellsInCoarsestLevel="200"),
     "p tolerance 1e-6": _p_tolerance(1e-6),
     # the cases gather the coarsest GAMG level of all ranks on the first (OpenFOAM's
     # masterCoarsest processor agglomeration): its solve then needs no halo swap per
@@ -402,43 +439,42 @@ LEVERS = {
     # PCG across the ranks; the same tolerances, so the same answer to them. Before it became
     # the default, masterCoarsest was measured against it as the lever "p GAMG masterCoarsest"
     # (and "p GAMG masterCoarsest direct")
-    "p GAMG coarsest on every rank": _p_gamg("DIC", coarsest_on_master=False),
+    "p GAMG coarsest on every rank": _p_gamg(drop=("processorAgglomerator",)),
     # the gathered coarsest level solved directly on the first rank instead of by its PCG
-    "p GAMG coarsest direct": _p_gamg("DIC", "directSolveCoarsest yes;"),
+    "p GAMG coarsest direct": _p_gamg(directSolveCoarsest="yes"),
     # the ranks' levels gathered onto one rank as soon as a rank holds fewer than N cells
     # (OpenFOAM's procFaces processor agglomeration), not only the coarsest: the coarse levels
     # below it then need no halo swaps, at the price of one rank smoothing them alone. At np 2
     # 1.015 and 0.991 of the case's wall time (paper-levers-np2-gather.json): not the gas's loss
-    "p GAMG ranks gathered below 1000 cells": _p_gamg("DIC", "processorAgglomerator procFaces;",
-                                                      "nAgglomeratingCells 1000;", coarsest_on_master=False),
-    "p GAMG ranks gathered below 250 cells": _p_gamg("DIC", "processorAgglomerator procFaces;",
-                                                     "nAgglomeratingCells 250;", coarsest_on_master=False),
+    "p GAMG ranks gathered below 1000 cells": _p_gamg(processorAgglomerator="procFaces", nAgglomeratingCells="1000"),
+    "p GAMG ranks gathered below 250 cells": _p_gamg(processorAgglomerator="procFaces", nAgglomeratingCells="250"),
     # the coarsest GAMG level solved only to 5 % of its residual (OpenFOAM's coarsestLevelCorr):
     # by default its PCG takes the pressure's own tolerance and relTol, i.e. for pFinal it is
     # converged to 1e-8 in every V-cycle, with two reductions per iteration across the ranks;
     # the V-cycles still stop at the same final tolerance
-    "p GAMG coarsest relTol 0.05": _p_gamg("DIC", "coarsestLevelCorr { solver PCG; preconditioner DIC; "
-                                           "tolerance 1e-8; relTol 0.05; }"),
+    "p GAMG coarsest relTol 0.05": _p_gamg(coarsestLevelCorr="{ solver PCG; preconditioner DIC; "
+                                                             "tolerance 1e-8; relTol 0.05; }"),
     # cells agglomerated by the matrix's coefficients instead of the faces' areas: the
     # pressure's coefficient (eps_f/A of the drag-laden momentum equation) jumps by orders of
     # magnitude at the bed's surface and around every bubble, which agglomeration by geometry
     # does not see
-    "p GAMG algebraicPair": _p_gamg("DIC", "agglomerator algebraicPair;"),
+    "p GAMG algebraicPair": _p_gamg(agglomerator="algebraicPair"),
     "p GAMG DICGaussSeidel": _p_gamg("DICGaussSeidel"),
-    # conjugate gradients preconditioned by the case's GAMG (its smoother, agglomeration and
-    # gathered coarsest level), 1 or 2 V-cycles per iteration (OpenFOAM's nVcycles, default
-    # 2). The GAMG alone keeps about 0.41 of its residual per V-cycle; with CG it needs more
-    # V-cycles, not fewer (17.5 and 19.8 against 16.7, paper-levers-p-pcg.json): OpenFOAM's
-    # V-cycle is not symmetric. Its p iterations are CG iterations: the V-cycles are nVcycles
-    # times them
+    # conjugate gradients preconditioned by the case's GAMG (its smoother, agglomeration,
+    # gathered coarsest level and mergeLevels, read from the case), 1 or 2 V-cycles per
+    # iteration (OpenFOAM's nVcycles, default 2). The GAMG alone keeps about 0.41 of its
+    # residual per V-cycle; with CG it needs more V-cycles, not fewer (17.5 and 19.8 against
+    # 16.7, paper-levers-p-pcg.json, measured when the case coarsened one level at a time):
+    # OpenFOAM's V-cycle is not symmetric. Its p iterations are CG iterations: the V-cycles
+    # are nVcycles times them
     "p PCG GAMG 1 V-cycle": _p_pcg_gamg(1),
     "p PCG GAMG 2 V-cycles": _p_pcg_gamg(2),
     # the V-cycle's sweeps (OpenFOAM's defaults: none before the coarse correction, 2 after,
     # 2 on the finest level). More smoothing per cycle leaves the cycles at 16.0-16.7
     # (paper-levers-p-sweeps.json): the coarse correction sets their count
-    "p GAMG nPreSweeps 1": _p_gamg("DIC", "nPreSweeps 1;"),
-    "p GAMG nFinestSweeps 4": _p_gamg("DIC", "nFinestSweeps 4;"),
-    "p GAMG nPostSweeps 4": _p_gamg("DIC", "nPostSweeps 4;"),
+    "p GAMG nPreSweeps 1": _p_gamg(nPreSweeps="1"),
+    "p GAMG nFinestSweeps 4": _p_gamg(nFinestSweeps="4"),
+    "p GAMG nPostSweeps 4": _p_gamg(nPostSweeps="4"),
     "p GAMG symGaussSeidel": _p_gamg("symGaussSeidel"),
     # the V-cycle's own synchronisations: at np 2 three quarters of the gas's loss are halo
     # swaps and the waits at them (paper-gas-profile-half-cells.json). Each level's correction
@@ -451,12 +487,12 @@ LEVERS = {
     # at np 2 and 0.89 serially (the work, not the swaps: paper-gas-profile-half-cells-mergeLevels2.json),
     # mergeLevels 3 no gain; interpolateCorrection stops with a
     # floating-point exception in OpenFOAM v1912's GAMGSolver::interpolate on this case
-    "p GAMG scaleCorrection off": _p_gamg("DIC", "scaleCorrection no;"),
+    "p GAMG scaleCorrection off": _p_gamg(scaleCorrection="no"),
     # mergeLevels 2 is the cases' setting since it was measured as the lever "p GAMG
     # mergeLevels 2"; this lever is the setting before
-    "p GAMG mergeLevels 1": _p_gamg("DIC", merge_levels=1),
-    "p GAMG mergeLevels 3": _p_gamg("DIC", merge_levels=3),
-    "p GAMG interpolateCorrection": _p_gamg("DIC", "interpolateCorrection yes;"),
+    "p GAMG mergeLevels 1": _p_gamg(mergeLevels="1"),
+    "p GAMG mergeLevels 3": _p_gamg(mergeLevels="3"),
+    "p GAMG interpolateCorrection": _p_gamg(interpolateCorrection="yes"),
     # how OpenFOAM's processor boundaries swap their halos (its commsType, default
     # nonBlocking: every patch's sends and receives posted at once, the interior computed
     # while they travel): blocking sends and receives each patch in turn, scheduled follows
@@ -533,6 +569,66 @@ def lever_study(work, build, restart, s, repeats, only):
                 # the same pairs for a DEM lever (the gas phase is then the same work in both)
                 best[n]["dem_over_gas_ratio_to_case_median"] = statistics.median(1 / x for x in pairs)
     return best
+
+
+PHASES = ("dem", "exchange", "locate", "voidage", "force", "cfd", "total")
+
+
+def outputs_compared(a, b):
+    """the output files of run folder a (its time folders after 0, in the folder and the
+    processors') against b's, byte for byte: (files compared, the different ones)"""
+    files, different = 0, []
+    for d in [a] + [os.path.join(a, p) for p in sorted(os.listdir(a)) if p.startswith("processor")]:
+        for tdir in sorted(os.listdir(d)):
+            if not re.fullmatch(r"[0-9.eE+-]+", tdir) or tdir == "0":
+                continue
+            for root, _, names in os.walk(os.path.join(d, tdir)):
+                for f in sorted(names):
+                    pa = os.path.join(root, f)
+                    rel = os.path.relpath(pa, a)
+                    pb = os.path.join(b, rel)
+                    files += 1
+                    if not os.path.exists(pb) or open(pa, "rb").read() != open(pb, "rb").read():
+                        different.append(rel)
+    return files, different
+
+
+def against_study(work, build, restart, commit, repeats):
+    """a code lever: this build against the build of `commit` (build_base) at the chosen
+    setting, serially and at np 2; each round runs serial before, serial after, np 2
+    before, np 2 after, each build on its own run folder of the same restart; best of
+    `repeats` (serial by CPU time, np 2 by wall time); the last round's outputs compared"""
+    builds = {"before": build_base(commit, work), "after": (ROOT, build)}
+    runs = {(n, b): prepare(src, bld, work, f"against-{b}-np{n}", Setting("chosen", np=n, **CHOSEN), restart)
+            for n in (1, 2) for b, (src, bld) in builds.items()}
+    rounds = {f"np{n}_{b}": [] for n, b in runs}
+    hold(True)
+    for r in range(repeats):
+        for n, b in runs:
+            w, ph = timed_run(runs[(n, b)], n, *builds[b])
+            rounds[f"np{n}_{b}"].append(dict({"wall_s_per_simulated_s": w,
+                                               "cpu_s_per_simulated_s": ph["cpu_s_per_simulated_s"]},
+                                              **{k + "_s": ph.get(k) for k in PHASES}))
+            log(f"  round {r + 1} np {n} {b:6s} {w:7.1f} wall s, {ph['cpu_s_per_simulated_s']:7.1f} CPU s per simulated s, "
+                + ", ".join(f"{k} {ph.get(k, 0):.3f}" for k in PHASES) + " s")
+    hold(False)
+    doc = {"what": f"this build against the build of {commit} on the paper's developed dry bed at the chosen setting, "
+                   "serial and np 2, interleaved rounds; phases are `cfdDem timing` [s] over the run (the first rank)",
+           "against_commit": commit, "setting": CHOSEN, "repeats": repeats, "rounds": rounds}
+    for n in (1, 2):
+        key = "cpu_s_per_simulated_s" if n == 1 else "wall_s_per_simulated_s"
+        best = {b: min(rounds[f"np{n}_{b}"], key=lambda x: x[key]) for b in ("before", "after")}
+        files, different = outputs_compared(runs[(n, "before")], runs[(n, "after")])
+        doc[f"np{n}"] = {"ranked_by": key, "best_before": best["before"], "best_after": best["after"],
+                         "ratio_best": best["after"][key] / best["before"][key],
+                         "ratio_rounds": [a[key] / b[key] for a, b in zip(rounds[f"np{n}_after"], rounds[f"np{n}_before"])],
+                         "phase_ratio_best": {k: best["after"][k + "_s"] / best["before"][k + "_s"] for k in PHASES
+                                              if best["after"].get(k + "_s") and best["before"].get(k + "_s")},
+                         "output_files_compared": files, "output_files_different": different}
+        log(f"np {n}: after/before {doc[f'np{n}']['ratio_best']:.3f} ({key}, best of {repeats}); phases "
+            + ", ".join("%s %.3f" % kv for kv in doc[f"np{n}"]["phase_ratio_best"].items())
+            + f"; outputs: {files} files compared, {len(different)} different")
+    return doc
 
 
 # the setting the speed-versus-error study chose (tests/benchmarks/speed_vs_error.py,
@@ -849,6 +945,9 @@ def main():
     ap.add_argument("--half-cells", action="store_true",
                     help="with --gas-profile: also serially on one rank's share of the cells (8 mm, 16 x 2 x 100): "
                     "what of np 2's loss does not halve with the cells (paper-gas-profile-half-cells.json)")
+    ap.add_argument("--against", default=None, metavar="COMMIT",
+                    help="a code lever: this build against the build of COMMIT, serial and np 2, the outputs "
+                    "compared byte for byte (paper-against-COMMIT.json)")
     ap.add_argument("--only", default="", help="levers: comma-separated subset of: " + ", ".join(LEVERS))
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json",
@@ -865,6 +964,13 @@ def main():
         return redraw(a.plot)
     global HOLD
     HOLD = a.hold
+    if a.against:
+        # before anything runs: a mistyped commit stops here
+        r = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", a.against + "^{commit}"],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            raise SystemExit(f"paper_speed: --against {a.against}: not a commit of {ROOT}")
+        against = r.stdout.strip()
     build = os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build"))
     work = os.path.join(build, "paper-speed")
     os.makedirs(work, exist_ok=True)
@@ -884,6 +990,10 @@ def main():
         log("wrote " + os.path.join(a.out, name + ".png") + " and this log, " + name + ".log")
         open(os.path.join(a.out, name + ".log"), "w").write("\n".join(LOG) + "\n")
 
+    if a.against:
+        doc = against_study(work, build, restart, against, a.repeats)
+        write(doc, "paper-against-" + against, plot_against)
+        return 0
     if a.contention:
         doc = contention_study(work, build, restart, a.repeats)
         for k in ("pair_over_alone", "np2_efficiency", "np2_efficiency_against_pair"):
@@ -1052,6 +1162,42 @@ def plot_levers(doc, path):
     fig.savefig(path)
 
 
+def plot_against(doc, path):
+    """this build over the build before: each round's ratio and the best's, serial and np 2,
+    and the best runs' phases"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 3.6), dpi=120)
+    for i, n in enumerate((1, 2)):
+        d = doc[f"np{n}"]
+        label = "serial (CPU time)" if n == 1 else "np 2 (wall time)"
+        ax.plot([i] * len(d["ratio_rounds"]), d["ratio_rounds"], ".", color="tab:gray", ms=6,
+                label="each round" if i == 0 else None)
+        ax.plot(i, d["ratio_best"], "D", color="tab:blue", ms=7, label="best of the rounds" if i == 0 else None)
+        ax.annotate("%.3f" % d["ratio_best"], (i, d["ratio_best"]), xytext=(8, 0), textcoords="offset points",
+                    va="center", fontsize=8)
+        ks = list(d["phase_ratio_best"])
+        bx.barh([j + 0.4 * i for j in range(len(ks))], [d["phase_ratio_best"][k] - 1 for k in ks], left=1,
+                height=0.4, label=label)
+        bx.set_yticks([j + 0.2 for j in range(len(ks))])
+        bx.set_yticklabels(ks)
+    ax.axhline(1, color="k", lw=0.8)
+    ax.set_xticks([0, 1])
+    ax.set_xticklabels(["serial (CPU)", "np 2 (wall)"])
+    ax.set_xlim(-0.5, 1.5)
+    ax.set_ylabel("this build / the build before")
+    ax.set_title(f"against {doc['against_commit']}: time per simulated second", fontsize=9)
+    ax.legend(fontsize=7)
+    bx.axvline(1, color="k", lw=0.8)
+    bx.set_xlabel("phase of the best run: this build / the build before")
+    bx.set_title("cfdDem timing's phases", fontsize=9)
+    bx.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
 def redraw(files):
     """the figure of each result file, FILE.png beside FILE.json, by what the file holds"""
     for f in files:
@@ -1067,6 +1213,8 @@ def redraw(files):
             plotter = plot_wet_split
         elif "gas_profile" in doc:
             plotter = plot_gas_profile
+        elif "against_commit" in doc:
+            plotter = plot_against
         elif "current" in doc and "base" in doc:
             plotter = plot
         else:
