@@ -76,6 +76,21 @@ public:
     //- True when the mesh is a lattice of box cells (the fast path)
     bool structured() const { return !cellAt_.empty(); }
 
+    //- Structured meshes: the lattice interval along direction d holding the
+    //  coordinate x, findInLattice's per direction; -1 outside the lattice (also NaN)
+    label latticeInterval(direction d, scalar x) const
+    {
+        const auto& c = coord_[d];
+        if (!(x >= c.front() && x <= c.back())) return -1;
+        return label(interval(c, invSpacing_[d], x));
+    }
+
+    //- Structured meshes: the cell of lattice box (i, j, k); -1: none on this processor
+    label latticeCell(label i, label j, label k) const
+    {
+        return cellAt_[i + (coord_[0].size() - 1)*(j + (coord_[1].size() - 1)*k)];
+    }
+
     // structured meshes: true when every point within r of c (each coordinate
     // c_d - r ... c_d + r) lies in the lattice box holding c; false otherwise
     // and always on general meshes

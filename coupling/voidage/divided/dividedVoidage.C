@@ -41,6 +41,32 @@ Foam::cfdDem::dividedVoidage::dividedVoidage(const dictionary& dict, const fvMes
 
     // the farthest a sub-point lies from the centre along an axis, in radii
     for (const vector& o : offsets_) reach_ = max(reach_, cmptMax(cmptMag(o)));
+
+    // the distinct coordinates of the sub-points per direction (exact equality: the same
+    // bits give the same c[d] + R o[d])
+    axisIndex_.setSize(offsets_.size());
+    forAll(offsets_, k)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            const scalar x = offsets_[k][d];
+            label u = axisValues_[d].find(x);
+            if (u < 0)
+            {
+                u = axisValues_[d].size();
+                axisValues_[d].append(x);
+            }
+            axisIndex_[k][d] = u;
+        }
+    }
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (axisValues_[d].size() > maxAxisValues)
+        {
+            FatalErrorInFunction << "dividedVoidage: " << axisValues_[d].size()
+                << " distinct sub-point coordinates, at most " << maxAxisValues << exit(FatalError);
+        }
+    }
 }
 
 void Foam::cfdDem::dividedVoidage::distribute
@@ -69,13 +95,38 @@ void Foam::cfdDem::dividedVoidage::distribute
 
         const scalar dV = weight_*P.volume(i);
         scalar placed = 0;
-        for (const vector& o : offsets_)
+        if (locate.structured())
         {
-            const label celli = locate.find(c + R*o, P.cell[i]);
-            if (celli >= 0)
+            // each distinct coordinate's lattice interval once (-1: outside)
+            label interval[3][maxAxisValues];
+            for (direction d = 0; d < 3; ++d)
             {
-                Vs[celli] += dV;
-                placed += weight_;
+                forAll(axisValues_[d], u)
+                {
+                    interval[d][u] = locate.latticeInterval(d, c[d] + R*axisValues_[d][u]);
+                }
+            }
+            for (const FixedList<label, 3>& a : axisIndex_)
+            {
+                const label ix = interval[0][a[0]], iy = interval[1][a[1]], iz = interval[2][a[2]];
+                const label celli = (ix < 0 || iy < 0 || iz < 0) ? -1 : locate.latticeCell(ix, iy, iz);
+                if (celli >= 0)
+                {
+                    Vs[celli] += dV;
+                    placed += weight_;
+                }
+            }
+        }
+        else
+        {
+            for (const vector& o : offsets_)
+            {
+                const label celli = locate.find(c + R*o, P.cell[i]);
+                if (celli >= 0)
+                {
+                    Vs[celli] += dV;
+                    placed += weight_;
+                }
             }
         }
         found[i] = placed;
