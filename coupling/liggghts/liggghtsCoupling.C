@@ -439,7 +439,8 @@ Foam::cfdDem::liggghtsCoupling::~liggghtsCoupling()
             << " force " << time_.force << " cfd " << time_.cfd
             << " couplings " << nCouplings_ << " particles "
             << (exchangeType_ == exchangeType::manyToMany ? nLive_ : P_.n)
-            << " demSteps " << nCouplings_*couplingInterval_ << nl;
+            << " demSteps " << nCouplings_*couplingInterval_
+            << " guard " << time_.guard << nl;
         reportExchange();
     }
     dem_.reset();
@@ -719,6 +720,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     const scalar dtCfd = mesh_.time().deltaTValue();
     // a corrupt gas state stops here, before it enters the particle forces
     guard_.checkGas(dem_->step(), U, [this](bool finite){ return writeLastState(finite, false); });
+    time_.guard += seconds(now, steadyClock::now());
     if (!started_)
     {
         wallStart_ = now;
@@ -746,7 +748,9 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     time_.dem += seconds(t0, steadyClock::now());
 
     exchange(U, p, voidfraction, Ksl, Us);
+    auto t1 = steadyClock::now();
     guardCheck(U, voidfraction, Ksl, Us, true);
+    time_.guard += seconds(t1, steadyClock::now());
     ++nCouplings_;
     if (nParticles() == 0 && hadParticles_)
     {

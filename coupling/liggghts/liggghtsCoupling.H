@@ -49,7 +49,7 @@ public:
     //- Accumulated wall time per phase [s]
     struct timing
     {
-        scalar dem = 0, exchange = 0, locate = 0, voidage = 0, force = 0, cfd = 0;
+        scalar dem = 0, exchange = 0, locate = 0, voidage = 0, force = 0, cfd = 0, guard = 0;
     };
 
     //- Per rank, summed over the couplings: what the exchange cost this rank

@@ -571,7 +571,7 @@ def lever_study(work, build, restart, s, repeats, only):
     return best
 
 
-PHASES = ("dem", "exchange", "locate", "voidage", "force", "cfd", "total")
+PHASES = ("dem", "exchange", "locate", "voidage", "force", "cfd", "guard", "total")
 
 
 def outputs_compared(a, b):

@@ -146,23 +146,51 @@ int main(int argc, char *argv[])
         sets.emplace_back("across" + std::to_string(sets.size() - 4), P);
     }
 
-    label nFailed = 0;
-    for (auto& s : sets)
+    // the same 26 directions with the default limit 0.3 and the pair overlapping by 0.31 of
+    // its radius: the guard then bins and tests only the pairs that can exceed the limit
+    // (d < r_i + r_j - f_max min(r_i, r_j)), and this pair is just inside that reach
+    const label nDefault = sets.size();
+    for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+    for (int dz = -1; dz <= 1; ++dz)
     {
-        particleCloud& P = s.second;
+        if (!dx && !dy && !dz) continue;
+        particleCloud P;
+        add(P, 0, 0, 0, 1e-5);
+        const double a = 0.5*(2 - 0.31)*5e-4/std::sqrt(double(dx*dx + dy*dy + dz*dz));
+        add(P, 1e-3 - a*dx, 1e-3 - a*dy, 1e-3 - a*dz, 5e-4);
+        add(P, 1e-3 + a*dx, 1e-3 + a*dy, 1e-3 + a*dz, 5e-4);
+        sets.emplace_back("limit0.3-across" + std::to_string(sets.size() - nDefault + 1), P);
+    }
+
+    // at the limit 1e-300 every overlap is reported; at 0.3 (the default) the largest only
+    // if it exceeds 0.3, and then the same value and pair as the search over all pairs
+    dictionary atDefault(dict);
+    atDefault.subDict("guard").set("maxOverlapFraction", 0.3);
+    label nFailed = 0, nChecked = 0, nBelow = 0;
+    auto check = [&](const std::string& name, particleCloud& P, const dictionary& d, double limit)
+    {
         P.cell.setSize(P.n, -1);
         const std::vector<double> beta(P.n, 0.0);
-        couplingGuard guard(dict, mesh);
+        couplingGuard guard(d, mesh);
         const couplingGuard::finding f = guard.inspect(P, beta, 2500, eps, Ksl, Us, U);
         const brute b = allPairs(P);
         const bool overlap = std::string(couplingGuard::quantityNames[f.what]) == "overlap / smaller radius";
-        const bool same = overlap && f.value == b.value && f.particle == b.a && f.particle2 == b.b;
-        Info<< "guardOverlapCheck " << s.first << ": " << P.n << " particles, guard "
+        const bool expected = b.value > limit;
+        const bool same = expected
+            ? overlap && f.value == b.value && f.particle == b.a && f.particle2 == b.b
+            : f.ok();
+        Info<< "guardOverlapCheck " << name << " (limit " << limit << "): " << P.n << " particles, guard "
             << couplingGuard::quantityNames[f.what] << " " << f.value << " ids " << f.particle << ' '
             << f.particle2 << ", all pairs " << b.value << " ids " << b.a << ' ' << b.b
             << (same ? ": same" : ": DIFFERENT") << endl;
         if (!same || !(b.value > 0)) ++nFailed;
-    }
-    Info<< "guardOverlapCheck: " << nFailed << " of " << label(sets.size()) << " sets differ" << endl;
+        if (!expected) ++nBelow;
+        ++nChecked;
+    };
+    for (label k = 0; k < nDefault; ++k) check(sets[k].first, sets[k].second, dict, 1e-300);
+    for (auto& s : sets) check(s.first, s.second, atDefault, 0.3);
+    Info<< "guardOverlapCheck: " << nFailed << " of " << nChecked << " checks differ (" << nBelow
+        << " with the largest overlap below the limit)" << endl;
     return nFailed ? 1 : 0;
 }
