@@ -118,31 +118,24 @@ void Foam::cfdDem::couplingGuard::particleValues
 
 void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
 {
-    // Only a pair whose overlap can exceed the limit is of interest:
-    //     r_i + r_j - d > f_max min(r_i, r_j)  <=>  d < r_i + r_j - f_max min(r_i, r_j),
-    // at most 2 r_max - f_max r_min (positive for f_max < 2; from 2 on no pair can exceed
-    // it). Bins of that size: such a pair lies in the same or a neighbouring bin
+    // bins of size >= 2 r_max: a touching pair lies in the same or a neighbouring bin
     const label n = P.n;
-    double lo[3] = {GREAT, GREAT, GREAT}, hi[3] = {-GREAT, -GREAT, -GREAT}, rMax = 0, rMin = GREAT;
+    double lo[3] = {GREAT, GREAT, GREAT}, hi[3] = {-GREAT, -GREAT, -GREAT}, rMax = 0;
     label nLive = 0;
     for (label i = 0; i < n; ++i)
     {
         if (!(P.r[i] > 0)) continue;
         ++nLive;
         rMax = std::max(rMax, P.r[i]);
-        rMin = std::min(rMin, P.r[i]);
         for (int d = 0; d < 3; ++d)
         {
             lo[d] = std::min(lo[d], P.x[3*i + d]);
             hi[d] = std::max(hi[d], P.x[3*i + d]);
         }
     }
-    if (nLive < 2 || !(maxOverlap_ < 2)) return;
-    // the pairs' distance test is d^2 < (r_i + r_j - c min(r_i, r_j))^2 with c a hair below
-    // f_max, so that a pair the exact test below puts above the limit is never missed
-    const double c = maxOverlap_*(1 - 1e-12);
+    if (nLive < 2) return;
     // no more bins than 8 per particle: O(N) memory and time
-    double h = 2*rMax - c*rMin;
+    double h = 2*rMax;
     const double vol = (hi[0] - lo[0] + h)*(hi[1] - lo[1] + h)*(hi[2] - lo[2] + h);
     h = std::max(h, std::cbrt(vol/(8.0*nLive)));
     long nb[3];
@@ -196,10 +189,8 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
         double d2 = 0;
         for (int d = 0; d < 3; ++d) d2 += sqr(sortedX_[3*a + d] - sortedX_[3*b + d]);
         const double sumR = sortedR_[a] + sortedR_[b];
-        const double rLow = std::min(sortedR_[a], sortedR_[b]);
-        const double reach = sumR - c*rLow;
-        if (d2 >= reach*reach) return;
-        const double frac = (sumR - std::sqrt(d2))/rLow;
+        if (d2 >= sumR*sumR) return;
+        const double frac = (sumR - std::sqrt(d2))/std::min(sortedR_[a], sortedR_[b]);
         if (frac < worst.value) return;
         const label i = std::min(order_[a], order_[b]), j = std::max(order_[a], order_[b]);
         // equal overlaps (a lattice): the pair of the smallest indices, whatever the search order

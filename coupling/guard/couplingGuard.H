@@ -9,8 +9,7 @@
         exchanged fields eps, Ksl, Us and the gas U, p
       - overlap of two particles above maxOverlapFraction of the smaller radius,
             delta = r_i + r_j - |x_i - x_j| > f_max min(r_i, r_j)
-        (the pairs that can exceed it, binned on a grid of cells
-        >= 2 r_max - f_max r_min: O(N))
+        (all pairs, binned on a grid of cells >= 2 r_max: O(N))
       - particle CFL  |v| dt_CFD / cbrt(V_cell)  > maxCFL
       - fluid CFL     0.5 sum_f |phi_f|/eps_f dt / V > maxCFL (the solver's Courant
         number of the interstitial gas velocity; phi = eps_f U_f.S)

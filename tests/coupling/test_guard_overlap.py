@@ -4,10 +4,9 @@ or neighbouring bins once) must find the largest overlap and name its pair exact
 as a search over all pairs does: guardOverlapCheck on dense, sparse, tall, lattice
 (equal overlaps: the smallest ids) and partly deleted particle sets, and one pair
 across the bin boundary in each of the 26 directions, with every overlap reported
-(limit 1e-300). At the default limit 0.3 the guard bins and tests only the pairs
-whose overlap can exceed it: the same sets and 26 more pairs across the bin
-boundaries overlapping by 0.31, each reported exactly when the largest overlap of
-all pairs exceeds 0.3, with its value and pair."""
+(limit 1e-300). At the default limit 0.3 the same sets and 26 more pairs across the
+bin boundaries overlapping by 0.31: an overlap is reported exactly when the largest
+of all pairs exceeds 0.3, with its value and pair, and nothing when it does not."""
 import os
 import re
 import sys

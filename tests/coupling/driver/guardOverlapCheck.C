@@ -12,7 +12,9 @@
         lattice     equal overlaps everywhere: the pair of the smallest ids is named
         unused      ids with radius 0 (deleted particles) among them
         across1-26  one pair straddling the bin boundary in each of the 26 directions
-    The overlap value must agree exactly (the same arithmetic), the pair by id.
+    The overlap value must agree exactly (the same arithmetic), the pair by id. The
+    same sets and 26 pairs overlapping by 0.31 across the bin boundaries again at the
+    default limit 0.3: reported exactly when the largest overlap exceeds it.
     Prints one line per set and exits 1 on any difference.
 \*---------------------------------------------------------------------------*/
 #include "fvCFD.H"
@@ -146,9 +148,8 @@ int main(int argc, char *argv[])
         sets.emplace_back("across" + std::to_string(sets.size() - 4), P);
     }
 
-    // the same 26 directions with the default limit 0.3 and the pair overlapping by 0.31 of
-    // its radius: the guard then bins and tests only the pairs that can exceed the limit
-    // (d < r_i + r_j - f_max min(r_i, r_j)), and this pair is just inside that reach
+    // the same 26 directions with the pair overlapping by 0.31 of its radius, for the
+    // default limit 0.3: just above it (the pairs above overlap by 0.2, below it)
     const label nDefault = sets.size();
     for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
@@ -164,7 +165,7 @@ int main(int argc, char *argv[])
     }
 
     // at the limit 1e-300 every overlap is reported; at 0.3 (the default) the largest only
-    // if it exceeds 0.3, and then the same value and pair as the search over all pairs
+    // if it exceeds 0.3, and then with the same value and pair as the search over all pairs
     dictionary atDefault(dict);
     atDefault.subDict("guard").set("maxOverlapFraction", 0.3);
     label nFailed = 0, nChecked = 0, nBelow = 0;
