@@ -134,35 +134,29 @@ int main(int argc, char *argv[])
     }
 
     // one overlapping pair across the bin boundary in each of the 26 directions: a tiny
-    // sphere at the origin fixes bins of 1 mm (2 r_max), the pair straddles (1, 1, 1) mm
-    for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-    for (int dz = -1; dz <= 1; ++dz)
+    // sphere at the origin fixes bins of 1 mm (2 r_max), the pair of radius 0.5 mm
+    // straddles (1, 1, 1) mm, its centres half a distance a apart along the direction
+    auto across = [&](const std::string& prefix, double halfDistance)
     {
-        if (!dx && !dy && !dz) continue;
-        particleCloud P;
-        add(P, 0, 0, 0, 1e-5);
-        const double a = 4.5e-4/std::sqrt(double(dx*dx + dy*dy + dz*dz));
-        add(P, 1e-3 - a*dx, 1e-3 - a*dy, 1e-3 - a*dz, 5e-4);
-        add(P, 1e-3 + a*dx, 1e-3 + a*dy, 1e-3 + a*dz, 5e-4);
-        sets.emplace_back("across" + std::to_string(sets.size() - 4), P);
-    }
-
-    // the same 26 directions with the pair overlapping by 0.31 of its radius, for the
-    // default limit 0.3: just above it (the pairs above overlap by 0.2, below it)
+        const label first = sets.size();
+        for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+        {
+            if (!dx && !dy && !dz) continue;
+            particleCloud P;
+            add(P, 0, 0, 0, 1e-5);
+            const double a = halfDistance/std::sqrt(double(dx*dx + dy*dy + dz*dz));
+            add(P, 1e-3 - a*dx, 1e-3 - a*dy, 1e-3 - a*dz, 5e-4);
+            add(P, 1e-3 + a*dx, 1e-3 + a*dy, 1e-3 + a*dz, 5e-4);
+            sets.emplace_back(prefix + std::to_string(sets.size() - first + 1), P);
+        }
+    };
+    across("across", 4.5e-4);                   // overlapping by 0.2 of the radius
     const label nDefault = sets.size();
-    for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-    for (int dz = -1; dz <= 1; ++dz)
-    {
-        if (!dx && !dy && !dz) continue;
-        particleCloud P;
-        add(P, 0, 0, 0, 1e-5);
-        const double a = 0.5*(2 - 0.31)*5e-4/std::sqrt(double(dx*dx + dy*dy + dz*dz));
-        add(P, 1e-3 - a*dx, 1e-3 - a*dy, 1e-3 - a*dz, 5e-4);
-        add(P, 1e-3 + a*dx, 1e-3 + a*dy, 1e-3 + a*dz, 5e-4);
-        sets.emplace_back("limit0.3-across" + std::to_string(sets.size() - nDefault + 1), P);
-    }
+    // the same with the pair overlapping by 0.31 of its radius, for the default limit
+    // 0.3: just above it (the pairs above, 0.2, are below it)
+    across("limit0.3-across", 0.5*(2 - 0.31)*5e-4);
 
     // at the limit 1e-300 every overlap is reported; at 0.3 (the default) the largest only
     // if it exceeds 0.3, and then with the same value and pair as the search over all pairs
