@@ -174,14 +174,11 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
     }
 
     // every pair once: a particle with the later ones of its bin and with all of the 13
-    // neighbouring bins that come after its bin (the other 13 see it from their side)
-    static const int forward[13][3] =
-    {
-        {1, 0, 0},
-        {-1, 1, 0}, {0, 1, 0}, {1, 1, 0},
-        {-1, -1, 1}, {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
-        {-1, 1, 1}, {0, 1, 1}, {1, 1, 1}
-    };
+    // neighbouring bins that come after its bin (the other 13 see it from their side).
+    // Bins along x are consecutive in the sorted arrays, so the 13 are 5 runs of
+    // particles: the next bin of the row, and the bins x-1 .. x+1 of the rows
+    // (y+1, z), (y-1, z+1), (y, z+1), (y+1, z+1)
+    static const int forwardRows[4][2] = { {1, 0}, {-1, 1}, {0, 1}, {1, 1} };
     finding worst;
     label worstA = -1, worstB = -1;     // the pair's indices, smaller first
     auto test = [&](int a, int b)
@@ -207,16 +204,19 @@ void Foam::cfdDem::couplingGuard::overlaps(const particleCloud& P, finding& f)
         const long bin = (c*nb[1] + bb)*nb[0] + a;
         const int s0 = binStart_[bin], s1 = binStart_[bin + 1];
         if (s0 == s1) continue;
+        // its own bin and the next one of its row: one run
+        const int e = a + 1 < nb[0] ? binStart_[bin + 2] : s1;
         for (int k = s0; k < s1; ++k)
         {
-            for (int l = k + 1; l < s1; ++l) test(k, l);
+            for (int l = k + 1; l < e; ++l) test(k, l);
         }
-        for (const auto& o : forward)
+        const long aLo = std::max(a - 1, 0L), aHi = std::min(a + 1, nb[0] - 1);
+        for (const auto& o : forwardRows)
         {
-            const long a2 = a + o[0], b2 = bb + o[1], c2 = c + o[2];
-            if (a2 < 0 || b2 < 0 || a2 >= nb[0] || b2 >= nb[1] || c2 >= nb[2]) continue;
-            const long bin2 = (c2*nb[1] + b2)*nb[0] + a2;
-            const int t0 = binStart_[bin2], t1 = binStart_[bin2 + 1];
+            const long b2 = bb + o[0], c2 = c + o[1];
+            if (b2 < 0 || b2 >= nb[1] || c2 >= nb[2]) continue;
+            const long row = (c2*nb[1] + b2)*nb[0];
+            const int t0 = binStart_[row + aLo], t1 = binStart_[row + aHi + 1];
             for (int k = s0; k < s1; ++k)
             {
                 for (int l = t0; l < t1; ++l) test(k, l);
