@@ -40,6 +40,7 @@ figure (each lever's ratio to the case) and its log.
 --plot FILE.json ... redraws the figure of result files this script wrote, running nothing.
 """
 import argparse
+import filecmp
 import json
 import os
 import re
@@ -162,12 +163,16 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
     return run
 
 
+def written_time_folders(run):
+    """the time folders a run of the folder writes: those after 0, in it and in its processors"""
+    dirs = [run] + [os.path.join(run, p) for p in sorted(os.listdir(run)) if p.startswith("processor")]
+    return [os.path.join(d, t) for d in dirs for t in time_folders(d) if t != "0"]
+
+
 def reset(run):
     """a prepared run folder as before its run: the time folders, processor times, outputs removed"""
-    for d in [run] + [os.path.join(run, p) for p in os.listdir(run) if p.startswith("processor")]:
-        for t in os.listdir(d):
-            if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
-                shutil.rmtree(os.path.join(d, t))
+    for t in written_time_folders(run):
+        shutil.rmtree(t)
     for f in ("log.cfdDemFoam", "log.liggghts"):
         if os.path.exists(os.path.join(run, f)):
             os.remove(os.path.join(run, f))
@@ -345,15 +350,20 @@ def _p_pcg_dic():
                                    "tolerance": case["tolerance"], "relTol": case["relTol"]})
 
 
+def _case_gamg(case):
+    """the case's pressure entries, which a GAMG lever edits: its solver must be GAMG"""
+    if case["solver"] != "GAMG":
+        raise SystemExit("paper_speed: system/fvSolution: the case's pressure solver is "
+                         f"{case['solver']}; the GAMG levers edit a GAMG")
+    return case
+
+
 def _p_gamg(smoother=None, drop=(), **entries):
     """_p_solver with the case's GAMG (its agglomeration, its gathered coarsest level,
     its mergeLevels, its tolerances), `smoother` instead of the case's, the entries of
     `drop` removed (OpenFOAM's defaults then) and `entries` set"""
     def make(case):
-        if case["solver"] != "GAMG":
-            raise SystemExit("paper_speed: system/fvSolution: the case's pressure solver is "
-                             f"{case['solver']}; the GAMG levers edit a GAMG")
-        p = dict(case)
+        p = dict(_case_gamg(case))
         if smoother:
             p["smoother"] = smoother
         for key in drop:
@@ -370,9 +380,7 @@ def _p_pcg_gamg(v_cycles):
     gathered coarsest level and mergeLevels), `v_cycles` per iteration, at the case's
     tolerances (the preconditioner's own are OpenFOAM's defaults: its V-cycles are counted)"""
     def make(case):
-        if case["solver"] != "GAMG":
-            raise SystemExit("paper_speed: system/fvSolution: the PCG-GAMG levers need the case's GAMG")
-        gamg = {k: v for k, v in case.items() if k not in ("solver", "tolerance", "relTol")}
+        gamg = {k: v for k, v in _case_gamg(case).items() if k not in ("solver", "tolerance", "relTol")}
         pre = dict(preconditioner="GAMG", **gamg, nVcycles=str(v_cycles))
         return {"solver": "PCG", "preconditioner": "{" + _p_text(pre, 12) + "\n        }",
                 "tolerance": case["tolerance"], "relTol": case["relTol"]}
@@ -578,18 +586,15 @@ def outputs_compared(a, b):
     """the output files of run folder a (its time folders after 0, in the folder and the
     processors') against b's, byte for byte: (files compared, the different ones)"""
     files, different = 0, []
-    for d in [a] + [os.path.join(a, p) for p in sorted(os.listdir(a)) if p.startswith("processor")]:
-        for tdir in sorted(os.listdir(d)):
-            if not re.fullmatch(r"[0-9.eE+-]+", tdir) or tdir == "0":
-                continue
-            for root, _, names in os.walk(os.path.join(d, tdir)):
-                for f in sorted(names):
-                    pa = os.path.join(root, f)
-                    rel = os.path.relpath(pa, a)
-                    pb = os.path.join(b, rel)
-                    files += 1
-                    if not os.path.exists(pb) or open(pa, "rb").read() != open(pb, "rb").read():
-                        different.append(rel)
+    for tdir in written_time_folders(a):
+        for root, _, names in os.walk(tdir):
+            for f in sorted(names):
+                pa = os.path.join(root, f)
+                rel = os.path.relpath(pa, a)
+                pb = os.path.join(b, rel)
+                files += 1
+                if not os.path.exists(pb) or not filecmp.cmp(pa, pb, shallow=False):
+                    different.append(rel)
     return files, different
 
 
