@@ -39,8 +39,7 @@ Foam::cfdDem::tetWeights::tetWeights(const fvMesh& mesh)
                 e0.z(), e1.z(), e2.z()
             );
             m.det = det(t);
-            m.degenerate = Foam::mag(m.det) < SMALL;
-            m.inverse = m.degenerate ? tensor::zero : inv(t, m.det);
+            m.inverse = Foam::mag(m.det) < SMALL ? tensor::zero : inv(t, m.det);
             m.origin = tet.d();
             m.face = tetIs.faceTriIs(mesh_);
         }
@@ -62,7 +61,7 @@ Foam::cfdDem::tetWeights::weights Foam::cfdDem::tetWeights::find
     for (label k = cellStart_[celli]; k < cellStart_[celli + 1]; ++k)
     {
         const barycentricMap& m = maps_[k];
-        if (m.degenerate)
+        if (Foam::mag(m.det) < SMALL)
         {
             out.w = barycentric(0.25, 0.25, 0.25, 0.25);    // as pointToBarycentric
         }

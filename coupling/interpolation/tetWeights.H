@@ -64,8 +64,7 @@ private:
     {
         tensor inverse;
         point origin;
-        scalar det;
-        bool degenerate;    // |det t| < SMALL: pointToBarycentric's (1/4, 1/4, 1/4, 1/4)
+        scalar det;         // |det| < SMALL: degenerate, pointToBarycentric's (1/4, 1/4, 1/4, 1/4)
         triFace face;
     };
 

@@ -116,15 +116,14 @@ bool Foam::cfdDem::particleLocator::detectLattice()
 
 Foam::label Foam::cfdDem::particleLocator::findInLattice(const point& p) const
 {
-    std::size_t ijk[3];
+    label ijk[3];
     for (direction d = 0; d < 3; ++d)
     {
-        const auto& c = coord_[d];
-        if (!(p[d] >= c.front() && p[d] <= c.back())) return -1;    // also NaN
         // the interval [c[k], c[k+1]) holding p; the top plane belongs to the last one
-        ijk[d] = interval(c, invSpacing_[d], p[d]);
+        ijk[d] = latticeInterval(d, p[d]);
+        if (ijk[d] < 0) return -1;                                  // also NaN
     }
-    return cellAt_[ijk[0] + (coord_[0].size() - 1)*(ijk[1] + (coord_[1].size() - 1)*ijk[2])];
+    return latticeCell(ijk[0], ijk[1], ijk[2]);
 }
 
 Foam::label Foam::cfdDem::particleLocator::findGeneral(const point& p, label seed) const

@@ -77,7 +77,7 @@ public:
     bool structured() const { return !cellAt_.empty(); }
 
     //- Structured meshes: the lattice interval along direction d holding the
-    //  coordinate x, findInLattice's per direction; -1 outside the lattice (also NaN)
+    //  coordinate x (the top plane: the last interval); -1 outside the lattice (also NaN)
     label latticeInterval(direction d, scalar x) const
     {
         const auto& c = coord_[d];

@@ -95,6 +95,12 @@ void Foam::cfdDem::dividedVoidage::distribute
 
         const scalar dV = weight_*P.volume(i);
         scalar placed = 0;
+        auto place = [&](label celli)
+        {
+            if (celli < 0) return;                  // not on this processor
+            Vs[celli] += dV;
+            placed += weight_;
+        };
         if (locate.structured())
         {
             // each distinct coordinate's lattice interval once (-1: outside)
@@ -109,25 +115,12 @@ void Foam::cfdDem::dividedVoidage::distribute
             for (const FixedList<label, 3>& a : axisIndex_)
             {
                 const label ix = interval[0][a[0]], iy = interval[1][a[1]], iz = interval[2][a[2]];
-                const label celli = (ix < 0 || iy < 0 || iz < 0) ? -1 : locate.latticeCell(ix, iy, iz);
-                if (celli >= 0)
-                {
-                    Vs[celli] += dV;
-                    placed += weight_;
-                }
+                place((ix < 0 || iy < 0 || iz < 0) ? -1 : locate.latticeCell(ix, iy, iz));
             }
         }
         else
         {
-            for (const vector& o : offsets_)
-            {
-                const label celli = locate.find(c + R*o, P.cell[i]);
-                if (celli >= 0)
-                {
-                    Vs[celli] += dV;
-                    placed += weight_;
-                }
-            }
+            for (const vector& o : offsets_) place(locate.find(c + R*o, P.cell[i]));
         }
         found[i] = placed;
     }
