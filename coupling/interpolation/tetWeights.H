@@ -14,7 +14,7 @@
   tetrahedron are cellPointWeight::findTetrahedron's, in its order, and the
   coordinates are tetrahedron::pointToBarycentric's operations in its order: the
   weights and the interpolated values are the same to the bit (tetWeightsCheck).
-  Memory: about 130 bytes per tetrahedron, 12 tetrahedra per hexahedral cell.
+  Memory: about 120 bytes per tetrahedron, 12 tetrahedra per hexahedral cell.
 \*---------------------------------------------------------------------------*/
 #ifndef cfdDem_tetWeights_H
 #define cfdDem_tetWeights_H
