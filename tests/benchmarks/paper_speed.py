@@ -56,7 +56,7 @@ from cfddem.case.foamdict import DictError, numbers, read as read_dict, time_fol
 from cfddem.case.parameters import contact      # noqa: E402
 from cfddem.post import profiling               # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import P_DICTIONARY, set_entry, with_piso_correctors, with_pressure_tolerance   # noqa: E402
+from speed_vs_error import P_DICTIONARY, set_entry, with_p_entries, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
@@ -359,20 +359,13 @@ def _case_gamg(case):
 
 
 def _p_gamg(smoother=None, drop=(), **entries):
-    """_p_solver with the case's GAMG (its agglomeration, its gathered coarsest level,
-    its mergeLevels, its tolerances), `smoother` instead of the case's, the entries of
-    `drop` removed (OpenFOAM's defaults then) and `entries` set"""
-    def make(case):
-        p = dict(_case_gamg(case))
-        if smoother:
-            p["smoother"] = smoother
-        for key in drop:
-            if key not in p:
-                raise SystemExit(f"paper_speed: system/fvSolution: the case's p has no '{key}' to drop")
-            del p[key]
-        p.update(entries)
-        return p
-    return _p_solver(make)
+    """system/fvSolution with the case's GAMG edited in place (its agglomeration, gathered
+    coarsest level, mergeLevels and tolerances kept): `smoother` instead of the case's, the
+    entries of `drop` removed (OpenFOAM's defaults then) and `entries` set"""
+    if smoother:
+        entries["smoother"] = smoother
+    return ("system/fvSolution",
+            lambda t: with_p_entries(t, "paper_speed: system/fvSolution", solver="GAMG", drop=drop, **entries))
 
 
 def _p_pcg_gamg(v_cycles):

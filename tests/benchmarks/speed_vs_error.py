@@ -90,31 +90,51 @@ def set_entry(path, key, value):
     open(path, "w").write(s2)
 
 
-def with_pressure_tolerance(text, tol, where="system/fvSolution"):
-    """fvSolution's text with the pressure's final tolerance `tol` (the p dictionary's
-    'tolerance 1e-8', which pFinal takes)"""
-    new, n = re.subn(r"(?m)^(\s*tolerance\s+)1e-8;", r"\g<1>%s;" % tol, text, count=1)
-    if n != 1:
-        raise SystemExit(f"{where}: no 'tolerance 1e-8' (the pressure's) to change")
-    return new
-
-
 # the pressure's dictionary `p` in a case's fvSolution: its opening, its entries, its closing
 P_DICTIONARY = re.compile(r"(?s)(\n    p\n    \{)(.*?)(\n    \})")
 
 
+def with_p_entries(text, where="system/fvSolution", solver=None, drop=(), **entries):
+    """fvSolution's text with the pressure's dictionary `p` (which pFinal takes) edited in
+    place, its order and comments kept: each of `entries` set (a new one after the solver
+    line; a value in braces is a sub-dictionary), each of `drop` removed with the comment
+    just above it (OpenFOAM's default then). `solver`: the solver p must have"""
+    block = P_DICTIONARY.search(text)
+    if not block:
+        raise SystemExit(f"{where}: no pressure dictionary 'p'")
+    body = block.group(2)
+    if "{" in re.sub(r"//[^\n]*", "", body):
+        raise SystemExit(f"{where}: the p dictionary has a sub-dictionary; its editor expects entries only")
+    if solver and not re.search(r"(?m)^\s*solver\s+%s;" % re.escape(solver), body):
+        raise SystemExit(f"{where}: the p dictionary's solver is not {solver}")
+    for key in drop:
+        body, n = re.subn(r"(?m)(\n[ \t]*//[^\n]*)*\n[ \t]*%s[ \t]+[^;\n]*;" % re.escape(key), "", body)
+        if n != 1:
+            raise SystemExit(f"{where}: the p dictionary has no '{key}' to drop")
+    for key, value in entries.items():
+        line = "%-15s %s" % (key, value) if str(value).startswith("{") else "%-15s %s;" % (key, value)
+        body, n = re.subn(r"(?m)^([ \t]*)%s[ \t]+[^;\n]*;" % re.escape(key), lambda m: m.group(1) + line, body)
+        if n == 0:
+            body, n = re.subn(r"(?m)^([ \t]*)(solver[ \t]+[^;\n]*;)$",
+                              lambda m: m.group(1) + m.group(2) + "\n" + m.group(1) + line, body, count=1)
+        if n != 1:
+            raise SystemExit(f"{where}: cannot set '{key}' in the p dictionary")
+    return text[:block.start(2)] + body + text[block.end(2):]
+
+
+def with_pressure_tolerance(text, tol, where="system/fvSolution"):
+    """fvSolution's text with the pressure's final tolerance `tol` (the p dictionary's
+    'tolerance 1e-8', which pFinal takes)"""
+    block = P_DICTIONARY.search(text)
+    if not block or not re.search(r"(?m)^\s*tolerance\s+1e-8;", block.group(2)):
+        raise SystemExit(f"{where}: no 'tolerance 1e-8' (the pressure's) to change")
+    return with_p_entries(text, where, tolerance=tol)
+
+
 def with_gamg_merge_levels(text, n, where="system/fvSolution"):
     """fvSolution's text with the pressure's GAMG coarsening `n` levels at once (its
-    mergeLevels, OpenFOAM's default 1), in the p dictionary, which pFinal takes"""
-    block = P_DICTIONARY.search(text)
-    if not block or not re.search(r"(?m)^\s*solver\s+GAMG;", block.group(0)):
-        raise SystemExit(f"{where}: no p dictionary with solver GAMG")
-    body = block.group(0)
-    if re.search(r"(?m)^\s*mergeLevels\s", body):
-        body = re.sub(r"(?m)^(\s*mergeLevels\s+)\d+;", r"\g<1>%d;" % n, body)
-    else:
-        body = re.sub(r"(?m)^(\s*solver\s+GAMG;)$", r"\1\n        mergeLevels     %d;" % n, body, count=1)
-    return text[:block.start()] + body + text[block.end():]
+    mergeLevels, OpenFOAM's default 1)"""
+    return with_p_entries(text, where, solver="GAMG", mergeLevels=n)
 
 
 def with_piso_correctors(text, n, where="system/fvSolution"):
