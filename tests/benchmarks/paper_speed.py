@@ -56,7 +56,7 @@ from cfddem.case.foamdict import DictError, numbers, read as read_dict, time_fol
 from cfddem.case.parameters import contact      # noqa: E402
 from cfddem.post import profiling               # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from speed_vs_error import P_DICTIONARY, set_entry, with_p_entries, with_piso_correctors, with_pressure_tolerance   # noqa: E402
+from speed_vs_error import P_DICTIONARY, p_dictionary, set_entry, with_p_entries, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 
 BASE = "47bcd51"            # main before issue 15 (the many-to-many exchange, the averages, smoothing)
 WARMUP = 0.005              # [s] of gas before the measured window
@@ -317,12 +317,7 @@ def _sort(every):
 def _p_entries(text, where="system/fvSolution"):
     """the entries of the case's pressure dictionary `p` in fvSolution's text, in order,
     {keyword: value} (its comments left out; a sub-dictionary is not expected there)"""
-    block = P_DICTIONARY.search(text)
-    if not block:
-        raise SystemExit(f"paper_speed: {where}: no pressure dictionary 'p'")
-    body = re.sub(r"//[^\n]*", "", block.group(2))
-    if "{" in body:
-        raise SystemExit(f"paper_speed: {where}: the p dictionary has a sub-dictionary; the levers expect entries only")
+    body = re.sub(r"//[^\n]*", "", p_dictionary(text, "paper_speed: " + where).group(2))
     entries = dict(re.findall(r"(\w+)\s+([^;]+);", body))
     for key in ("solver", "tolerance", "relTol"):
         if key not in entries:

@@ -94,17 +94,24 @@ def set_entry(path, key, value):
 P_DICTIONARY = re.compile(r"(?s)(\n    p\n    \{)(.*?)(\n    \})")
 
 
+def p_dictionary(text, where="system/fvSolution"):
+    """the pressure's dictionary `p` in fvSolution's text, as a match of P_DICTIONARY (group
+    2: its entries and comments); it must be there and hold entries only"""
+    block = P_DICTIONARY.search(text)
+    if not block:
+        raise SystemExit(f"{where}: no pressure dictionary 'p'")
+    if "{" in re.sub(r"//[^\n]*", "", block.group(2)):
+        raise SystemExit(f"{where}: the p dictionary has a sub-dictionary; its editors expect entries only")
+    return block
+
+
 def with_p_entries(text, where="system/fvSolution", solver=None, drop=(), **entries):
     """fvSolution's text with the pressure's dictionary `p` (which pFinal takes) edited in
     place, its order and comments kept: each of `entries` set (a new one after the solver
     line; a value in braces is a sub-dictionary), each of `drop` removed with the comment
     just above it (OpenFOAM's default then). `solver`: the solver p must have"""
-    block = P_DICTIONARY.search(text)
-    if not block:
-        raise SystemExit(f"{where}: no pressure dictionary 'p'")
+    block = p_dictionary(text, where)
     body = block.group(2)
-    if "{" in re.sub(r"//[^\n]*", "", body):
-        raise SystemExit(f"{where}: the p dictionary has a sub-dictionary; its editor expects entries only")
     if solver and not re.search(r"(?m)^\s*solver\s+%s;" % re.escape(solver), body):
         raise SystemExit(f"{where}: the p dictionary's solver is not {solver}")
     for key in drop:
@@ -125,8 +132,7 @@ def with_p_entries(text, where="system/fvSolution", solver=None, drop=(), **entr
 def with_pressure_tolerance(text, tol, where="system/fvSolution"):
     """fvSolution's text with the pressure's final tolerance `tol` (the p dictionary's
     'tolerance 1e-8', which pFinal takes)"""
-    block = P_DICTIONARY.search(text)
-    if not block or not re.search(r"(?m)^\s*tolerance\s+1e-8;", block.group(2)):
+    if not re.search(r"(?m)^\s*tolerance\s+1e-8;", p_dictionary(text, where).group(2)):
         raise SystemExit(f"{where}: no 'tolerance 1e-8' (the pressure's) to change")
     return with_p_entries(text, where, tolerance=tol)
 
