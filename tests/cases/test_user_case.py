@@ -181,7 +181,14 @@ def test_mismatch(work):
     case = copy_case(os.path.join(work, "typo"))
     with open(os.path.join(case, "caseParameters"), "a") as f:
         f.write("gasvelocity 1.0;\n")
-    expect_error(case, env, "typo in caseParameters", "caseParameters:", "'gasvelocity'", "gasVelocity")
+    expect_error(case, env, "typo in caseParameters", "caseParameters:", "'gasvelocity'",
+                 "did you mean 'gasVelocity'")
+    # ... a letter dropped: named with the entry it resembles
+    case = copy_case(os.path.join(work, "typo-letter"))
+    with open(os.path.join(case, "caseParameters"), "a") as f:
+        f.write("particleDiamter 0.001;\n")
+    expect_error(case, env, "misspelt entry in caseParameters", "caseParameters:", "'particleDiamter'",
+                 "did you mean 'particleDiameter'")
     # 2. a blockMeshDict of the user's own (no generated header) with another box
     case = copy_case(os.path.join(work, "mesh"))
     make_own(os.path.join(case, "system", "blockMeshDict"), "(0.032 ", "(0.024 ")

@@ -22,6 +22,7 @@ which checks every entry and writes or checks the files that repeat a value:
 
 Errors name the file, the line and the entry, and exit with status 2.
 """
+import difflib
 import json
 import math
 import os
@@ -167,7 +168,10 @@ def load(case):
     p = {}
     for key, e in entries.items():
         if key not in SCHEMA:
-            close = [k for k in SCHEMA if k.lower() == key.lower()]
+            # the entry it resembles: the same letters in another case, else the closest
+            # spelling (a letter missing, doubled or swapped)
+            close = [k for k in SCHEMA if k.lower() == key.lower()] or \
+                difflib.get_close_matches(key, list(SCHEMA), n=1, cutoff=0.8)
             hint = f" (did you mean '{close[0]}'?)" if close else ""
             raise ParameterError(f"{e.where()}: unknown entry{hint}; known entries: {', '.join(SCHEMA)}")
         reader, check, what = SCHEMA[key]
