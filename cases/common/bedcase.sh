@@ -71,13 +71,17 @@ bed_params() {
     out=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" shell "$1") || exit 2
     eval "$out"
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" generate "$1" || exit 2
+    bed_gas_density "$1" > /dev/null    # the gas of the report, checked before any settling
 }
 
-# bed_gas_density <case>: rho of <case>/constant/transportProperties [kg/m3]
+# bed_gas_density <case>: rho of <case>/constant/transportProperties [kg/m3], given as
+# 'rho 1.205;' or dimensioned, 'rho [1 -3 0 0 0 0 0] 1.205;' (the number before the ';')
 bed_gas_density() {
-    local rho
-    rho=$(sed -n 's/^ *rho *\([0-9.eE+-]*\);.*/\1/p' "$1/constant/transportProperties")
-    [ -n "$rho" ] || bed_die "$1/constant/transportProperties: no 'rho <value>;' entry"
+    local f=$1/constant/transportProperties rho
+    [ -f "$f" ] || bed_die "$f: no such file (the gas: rho [kg/m3] and nu [m2/s]; copy it from cases/quickstart/constant)"
+    rho=$(sed -n 's/^ *rho[ \t]\(.*[ \t]\)\{0,1\}\([-+0-9.][0-9.eE+-]*\) *;.*/\2/p' "$f" | head -n 1)
+    [ -n "$rho" ] || bed_die "$f: no 'rho <value>;' entry (the gas density [kg/m3])"
+    awk -v r="$rho" 'BEGIN { exit !(r + 0 > 0) }' || bed_die "$f: entry 'rho': $rho is not allowed: must be a density > 0 [kg/m3]"
     echo "$rho"
 }
 
@@ -225,7 +229,19 @@ bed_prepare() {
     fi
     ci=$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$run/constant/couplingProperties")
     [ -n "$ci" ] || bed_die "$case/constant/couplingProperties: no couplingInterval entry"
-    cat > "$run/DEM/run-parameters.liggghts" <<PAR
+    bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" > "$run/DEM/run-parameters.liggghts"
+    [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
+    (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
+    # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.pvd (particles, written
+    # by the monitor), both on the gas time
+    : > "$run/$(basename "$run").foam"
+}
+
+# bed_run_parameters <restart> <contact file> <phi> <phi2> <couplingInterval>: the run's
+# DEM/run-parameters.liggghts (what in.fluidize reads of the case and the options)
+bed_run_parameters() {
+    local restart=$1 contact=$2 phi=$3 phi2=$4 ci=$5
+    cat <<PAR
 # written by Allrun (cases/common/bedcase.sh)
 variable restart          string $restart
 variable Lx               equal $BED_LX
@@ -247,13 +263,8 @@ PAR
     if [ -n "${BED_KN:-}" ]; then
         # the case's own contact (materials.liggghts keeps an index variable given before)
         printf 'variable kn               index %s\nvariable gn               index %s\nvariable mu               index %s\n' \
-            "$BED_KN" "$BED_GN" "$BED_MU" >> "$run/DEM/run-parameters.liggghts"
+            "$BED_KN" "$BED_GN" "$BED_MU"
     fi
-    [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
-    (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
-    # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.pvd (particles, written
-    # by the monitor), both on the gas time
-    : > "$run/$(basename "$run").foam"
 }
 
 # bed_prepared <folder> <variant>...: after --prepare, how to run the prepared folders by hand
@@ -310,34 +321,81 @@ bed_continue() {
     echo "$t $step"
 }
 
-# bed_start <case> <rundir> <contact file> <phi> <restart> [endTime]: the run folder for
-# bed_run: a new one (bed_prepare), or with BED_CONTINUE=1 and an existing folder the
-# killed run continued (bed_continue; a given endTime replaces the run's).  Sets
-# BED_RESUME to the checkpoint's DEM step (empty for a new run): bed_run ... "$BED_RESUME"
+# bed_start <case> <rundir> <contact file> <phi> <restart> [endTime] [phi2]: the run folder
+# for bed_run: a new one (bed_prepare), or with BED_CONTINUE=1 the killed run continued
+# (bed_continue; a given endTime replaces the run's) once bed_continue_check finds it made
+# from the same inputs.  A new run over an earlier one keeps that earlier one in
+# <run folder's parent>/previous/ until it completes (bed_run), so a run that fails at its
+# start loses nothing.  Sets BED_RESUME to the checkpoint's DEM step (empty for a new run):
+# bed_run ... "$BED_RESUME"
 bed_start() {
     local case=$1 run=$2 t step
     BED_RESUME=""
-    if [ "${BED_CONTINUE:-0}" = 1 ] && [ -d "$run" ]; then
+    if [ "${BED_CONTINUE:-0}" = 1 ]; then
+        [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
+        bed_continue_check "$@"
         read -r t step <<<"$(bed_continue "$run")"
         echo "[continue] $run: from its checkpoint at t = $t s of gas (DEM step $step)"
         [ -z "${6:-}" ] || sed -i "s/^endTime .*/endTime         $6;/" "$run/system/controlDict"
         BED_RESUME=$step
     else
+        [ ! -d "$run" ] || bed_keep_previous "$run"
         bed_prepare "$@"
     fi
+}
+
+# bed_previous <rundir>: where a new run keeps the earlier run of <rundir>
+bed_previous() { echo "$(dirname "$1")/previous/$(basename "$1")"; }
+
+# bed_keep_previous <rundir>: move the run in <rundir> to bed_previous, unless that already
+# holds a run and this one never wrote a checkpoint (a new run that failed at its start:
+# the earlier run stays where it is kept)
+bed_keep_previous() {
+    local run=$1 prev t step
+    prev=$(bed_previous "$run")
+    read -r t step <<<"$(bed_checkpoint "$run")"
+    if [ -d "$prev" ] && [ "$t" = 0 ]; then
+        rm -rf "$run"
+        echo "[case] $run wrote no checkpoint: removed; the earlier run stays in $prev until this one completes"
+        return 0
+    fi
+    rm -rf "$prev"; mkdir -p "$(dirname "$prev")"
+    mv "$run" "$prev"
+    echo "[case] the earlier run of $run is kept in $prev until this one completes"
+}
+
+# bed_continue_check <case> <rundir> <contact file> <phi> <restart> [endTime] [phi2]: stop
+# unless the run in <rundir> was made from what the case and the options give now: its DEM
+# parameters (dt, couplingInterval, liquid, contact, the settled bed), its caseParameters
+# (all but gasTime, which a continued run may extend) and the case's files (0/, constant/,
+# system/ less the run's end, and the DEM scripts). A continued run keeps the inputs it
+# started with; anything else would run one set of inputs and report another.
+bed_continue_check() {
+    local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs
+    ci=${BED_CI:-$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$case/constant/couplingProperties")}
+    diffs=$(diff <(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci") "$run/DEM/run-parameters.liggghts" \
+            | sed -n 's/^< \(.*\)/        now:         \1/p; s/^> \(.*\)/        the run has: \1/p')
+    [ -z "$diffs" ] || diffs="    $run/DEM/run-parameters.liggghts (the options and caseParameters of the DEM):
+$diffs
+"
+    diffs+=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" continuable "$case" "$run" "$BED_DEM") || true
+    [ -z "$diffs" ] || bed_die "--continue: $run was started from other inputs than the case and the options give now:
+$diffs
+    a continued run keeps the inputs it started with: undo the change (or give the first run's options), or start afresh without --continue (the earlier run is then kept in $(bed_previous "$run") until the new one completes)"
 }
 
 # bed_monitor <rundir> <label> <t_end> [pid] [resume step]: the particle dumps of a run as
 # rows of <rundir>/postProcessing/particles.csv, with progress lines; following the solver
 # process <pid> while it runs, or (no pid) the dumps there are, once: a run made by hand
 bed_monitor() {
-    local run=$1 label=$2 tend=$3 pid=${4:-} resume=${5:-} col
+    local run=$1 label=$2 tend=$3 pid=${4:-} resume=${5:-} col rho
+    rho=$(bed_gas_density "$run") || return 1
     # gas column whose weight is subtracted from the pressure drop: height less solid volume / base
     col=$("$BED_PY" -c "print($BED_LZ - $BED_N*3.14159265358979*$BED_D**3/6/($BED_LX*$BED_LY))")
     # shellcheck disable=SC2086
     "$BED_PY" "$CFDDEM_ROOT/tools/cfddem/post/monitor.py" "$run" --label "$label" \
         --t-start "$BED_TSETTLE" --step0 "$(bed_settle_steps)" --dt "$BED_DT" --t-gas "$BED_TSETTLE" --t-end "$tend" --block $BED_BLOCK \
-        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --density "$BED_RHO" --rho-gas "$(bed_gas_density "$run")" \
+        --box 0 "$BED_LX" 0 "$BED_LY" 0 "$BED_LZ" --gas-column "$col" --density "$BED_RHO" --rho-gas "$rho" \
         ${pid:+--pid "$pid" --poll 5} ${resume:+--resume-step "$resume"}
 }
 
@@ -360,9 +418,16 @@ bed_run() {
     bed_monitor "$run" "$label" "$tend" "$pid" "$resume" || true
     local rc=0
     wait "$pid" || rc=$?
+    local prev
+    prev=$(bed_previous "$run")
     if [ $rc -ne 0 ]; then
         echo "[$label] cfdDemFoam failed (exit $rc); last lines of $run/log.cfdDemFoam:" >&2
         tail -n 15 "$run/log.cfdDemFoam" >&2
+        echo "[$label] (the files named there are the run's copies of the case's: change them in the case)" >&2
+        [ ! -d "$prev" ] || echo "[$label] the earlier run is kept in $prev" >&2
+    elif [ -d "$prev" ]; then
+        rm -rf "$prev"; rmdir "$(dirname "$prev")" 2>/dev/null || true
+        echo "[$label] completed: the earlier run kept in $prev is removed"
     fi
     return $rc
 }

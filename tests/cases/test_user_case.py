@@ -139,6 +139,7 @@ def test_run(work):
     check(inp["nParticles"] == 2500 and inp["gasVelocity"] == 1.2 and inp["bedSize"] == "0.016 0.008 0.2"
           and inp["liquidContent"] == "1e-4 1e-3" and inp["cells"] == "4 2 50",
           "summary.json records the inputs of the run")
+    run_safety(case, env, run)
     # the by-hand route of the user guide: --prepare, then cfdDemFoam in the run folder
     p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "dry", "--prepare")
     check(p.returncode == 0 and "by hand" in p.stdout, "./Allrun --prepare makes the run folder and says how to run it")
@@ -154,6 +155,48 @@ def test_run(work):
     check(p.returncode == 0 and len(d["t"]) == len(dumps) and os.path.exists(os.path.join(case, "results", "summary.json")),
           "./Allrun --report: particles.csv has a row per dump (%d of %d) and summary.json is written"
           % (len(d["t"]), len(dumps)))
+
+
+def run_safety(case, env, run):
+    """what a finished run keeps: a --continue from other inputs is refused before it touches
+    the run; a new run that fails at its start keeps the earlier run in run/previous/"""
+    cp = os.path.join(case, "caseParameters")
+    with open(cp) as f:
+        original = f.read()
+    before = sorted(os.listdir(run))
+    set_entry(cp, "gasVelocity", "1.4")
+    p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
+    out = p.stdout + p.stderr
+    check(p.returncode != 0 and "entry 'gasVelocity': 1.4 now, the run has 1.2" in out and "caseParameters:" in out,
+          "--continue after caseParameters changed (gasVelocity 1.2 -> 1.4): refused, naming the file, the entry and both values")
+    check(sorted(os.listdir(run)) == before, "... and the run folder is as it was (no log moved, nothing to incomplete/)")
+    with open(cp, "w") as f:
+        f.write(original)
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", "--continue")
+    check(p.returncode != 0 and "no run to continue in" in p.stderr and "run/dry" in p.stderr,
+          "--continue of a run never started (run/dry): refused, naming the folder")
+    # a new run over the finished one, with a misspelt couplingProperties entry: the solver
+    # refuses it, the finished run is kept whole in run/previous/wet (twice over)
+    csv = os.path.join(run, "postProcessing", "particles.csv")
+    with open(csv, "rb") as f:
+        rows = f.read()
+    cpl = os.path.join(case, "constant", "couplingProperties")
+    with open(cpl) as f:
+        props = f.read()
+    with open(cpl, "w") as f:
+        f.write(re.sub(r"(?m)^drag ", "dragg ", props))
+    prev = os.path.join(case, "run", "previous", "wet")
+    for attempt in (1, 2):
+        p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet")
+        kept = os.path.isfile(os.path.join(prev, "0.02", "liggghts.restart")) and \
+            open(os.path.join(prev, "postProcessing", "particles.csv"), "rb").read() == rows \
+            if os.path.isdir(prev) else False
+        check(p.returncode != 0 and "Unknown entry 'dragg'" in p.stdout + p.stderr and kept
+              and "earlier run is kept in" in p.stderr,
+              "a new run that fails at its start (attempt %d): the finished run is kept in run/previous/wet "
+              "(its 0.02 checkpoint, particles.csv byte for byte)" % attempt)
+    with open(cpl, "w") as f:
+        f.write(props)
 
 
 def expect_error(case, env, what, *needles):
@@ -189,6 +232,31 @@ def test_mismatch(work):
         f.write("particleDiamter 0.001;\n")
     expect_error(case, env, "misspelt entry in caseParameters", "caseParameters:", "'particleDiamter'",
                  "did you mean 'particleDiameter'")
+    # ... a ';' missing after an entry Allrun sets: it would swallow the next line
+    case = copy_case(os.path.join(work, "semicolon"))
+    set_entry(os.path.join(case, "constant", "couplingProperties"), "smoothingLength", "0.001")
+    cpl = os.path.join(case, "constant", "couplingProperties")
+    with open(cpl) as f:
+        s = f.read()
+    with open(cpl, "w") as f:
+        f.write(re.sub(r"(?m)^smoothingLength 0.001;", "smoothingLength 0.001", s))
+    expect_error(case, env, "a ';' missing in couplingProperties", "couplingProperties:", "'smoothingLength'",
+                 "a ';' missing")
+    # ... the gas's file missing: one message, before any settling
+    case = copy_case(os.path.join(work, "gas"))
+    os.remove(os.path.join(case, "constant", "transportProperties"))
+    err = expect_error(case, env, "transportProperties missing", "transportProperties: no such file")
+    check("[settle]" not in err and "sed:" not in err and "usage:" not in err,
+          "... said once, before settling (no sed or usage noise)")
+    # the gas density of the report: plain or dimensioned, as OpenFOAM reads both
+    for line in ("rho     1.205;", "rho     [1 -3 0 0 0 0 0] 1.205;  // [kg/m3]"):
+        tp = os.path.join(work, "gas", "constant")
+        os.makedirs(tp, exist_ok=True)
+        with open(os.path.join(tp, "transportProperties"), "w") as f:
+            f.write("nu 1.5e-05;\n" + line + "\n")
+        q = subprocess.run(["bash", "-c", '. "$CFDDEM_ROOT/cases/common/bedcase.sh"; bed_gas_density "$0"',
+                            os.path.join(work, "gas")], capture_output=True, text=True)
+        check(q.returncode == 0 and q.stdout.strip() == "1.205", "gas density read from '%s': %s" % (line, q.stdout.strip()))
     # 2. a blockMeshDict of the user's own (no generated header) with another box
     case = copy_case(os.path.join(work, "mesh"))
     make_own(os.path.join(case, "system", "blockMeshDict"), "(0.032 ", "(0.024 ")

@@ -19,6 +19,9 @@ which checks every entry and writes or checks the files that repeat a value:
     parameters.py generate <case>    check, write / check the case files above
     parameters.py record <run> K=V.. the inputs of one run as <run>/inputs.json (the report
                                      copies them into summary.json)
+    parameters.py continuable <case> <run> <DEM scripts>
+                                     what differs between the case now and the run folder
+                                     made from it (Allrun --continue); exit 1 if anything
 
 Errors name the file, the line and the entry, and exit with status 2.
 """
@@ -390,12 +393,27 @@ def _mesh_box(path):
 def _set_entries(path, edits, append=()):
     """set top-level `key value;` entries of an OpenFOAM dictionary in place, each with a
     comment saying where it comes from; all or nothing.  Keys in `append` are added at the
-    end when the file has none (a case made before they were set from caseParameters)"""
+    end when the file has none (a case made before they were set from caseParameters).
+    An entry of more than one value (a ';' missing: it swallowed the next line) stops; a
+    value set by hand that differs is replaced with a note saying so"""
     with open(path) as f:
         lines = f.read().split("\n")
+    try:
+        parsed = foamdict.read(path)
+    except foamdict.DictError:
+        parsed = {}     # #include, $macro, a syntax error: the solver reads and reports it
     for key, value, why in edits:
+        e = parsed.get(key)
+        if e is not None and (not isinstance(e.value, list) or len(e.value) != 1):
+            got = " ".join(e.value) if isinstance(e.value, list) else "a sub-dictionary"
+            raise ParameterError(f"{e.where()}: '{got}' is not one value (a ';' missing after it?); "
+                                 f"Allrun sets this entry from {FILE} ({why})")
         pat = re.compile(r"^" + re.escape(key) + r"(\s+)[^;]*;.*$")
         hits = [i for i, ln in enumerate(lines) if pat.match(ln)]
+        if e is not None and len(hits) == 1 and "(Allrun sets it)" not in lines[hits[0]] \
+                and e.value[0] != value:
+            print(f"Allrun: note: {e.where()}: {e.value[0]} replaced by {value} from {FILE} ({why}); "
+                  f"set it in {FILE}", file=sys.stderr)
         if not hits and key in append:
             while lines and not lines[-1].strip():
                 lines.pop()
@@ -502,14 +520,88 @@ def record(run, pairs):
         f.write("\n")
 
 
+# caseParameters entries a continued run may change: its end (Allrun --gas-time / --end)
+CONTINUE_MAY_CHANGE = {"gasTime"}
+# lines of the run's copy that Allrun itself sets for the run (its end, --dt / --ci, the
+# restart), compared through DEM/run-parameters.liggghts and the caseParameters instead
+_RUN_SET = {os.path.join("system", "controlDict"): re.compile(r"^(endTime|startFrom|deltaT)\b"),
+            os.path.join("constant", "couplingProperties"): re.compile(r"^couplingInterval\b")}
+
+
+def _text(value):
+    """an entry's value as written: its tokens, or a sub-dictionary's entries"""
+    if isinstance(value, list):
+        return " ".join(value)
+    return "{ " + " ".join(f"{k} {_text(e.value)};" for k, e in value.items()) + " }"
+
+
+def _first_difference(now, run):
+    """(line number in `now`, its text, the run's) of the first line that differs"""
+    for i, (a, b) in enumerate(zip(now, run)):
+        if a != b:
+            return i + 1, a, b
+    n = min(len(now), len(run))
+    return n + 1, now[n] if n < len(now) else "(end of file)", run[n] if n < len(run) else "(end of file)"
+
+
+def continuable(case, run, dem):
+    """what differs between a case as it is now and a run folder made from it, as lines for
+    Allrun --continue's message (empty: the run may continue)"""
+    out = []
+    a, b = os.path.join(case, FILE), os.path.join(run, FILE)
+    if os.path.isfile(a) and os.path.isfile(b):
+        now, was = foamdict.read(a), foamdict.read(b)
+        for k in list(now) + [k for k in was if k not in now]:
+            if k in CONTINUE_MAY_CHANGE:
+                continue
+            va = _text(now[k].value) if k in now else "(no entry)"
+            vb = _text(was[k].value) if k in was else "(no entry)"
+            if va != vb:
+                where = now[k].where() if k in now else f"{a}: entry '{k}'"
+                out.append(f"    {where}: {va} now, the run has {vb}")
+    pairs = []
+    for top in ("0", "constant", "system"):
+        for d, subdirs, files in os.walk(os.path.join(case, top)):
+            subdirs[:] = sorted(x for x in subdirs if x != "polyMesh")
+            for f in sorted(files):
+                rel = os.path.relpath(os.path.join(d, f), case)
+                pairs.append((os.path.join(case, rel), os.path.join(run, rel), _RUN_SET.get(rel)))
+    for f in sorted(os.listdir(dem)):
+        if f.endswith(".liggghts") or f == "in.fluidize":
+            pairs.append((os.path.join(dem, f), os.path.join(run, "DEM", f), None))
+    for now_f, run_f, skip in pairs:
+        if not os.path.isfile(run_f):
+            out.append(f"    {now_f}: not in the run ({run_f})")
+            continue
+        with open(now_f, errors="replace") as f:
+            now = f.read().split("\n")
+        with open(run_f, errors="replace") as f:
+            was = f.read().split("\n")
+        if skip is not None:
+            now = [ln if not skip.match(ln) else "" for ln in now]
+            was = [ln if not skip.match(ln) else "" for ln in was]
+        if now != was:
+            n, x, y = _first_difference(now, was)
+            out.append(f"    {now_f}:{n}: '{x.strip()}' now, the run ({run_f}) has '{y.strip()}'")
+    return out
+
+
 def main(argv):
-    if len(argv) < 3 or argv[1] not in ("shell", "generate", "record"):
+    if len(argv) < 3 or argv[1] not in ("shell", "generate", "record", "continuable"):
         print(__doc__, file=sys.stderr)
         return 2
     try:
         if argv[1] == "record":
             record(argv[2], argv[3:])
             return 0
+        if argv[1] == "continuable":
+            if len(argv) != 5:
+                print(__doc__, file=sys.stderr)
+                return 2
+            out = continuable(argv[2], argv[3], argv[4])
+            if out:
+                print("\n".join(out))
+            return 1 if out else 0
         p = load(argv[2])
         if argv[1] == "shell":
             print(shell(p))
