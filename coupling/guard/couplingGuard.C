@@ -1,4 +1,5 @@
 #include "couplingGuard.H"
+#include "checkedEntry.H"
 #include "fvcSurfaceIntegrate.H"
 #include "surfaceInterpolate.H"
 #include <algorithm>
@@ -67,9 +68,9 @@ Foam::cfdDem::couplingGuard::couplingGuard(const dictionary& couplingDict, const
         }
     }
     active_ = g->getOrDefault<Switch>("active", true);
-    maxOverlap_ = g->getCheckOrDefault<scalar>("maxOverlapFraction", maxOverlap_, [](scalar x){ return x > 0; });
-    maxCFL_ = g->getCheckOrDefault<scalar>("maxCFL", maxCFL_, [](scalar x){ return x > 0; });
-    maxKEJump_ = g->getCheckOrDefault<scalar>("maxKineticEnergyJump", maxKEJump_, [](scalar x){ return x > 1; });
+    maxOverlap_ = checkedEntry<scalar>(*g, "maxOverlapFraction", maxOverlap_, [](scalar x){ return x > 0; }, "> 0 (of the smaller radius)");
+    maxCFL_ = checkedEntry<scalar>(*g, "maxCFL", maxCFL_, [](scalar x){ return x > 0; }, "> 0");
+    maxKEJump_ = checkedEntry<scalar>(*g, "maxKineticEnergyJump", maxKEJump_, [](scalar x){ return x > 1; }, "> 1 (E now / E before)");
 }
 
 // * * * * * * * * * * * * * * * * * Checks * * * * * * * * * * * * * * * * //
@@ -502,11 +503,25 @@ void Foam::cfdDem::couplingGuard::stopOn
     if (f.cell >= 0) where << " cell " << f.cell;
     if (f.cell >= 0 && Pstream::parRun()) where << " on processor " << f.proc;
     OStringStream amount;
+    // a value just above its limit must not print as the limit: at least 12 digits, all
+    // 17 when it is the limit to 1e-9
+    amount.precision(int(std::max(IOstream::defaultPrecision(), 12u)));
+    if (mag(f.value - f.limit) <= 1e-9*mag(f.limit)) amount.precision(17);
     if (f.finite) amount << " = " << f.value << " above the limit " << f.limit;
+    // what to change for a step too long for the flow or the particles
+    const char* cause =
+        f.what == FCFL
+      ? "    the CFD step (DEM dt x couplingInterval) is too long for the gas: a smaller "
+        "couplingInterval or demTimeStep (caseParameters in a bed case)\n"
+      : f.what == PCFL
+      ? "    the CFD step (DEM dt x couplingInterval) is too long for the particles: a smaller "
+        "couplingInterval or demTimeStep (caseParameters in a bed case)\n"
+      : "";
     FatalErrorInFunction
         << "cfdDem guard: " << quantityNames[f.what] << amount.str().c_str()
         << " at DEM step " << demStep << " (t = " << mesh_.time().timeName() << " s):"
         << where.str().c_str() << nl
+        << cause
         << "    limits: couplingProperties guard { maxOverlapFraction " << maxOverlap_
         << "; maxCFL " << maxCFL_ << "; maxKineticEnergyJump " << maxKEJump_ << "; }" << nl
         << "    last state: " << written.c_str() << nl

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <iostream>
 #include <cstdlib>
+#include <dirent.h>
 
 #ifdef CFDDEM_HAVE_MIKAMI
 extern "C" int cfddem_mikami_plugin_version();
@@ -37,17 +38,82 @@ namespace
     std::string exitLog, exitScript;
     bool exitReport = false;
     bool errorShown = false;        // the screen stream below has passed an ERROR on
+
+    std::string firstWord(const std::string& line)
+    {
+        std::istringstream words(line);
+        std::string w;
+        words >> w;
+        return w;
+    }
+
+    // The script line of the command that failed, as "file:line: text", or "" when the
+    // error did not come from a command of the scripts (a run's set-up, the coupling).
+    // The log echoes each command as read (-echo log) and again after each variable
+    // substitution: the echoes just above the ERROR line that still hold a '$' belong to
+    // it, the first of them is the line as written, looked for in the scripts of the DEM
+    // folder (an included file too).
+    std::string failedCommand(const std::vector<std::string>& log, std::size_t error)
+    {
+        if (error == 0) return "";
+        const std::string command = firstWord(log[error - 1]);
+        if (command.empty() || command == "run") return "";
+        std::size_t first = error - 1;
+        while (first > 0 && firstWord(log[first - 1]) == command
+               && log[first - 1].find('$') != std::string::npos) --first;
+        std::string wanted = log[first];
+        wanted.erase(wanted.find_last_not_of(" \t\r") + 1);
+        const std::size_t slash = exitScript.rfind('/');
+        const std::string dir = slash == std::string::npos ? "." : exitScript.substr(0, slash);
+        std::vector<std::string> files{exitScript};
+        if (DIR* d = opendir(dir.c_str()))
+        {
+            std::vector<std::string> names;
+            while (const dirent* e = readdir(d))
+            {
+                const std::string f(e->d_name);
+                if (f.size() > 9 && f.compare(f.size() - 9, 9, ".liggghts") == 0) names.push_back(f);
+            }
+            closedir(d);
+            std::sort(names.begin(), names.end());
+            for (const std::string& f : names)
+                if (dir + "/" + f != exitScript) files.push_back(dir + "/" + f);
+        }
+        for (const std::string& path : files)
+        {
+            std::ifstream in(path);
+            std::string line;
+            for (int n = 1; std::getline(in, line); ++n)
+            {
+                line.erase(line.find_last_not_of(" \t\r") + 1);
+                if (line == wanted) return path + ":" + std::to_string(n) + ": " + wanted;
+            }
+        }
+        return "";
+    }
+
+    // at exit after LIGGGHTS' error->all (which closed the log): the log's last ERROR
+    // line on stderr, unless the screen stream has shown it, and the script line of the
+    // command that failed
     void reportLiggghtsExit()
     {
-        if (!exitReport || errorShown) return;
+        if (!exitReport) return;
         std::ifstream in(exitLog);
-        std::string line, last;
-        while (std::getline(in, line))
-            if (line.compare(0, 5, "ERROR") == 0) last = line;
+        std::vector<std::string> log;
+        std::size_t error = 0;
+        bool found = false;
+        for (std::string line; std::getline(in, line);)
+        {
+            if (line.compare(0, 5, "ERROR") == 0) { error = log.size(); found = true; }
+            log.push_back(line);
+        }
+        if (!found) return;
         std::cout.flush();
-        if (!last.empty())
+        if (!errorShown)
             std::fprintf(stderr, "\ncfdDem: LIGGGHTS stopped in DEM script %s:\n    %s\n    (full LIGGGHTS output in %s)\n",
-                         exitScript.c_str(), last.c_str(), exitLog.c_str());
+                         exitScript.c_str(), log[error].c_str(), exitLog.c_str());
+        const std::string where = failedCommand(log, error);
+        if (!where.empty()) std::fprintf(stderr, "    the command: %s\n", where.c_str());
     }
 
     // LIGGGHTS' screen without demScreen: only its ERROR lines, to stderr at once.
@@ -64,6 +130,9 @@ namespace
         {
             if (pending.compare(0, 5, "ERROR") == 0)
             {
+                // what the solver printed before (the start-up checks) comes first
+                std::cout.flush();
+                std::fflush(stdout);
                 std::fprintf(stderr, "\ncfdDem: LIGGGHTS stopped in DEM script %s (output in %s):\n",
                              exitScript.c_str(), exitLog.c_str());
                 inError = errorShown = true;

@@ -9,6 +9,7 @@
 #include "uniformDimensionedFields.H"
 #include "fvcReconstruct.H"
 #include "FlatOutput.H"
+#include "checkedEntry.H"
 #include "OFstream.H"
 #include "IFstream.H"
 #include <stdexcept>
@@ -67,7 +68,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
     }
 
     demScript_ = d.get<fileName>("demScript");
-    couplingInterval_ = d.getCheck<label>("couplingInterval", [](label n){ return n >= 1; });
+    couplingInterval_ = checkedEntry<label>(d, "couplingInterval", [](label n){ return n >= 1; }, "a whole number >= 1 (DEM steps per CFD step)");
 
     const word mt(d.getOrDefault<word>("modelType", "B"));
     if (mt == "A") modelType_ = form::A;
@@ -78,7 +79,7 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
             << "Entry 'modelType' must be A or B, not '" << mt << "'" << exit(FatalIOError);
     }
 
-    alphaMin_ = d.getCheckOrDefault<scalar>("alphaMin", 0.3, [](scalar a){ return a > 0 && a < 1; });
+    alphaMin_ = checkedEntry<scalar>(d, "alphaMin", 0.3, [](scalar a){ return a > 0 && a < 1; }, "in (0, 1): the smallest voidage the drag sees");
 
     const word interp(d.getOrDefault<word>("interpolation", "cell"));
     if (interp == "cell") interpolation_ = interpolationType::cell;
@@ -100,8 +101,8 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
             << "Entry 'particleVoidage' must be cell (the voidage of the particle's cell) or cellPoint "
             << "(interpolated to the particle's position), not '" << pv << "'" << exit(FatalIOError);
     }
-    smoothingLength_ = d.getCheckOrDefault<scalar>("smoothingLength", 0, [](scalar l){ return l >= 0; });
-    averageFrom_ = d.getCheckOrDefault<scalar>("averageFrom", 0, [](scalar t){ return t >= 0; });
+    smoothingLength_ = checkedEntry<scalar>(d, "smoothingLength", 0, [](scalar l){ return l >= 0; }, ">= 0 [m] (0: no smoothing)");
+    averageFrom_ = checkedEntry<scalar>(d, "averageFrom", 0, [](scalar t){ return t >= 0; }, ">= 0 (a gas time [s])");
 
     const word ex(d.getOrDefault<word>("exchange", "manyToMany"));
     if (ex == "manyToMany") exchangeType_ = exchangeType::manyToMany;
@@ -167,7 +168,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
         << ", gasFeedback " << (gasFeedback_ ? "true" : "false (one-way)") << nl
         << "    particleVoidage " << (epsAtParticle_ ? "cellPoint" : "cell") << ", smoothingLength "
         << smoothingLength_ << " m"
-        << (smoothing_->active() ? " (" + Foam::name(smoothing_->steps()) + " diffusion steps)" : std::string(" (off)"))
+        << (smoothing_->active() ? " (" + std::to_string(smoothing_->steps()) + " diffusion steps)" : std::string(" (off)")).c_str()
         << ", exchange " << (exchangeType_ == exchangeType::manyToMany ? "manyToMany" : "allreduce")
         << nl;
 
