@@ -34,6 +34,23 @@ BED_DEM=${BED_DEM:-$BED_COMMON/DEM}    # the DEM scripts (bed_params: the case's
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
+# bed_check_time <option> <value>: stop unless <value> is a time > 0 [s]
+bed_check_time() {
+    "$BED_PY" -c "import math, sys; t = float(sys.argv[1]); sys.exit(0 if math.isfinite(t) and t > 0 else 1)" "$2" 2>/dev/null \
+        || bed_die "$1 $2: must be a time > 0 [s]"
+}
+
+# bed_check_liquid <option> <value>...: stop unless each value is a liquid content in [0, 1)
+# (liquid volume per particle volume)
+bed_check_liquid() {
+    local opt=$1 v; shift
+    [ $# -gt 0 ] || bed_die "$opt needs a liquid content"
+    for v in "$@"; do
+        "$BED_PY" -c "import sys; p = float(sys.argv[1]); sys.exit(0 if 0 <= p < 1 else 1)" "$v" 2>/dev/null \
+            || bed_die "$opt $v: must be a liquid content in [0, 1) (liquid volume per particle volume)"
+    done
+}
+
 # An Allrun that stops (an error, Ctrl-C, kill) takes the solvers and monitors it started in
 # the background with it, instead of leaving them running
 bed_kill_tree() {
@@ -425,7 +442,8 @@ bed_run() {
         tail -n 15 "$run/log.cfdDemFoam" >&2
         echo "[$label] (the files named there are the run's copies of the case's: change them in the case)" >&2
         [ ! -d "$prev" ] || echo "[$label] the earlier run is kept in $prev" >&2
-    elif [ -d "$prev" ]; then
+    elif [ -d "$prev" ] && [ "$(bed_checkpoint "$run" | cut -d' ' -f1)" != 0 ]; then
+        # completed with a checkpoint of its own: the earlier run is no longer needed
         rm -rf "$prev"; rmdir "$(dirname "$prev")" 2>/dev/null || true
         echo "[$label] completed: the earlier run kept in $prev is removed"
     fi

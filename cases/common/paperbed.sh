@@ -28,7 +28,7 @@ paper_options() {
     local dt="" ci=""
     while [ $# -gt 0 ]; do
         case $1 in
-            --end) [ $# -ge 2 ] || bed_die "--end needs a time [s]"; PAPER_END=$2; shift 2 ;;
+            --end) [ $# -ge 2 ] || bed_die "--end needs a time [s]"; bed_check_time --end "$2"; PAPER_END=$2; shift 2 ;;
             --dt)  [ $# -ge 2 ] || bed_die "--dt needs a DEM time step [s]"; dt=$2; shift 2 ;;
             --ci)  [ $# -ge 2 ] || bed_die "--ci needs a couplingInterval"; ci=$2; shift 2 ;;
             --continue) BED_CONTINUE=1; shift ;;

@@ -257,6 +257,25 @@ def test_mismatch(work):
         q = subprocess.run(["bash", "-c", '. "$CFDDEM_ROOT/cases/common/bedcase.sh"; bed_gas_density "$0"',
                             os.path.join(work, "gas")], capture_output=True, text=True)
         check(q.returncode == 0 and q.stdout.strip() == "1.205", "gas density read from '%s': %s" % (line, q.stdout.strip()))
+    # options out of range: refused before any settling, naming the option and the value
+    case = copy_case(os.path.join(work, "options"))
+    for args, needle in ((["--gas-time", "abc"], "--gas-time abc: must be a time > 0"),
+                         (["--gas-time", "-1"], "--gas-time -1: must be a time > 0"),
+                         (["--phi", "1.5"], "--phi 1.5: must be a liquid content in [0, 1)"),
+                         (["--only", "dry", "--convention", "nosuch"], "unknown bridge convention 'nosuch'")):
+        p = allrun(case, env, "--short", *args, timeout=120)
+        out = p.stdout + p.stderr
+        check(p.returncode != 0 and needle in out and "[settle]" not in out,
+              "./Allrun %s: refused before settling (%s)" % (" ".join(args), needle))
+    for opt in ("--help", "-h"):
+        p = allrun(case, env, opt, timeout=60)
+        check(p.returncode == 0 and "--gas-time T" in p.stdout and "[case]" not in p.stdout,
+              "./Allrun %s: the usage, exit 0, nothing read or written" % opt)
+    p = subprocess.run([os.path.join(root, "cfddem"), "run", "no-such-case"], env=env, capture_output=True,
+                       text=True, timeout=60)
+    check(p.returncode == 2 and "'no-such-case' is not a case" in p.stderr and "quickstart" in p.stderr
+          and "[setup]" not in p.stdout + p.stderr,
+          "cfddem run no-such-case: refused before the set-up, with the shipped cases named")
     # 2. a blockMeshDict of the user's own (no generated header) with another box
     case = copy_case(os.path.join(work, "mesh"))
     make_own(os.path.join(case, "system", "blockMeshDict"), "(0.032 ", "(0.024 ")
