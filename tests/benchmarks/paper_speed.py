@@ -964,6 +964,13 @@ def main():
         if r.returncode != 0:
             raise SystemExit(f"paper_speed: --against {a.against}: not a commit of {ROOT}")
         against = r.stdout.strip()
+    # the options' own checks, before the developed bed (0.3 s of gas when it is not there)
+    if a.half_cells and not a.gas_profile:
+        raise SystemExit("paper_speed: --half-cells goes with --gas-profile")
+    if a.levers:
+        unknown = [x for x in a.only.split(",") if x and x not in LEVERS]
+        if unknown:
+            raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
     build = os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build"))
     work = os.path.join(build, "paper-speed")
     os.makedirs(work, exist_ok=True)
@@ -993,8 +1000,6 @@ def main():
             log(k + ": " + ", ".join("%s %.2f" % kv for kv in doc[k].items()))
         write(doc, "paper-contention", plot_contention)
         return 0
-    if a.half_cells and not a.gas_profile:
-        raise SystemExit("paper_speed: --half-cells goes with --gas-profile")
     if a.gas_profile:
         doc = gas_profile_study(work, build, restart, a.repeats, a.half_cells)
         for k, v in doc["gas_profile"].items():
@@ -1017,9 +1022,6 @@ def main():
         return 0
     if a.levers:
         only = [x for x in a.only.split(",") if x]
-        unknown = [x for x in only if x not in LEVERS]
-        if unknown:
-            raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
         if a.variant == "wet":
             dry_only = [n for n in (only or LEVERS) if n in DRY_ONLY]
             if only and dry_only:

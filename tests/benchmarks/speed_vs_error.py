@@ -240,11 +240,16 @@ def main():
         import speed_vs_error_whole
         return speed_vs_error_whole.main(a)
     case = a.case if os.path.isdir(a.case) else os.path.join(ROOT, "cases", a.case)
+    if not os.path.isfile(os.path.join(case, "Allrun")):
+        ap.error(f"--case {a.case}: no Allrun in {case} (a bed case: quickstart, or a folder made from it)")
+    names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
+    unknown = [n for n in names if n not in SETTINGS]
+    if unknown:
+        ap.error(f"--only: unknown setting(s) {', '.join(unknown)}; the settings: {', '.join(SETTINGS)}")
     env = case_params(case)
     if a.dump_interval:
         env["SVE_DUMP_INTERVAL"] = str(a.dump_interval)
     tgas = a.tgas or float(env.get("TGAS", 0.6))
-    names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
     if "ref" not in names:
         names.insert(0, "ref")
     work = a.work or os.path.join(ROOT, "build", "speed-vs-error", os.path.basename(case))

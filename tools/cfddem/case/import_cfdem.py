@@ -124,8 +124,12 @@ def _parse_dict(toks, i, path, top):
 
 
 def read_dict(path):
-    with open(path) as f:
-        return _parse_dict(tokenize(f.read(), path), 0, path, True)[0]
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except UnicodeDecodeError as e:
+        raise ParseError(f"{path}: not a text file (byte {e.start} is not UTF-8)")
+    return _parse_dict(tokenize(text, path), 0, path, True)[0]
 
 
 # ---------------------------------------------------------------- the mapping

@@ -62,15 +62,22 @@ def main(argv=None):
     ap.add_argument("--zmax", type=float, default=None, help="height shown in snapshots [m]")
     ap.add_argument("--weight-per-area", type=float, default=None, help="W/A [Pa], drawn on the dP plot")
     a = ap.parse_args(argv)
-    os.makedirs(a.out, exist_ok=True)
 
-    runs, summary = [], {}
+    data = []
     for label, case in a.run:
         path = os.path.join(case, "postProcessing", "particles.csv")
         if not os.path.exists(path):
             print("report: %s: no %s (run the case, or its monitor, first)" % (label, path), file=sys.stderr)
             return 2
         d = plots.read_csv(path)
+        if not d or not len(d.get("t", [])):
+            print("report: %s: %s has no rows (the run wrote no particle dump yet)" % (label, path), file=sys.stderr)
+            return 2
+        data.append((label, case, d))
+    os.makedirs(a.out, exist_ok=True)
+
+    runs, summary = [], {}
+    for label, case, d in data:
         runs.append((label, d))
         t_fl = a.t_fluidize if a.t_fluidize is not None else float(d["t"][0])
         tm = mixing_time(d["t"], d["lacey"])

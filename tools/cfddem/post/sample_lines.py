@@ -71,6 +71,17 @@ def main(argv=None):
     ap.add_argument("--plot")
     a = ap.parse_args(argv)
 
+    if a.time != "latest":
+        try:
+            float(a.time)
+        except ValueError:
+            die(f"--time {a.time}: a time folder's time [s], or latest")
+    for name, *c in a.line:
+        for x in c:
+            try:
+                float(x)
+            except ValueError:
+                die(f"--line {name} {' '.join(c)}: '{x}' is not a coordinate [m]")
     case = os.path.abspath(a.case)
     if not os.path.isdir(os.path.join(case, "system")):
         die(f"{a.case}: not an OpenFOAM case (no system/ folder)")
