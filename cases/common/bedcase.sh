@@ -96,7 +96,7 @@ bed_params() {
 bed_gas_density() {
     local f=$1/constant/transportProperties rho
     [ -f "$f" ] || bed_die "$f: no such file (the gas: rho [kg/m3] and nu [m2/s]; copy it from cases/quickstart/constant)"
-    rho=$(sed -n 's/^ *rho[ \t]\(.*[ \t]\)\{0,1\}\([-+0-9.][0-9.eE+-]*\) *;.*/\2/p' "$f" | head -n 1)
+    rho=$(sed -n 's/^ *rho[ \t]\([^;]*[ \t]\)\{0,1\}\([-+0-9.][0-9.eE+-]*\) *;.*/\2/p' "$f" | head -n 1)
     [ -n "$rho" ] || bed_die "$f: no 'rho <value>;' entry (the gas density [kg/m3])"
     awk -v r="$rho" 'BEGIN { exit !(r + 0 > 0) }' || bed_die "$f: entry 'rho': $rho is not allowed: must be a density > 0 [kg/m3]"
     echo "$rho"
@@ -349,7 +349,6 @@ bed_start() {
     local case=$1 run=$2 t step
     BED_RESUME=""
     if [ "${BED_CONTINUE:-0}" = 1 ]; then
-        [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
         bed_continue_check "$@"
         read -r t step <<<"$(bed_continue "$run")"
         echo "[continue] $run: from its checkpoint at t = $t s of gas (DEM step $step)"
@@ -364,16 +363,17 @@ bed_start() {
 # bed_previous <rundir>: where a new run keeps the earlier run of <rundir>
 bed_previous() { echo "$(dirname "$1")/previous/$(basename "$1")"; }
 
-# bed_keep_previous <rundir>: move the run in <rundir> to bed_previous, unless that already
-# holds a run and this one never wrote a checkpoint (a new run that failed at its start:
-# the earlier run stays where it is kept)
+# bed_keep_previous <rundir>: move the run in <rundir> to bed_previous.  A complete run
+# kept there already stays when this one is unfinished (no checkpoint, or killed before its
+# end: a new run was asked for instead of --continue), and this one is removed
 bed_keep_previous() {
-    local run=$1 prev t step
+    local run=$1 prev t step end
     prev=$(bed_previous "$run")
     read -r t step <<<"$(bed_checkpoint "$run")"
-    if [ -d "$prev" ] && [ "$t" = 0 ]; then
+    end=$(sed -n 's/^endTime *\([0-9.eE+-]*\);.*/\1/p' "$run/system/controlDict" 2>/dev/null)
+    if [ -d "$prev" ] && ! "$BED_PY" -c "import sys; sys.exit(0 if float('$t') >= float('${end:-inf}') * (1 - 1e-9) else 1)"; then
         rm -rf "$run"
-        echo "[case] $run wrote no checkpoint: removed; the earlier run stays in $prev until this one completes"
+        echo "[case] $run was unfinished (checkpoint t = $t s of ${end:-?} s): removed; the earlier run stays in $prev until this one completes"
         return 0
     fi
     rm -rf "$prev"; mkdir -p "$(dirname "$prev")"
@@ -382,20 +382,30 @@ bed_keep_previous() {
 }
 
 # bed_continue_check <case> <rundir> <contact file> <phi> <restart> [endTime] [phi2]: stop
-# unless the run in <rundir> was made from what the case and the options give now: its DEM
+# unless <rundir> holds a run made from what the case and the options give now: its DEM
 # parameters (dt, couplingInterval, liquid, contact, the settled bed), its caseParameters
-# (all but gasTime, which a continued run may extend) and the case's files (0/, constant/,
-# system/ less the run's end, and the DEM scripts). A continued run keeps the inputs it
-# started with; anything else would run one set of inputs and report another.
+# (all but gasTime, which a continued run may extend) and the case's files it uses (0/,
+# constant/, system/ less the run's end and decomposition; in.fluidize less its processors
+# grid, materials and the contact file). A continued run keeps the inputs it started with;
+# anything else would run one set of inputs and report another.  An Allrun of several runs
+# checks them all before it continues any (and before settling).
 bed_continue_check() {
-    local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs
+    local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs rc=0 skip='^$'
+    [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
+    [ -f "$run/DEM/run-parameters.liggghts" ] || bed_die "--continue: $run has no DEM/run-parameters.liggghts: not a run folder made by Allrun"
     ci=${BED_CI:-$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$case/constant/couplingProperties")}
-    diffs=$(diff <(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci") "$run/DEM/run-parameters.liggghts" \
+    # a dry contact reads no bridge keywords: those lines do not make the run
+    [ "$contact" != contact.liggghts ] || skip='^variable *(mikami|liquidByWeight)'
+    diffs=$( { diff <(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" | grep -Ev "$skip") \
+                    <(grep -Ev "$skip" "$run/DEM/run-parameters.liggghts") || true; } \
             | sed -n 's/^< \(.*\)/        now:         \1/p; s/^> \(.*\)/        the run has: \1/p')
     [ -z "$diffs" ] || diffs="    $run/DEM/run-parameters.liggghts (the options and caseParameters of the DEM):
 $diffs
 "
-    diffs+=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" continuable "$case" "$run" "$BED_DEM") || true
+    local more
+    more=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" continuable "$case" "$run" "$BED_DEM" "$contact") || rc=$?
+    [ "$rc" -le 1 ] || bed_die "--continue: cannot compare $run with the case (see above)"
+    diffs+=$more
     [ -z "$diffs" ] || bed_die "--continue: $run was started from other inputs than the case and the options give now:
 $diffs
     a continued run keeps the inputs it started with: undo the change (or give the first run's options), or start afresh without --continue (the earlier run is then kept in $(bed_previous "$run") until the new one completes)"

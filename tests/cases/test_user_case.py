@@ -172,6 +172,12 @@ def run_safety(case, env, run):
     check(sorted(os.listdir(run)) == before, "... and the run folder is as it was (no log moved, nothing to incomplete/)")
     with open(cp, "w") as f:
         f.write(original)
+    # ... and after a DEM-side option differs (the run was --short: another settled bed)
+    p = allrun(case, env, "--gas-time", "0.04", "--only", "wet", "--continue")
+    out = p.stdout + p.stderr
+    check(p.returncode != 0 and "run-parameters.liggghts" in out and "variable restart" in out
+          and "[settle]" not in out and sorted(os.listdir(run)) == before,
+          "--continue without the first run's --short: refused before settling, naming the DEM parameter that differs")
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", "--continue")
     check(p.returncode != 0 and "no run to continue in" in p.stderr and "run/dry" in p.stderr,
           "--continue of a run never started (run/dry): refused, naming the folder")

@@ -19,7 +19,7 @@ which checks every entry and writes or checks the files that repeat a value:
     parameters.py generate <case>    check, write / check the case files above
     parameters.py record <run> K=V.. the inputs of one run as <run>/inputs.json (the report
                                      copies them into summary.json)
-    parameters.py continuable <case> <run> <DEM scripts>
+    parameters.py continuable <case> <run> <DEM scripts> <contact file>
                                      what differs between the case now and the run folder
                                      made from it (Allrun --continue); exit 1 if anything
 
@@ -524,8 +524,17 @@ def record(run, pairs):
 CONTINUE_MAY_CHANGE = {"gasTime"}
 # lines of the run's copy that Allrun itself sets for the run (its end, --dt / --ci, the
 # restart), compared through DEM/run-parameters.liggghts and the caseParameters instead
+# (its end, --dt / --ci, the restart), and what a continued run may change: the
+# decomposition of the gas and of the particles (a checkpoint reads on any)
 _RUN_SET = {os.path.join("system", "controlDict"): re.compile(r"^(endTime|startFrom|deltaT)\b"),
-            os.path.join("constant", "couplingProperties"): re.compile(r"^couplingInterval\b")}
+            os.path.join("constant", "couplingProperties"): re.compile(r"^couplingInterval\b"),
+            "in.fluidize": re.compile(r"^\s*processors\b")}
+_NOT_COMPARED = {os.path.join("system", "decomposeParDict")}
+
+
+def _backup(name):
+    """an editor's or a shell's leftover, not a case file"""
+    return name.startswith(".") or name.endswith(("~", ".bak", ".orig", ".swp"))
 
 
 def _text(value):
@@ -544,9 +553,11 @@ def _first_difference(now, run):
     return n + 1, now[n] if n < len(now) else "(end of file)", run[n] if n < len(run) else "(end of file)"
 
 
-def continuable(case, run, dem):
+def continuable(case, run, dem, contact):
     """what differs between a case as it is now and a run folder made from it, as lines for
-    Allrun --continue's message (empty: the run may continue)"""
+    Allrun --continue's message (empty: the run may continue): caseParameters, the case's
+    0/, constant/, system/, and of the DEM scripts those the coupled run reads (in.fluidize,
+    materials.liggghts, its contact file)"""
     out = []
     a, b = os.path.join(case, FILE), os.path.join(run, FILE)
     if os.path.isfile(a) and os.path.isfile(b):
@@ -562,13 +573,15 @@ def continuable(case, run, dem):
     pairs = []
     for top in ("0", "constant", "system"):
         for d, subdirs, files in os.walk(os.path.join(case, top)):
-            subdirs[:] = sorted(x for x in subdirs if x != "polyMesh")
+            subdirs[:] = sorted(x for x in subdirs if x != "polyMesh" and not _backup(x))
             for f in sorted(files):
                 rel = os.path.relpath(os.path.join(d, f), case)
+                if _backup(f) or rel in _NOT_COMPARED:
+                    continue
                 pairs.append((os.path.join(case, rel), os.path.join(run, rel), _RUN_SET.get(rel)))
-    for f in sorted(os.listdir(dem)):
-        if f.endswith(".liggghts") or f == "in.fluidize":
-            pairs.append((os.path.join(dem, f), os.path.join(run, "DEM", f), None))
+    for f in ("in.fluidize", "materials.liggghts", contact):
+        if os.path.isfile(os.path.join(dem, f)):
+            pairs.append((os.path.join(dem, f), os.path.join(run, "DEM", f), _RUN_SET.get(f)))
     for now_f, run_f, skip in pairs:
         if not os.path.isfile(run_f):
             out.append(f"    {now_f}: not in the run ({run_f})")
@@ -595,10 +608,10 @@ def main(argv):
             record(argv[2], argv[3:])
             return 0
         if argv[1] == "continuable":
-            if len(argv) != 5:
+            if len(argv) != 6:
                 print(__doc__, file=sys.stderr)
                 return 2
-            out = continuable(argv[2], argv[3], argv[4])
+            out = continuable(argv[2], argv[3], argv[4], argv[5])
             if out:
                 print("\n".join(out))
             return 1 if out else 0
