@@ -21,7 +21,6 @@
 #include <cstdio>
 #include <iostream>
 #include <cstdlib>
-#include <dirent.h>
 
 #ifdef CFDDEM_HAVE_MIKAMI
 extern "C" int cfddem_mikami_plugin_version();
@@ -38,6 +37,8 @@ namespace
     std::string exitLog, exitScript;
     bool exitReport = false;
     bool errorShown = false;        // the screen stream below has passed an ERROR on
+    int exitRank = 0;               // this rank in the DEM's communicator: rank 0 reports
+    FILE* exitLogFile = nullptr;    // LIGGGHTS' log, flushed before it is read for error->one
 
     std::string firstWord(const std::string& line)
     {
@@ -47,66 +48,98 @@ namespace
         return w;
     }
 
+    std::string trimmed(std::string line)
+    {
+        line.erase(line.find_last_not_of(" \t\r") + 1);
+        return line;
+    }
+
+    // a '$' that LIGGGHTS substitutes: outside quotes, before a comment
+    bool substitutes(const std::string& line)
+    {
+        char quote = 0;
+        for (const char c : line)
+        {
+            if (quote) { if (c == quote) quote = 0; continue; }
+            if (c == '"' || c == '\'') quote = c;
+            else if (c == '#') return false;
+            else if (c == '$') return true;
+        }
+        return false;
+    }
+
     // The script line of the command that failed, as "file:line: text", or "" when the
     // error did not come from a command of the scripts (a run's set-up, the coupling).
     // The log echoes each command as read (-echo log) and again after each variable
-    // substitution: the echoes just above the ERROR line that still hold a '$' belong to
-    // it, the first of them is the line as written, looked for in the scripts of the DEM
-    // folder (an included file too).
+    // substitution: the echoes just above the error that still hold a '$' belong to it,
+    // and the first of them is the line as written.  It is looked for in the files the
+    // log shows included (the latest first) and then in the script: the k-th time the
+    // same line was read since that file was included is its k-th line of that text.
     std::string failedCommand(const std::vector<std::string>& log, std::size_t error)
     {
         if (error == 0) return "";
         const std::string command = firstWord(log[error - 1]);
         if (command.empty() || command == "run") return "";
         std::size_t first = error - 1;
-        while (first > 0 && firstWord(log[first - 1]) == command
-               && log[first - 1].find('$') != std::string::npos) --first;
-        std::string wanted = log[first];
-        wanted.erase(wanted.find_last_not_of(" \t\r") + 1);
-        const std::size_t slash = exitScript.rfind('/');
-        const std::string dir = slash == std::string::npos ? "." : exitScript.substr(0, slash);
-        std::vector<std::string> files{exitScript};
-        if (DIR* d = opendir(dir.c_str()))
+        while (first > 0 && firstWord(log[first - 1]) == command && substitutes(log[first - 1])) --first;
+        const std::string wanted = trimmed(log[first]);
+
+        std::vector<std::pair<std::string, std::size_t>> files;      // (file, log line it was included at)
+        for (std::size_t i = first; i-- > 0;)
         {
-            std::vector<std::string> names;
-            while (const dirent* e = readdir(d))
-            {
-                const std::string f(e->d_name);
-                if (f.size() > 9 && f.compare(f.size() - 9, 9, ".liggghts") == 0) names.push_back(f);
-            }
-            closedir(d);
-            std::sort(names.begin(), names.end());
-            for (const std::string& f : names)
-                if (dir + "/" + f != exitScript) files.push_back(dir + "/" + f);
+            if (firstWord(log[i]) != "include" || substitutes(log[i])) continue;
+            std::istringstream words(log[i]);
+            std::string word, path;
+            words >> word >> path;
+            if (path.size() > 1 && (path.front() == '"' || path.front() == '\'')) path = path.substr(1, path.size() - 2);
+            bool seen = false;
+            for (const auto& f : files) seen = seen || f.first == path;
+            if (!seen) files.emplace_back(path, i);
         }
-        for (const std::string& path : files)
+        files.emplace_back(exitScript, 0);
+        for (const auto& f : files)
         {
-            std::ifstream in(path);
+            std::size_t before = 0;
+            for (std::size_t j = f.second; j < first; ++j) before += trimmed(log[j]) == wanted;
+            std::ifstream in(f.first);
             std::string line;
             for (int n = 1; std::getline(in, line); ++n)
             {
-                line.erase(line.find_last_not_of(" \t\r") + 1);
-                if (line == wanted) return path + ":" + std::to_string(n) + ": " + wanted;
+                if (trimmed(line) != wanted) continue;
+                if (before-- > 0) continue;
+                char* full = realpath(f.first.c_str(), nullptr);
+                const std::string where = full ? std::string(full) : f.first;
+                std::free(full);
+                return where + ":" + std::to_string(n) + ": " + wanted;
             }
         }
         return "";
     }
 
-    // at exit after LIGGGHTS' error->all (which closed the log): the log's last ERROR
-    // line on stderr, unless the screen stream has shown it, and the script line of the
-    // command that failed
-    void reportLiggghtsExit()
+    // the log's lines, and the index of its last ERROR line (none: its end)
+    std::vector<std::string> readLog(std::size_t& error, bool& found)
     {
-        if (!exitReport) return;
         std::ifstream in(exitLog);
         std::vector<std::string> log;
-        std::size_t error = 0;
-        bool found = false;
+        found = false;
         for (std::string line; std::getline(in, line);)
         {
             if (line.compare(0, 5, "ERROR") == 0) { error = log.size(); found = true; }
             log.push_back(line);
         }
+        if (!found) error = log.size();
+        return log;
+    }
+
+    // at exit after LIGGGHTS' error->all (which closed the log): the log's last ERROR
+    // line on stderr, unless the screen stream has shown it, and the script line of the
+    // command that failed; on rank 0 only
+    void reportLiggghtsExit()
+    {
+        if (!exitReport || exitRank != 0) return;
+        std::size_t error = 0;
+        bool found = false;
+        const std::vector<std::string> log = readLog(error, found);
         if (!found) return;
         std::cout.flush();
         if (!errorShown)
@@ -153,6 +186,13 @@ namespace
             if (complete && mpiUp) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
             if (complete && ranks == 1)
             {
+                // error->one writes nothing to the log: the command is the log's last
+                if (exitLogFile) std::fflush(exitLogFile);
+                std::size_t error = 0;
+                bool found = false;
+                const std::vector<std::string> log = readLog(error, found);
+                const std::string where = found ? std::string() : failedCommand(log, error);
+                if (!where.empty()) std::fprintf(stderr, "    the command: %s\n", where.c_str());
                 std::fflush(stdout);
                 std::fflush(stderr);
                 std::_Exit(1);
@@ -265,6 +305,8 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     if (!exitReport) std::atexit(reportLiggghtsExit);
     exitReport = true;
     lmp_ = new LAMMPS_NS::LAMMPS(int(argv.size()), argv.data(), comm_);
+    MPI_Comm_rank(comm_, &exitRank);
+    exitLogFile = lmp_->logfile;
     if (!screen)
     {
         // every rank (LIGGGHTS opens a screen on rank 0 only): ERROR lines to stderr
@@ -310,6 +352,7 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
 demEngine::~demEngine()
 {
     exitReport = false;
+    exitLogFile = nullptr;
     delete lmp_;
     MPI_Comm_free(&comm_);
     if (ownsMpi_)

@@ -128,6 +128,22 @@ TABLE = [
      both(lambda c: ck.write(f"{c}/integration.liggghts", "# the integrator\nfix integr all nve/sphre\n"),
           sub(DEM, "fix integr all nve/sphere", "include integration.liggghts")),
      "integration.liggghts", r"ERROR.*[Ii]nvalid fix style.*the command: \S*integration\.liggghts:2: fix integr all nve/sphre"),
+    # ... a line read twice (a region defined again): where it is read the second time,
+    #     in a later included file, or later in the same file
+    ("LIGGGHTS command error, the same line read before from another file", False,
+     both(lambda c: ck.write(f"{c}/probe.liggghts", "region probe block 0 0.001 0 0.001 0 0.001 units box\n"),
+          lambda c: ck.write(f"{c}/probe2.liggghts", "# again\n\nregion probe block 0 0.001 0 0.001 0 0.001 units box\n"),
+          sub(DEM, "fix integr all nve/sphere", "include probe.liggghts\ninclude probe2.liggghts\nfix integr all nve/sphere")),
+     "probe2.liggghts", r"[Rr]euse of region ID.*the command: \S*/probe2\.liggghts:3: region probe block"),
+    ("LIGGGHTS command error, the same line read before in the same file", False,
+     both(lambda c: ck.write(f"{c}/probe.liggghts", "region probe block 0 0.001 0 0.001 0 0.001 units box\n"
+                                                    "# again\nregion probe block 0 0.001 0 0.001 0 0.001 units box\n"),
+          sub(DEM, "fix integr all nve/sphere", "include probe.liggghts\nfix integr all nve/sphere")),
+     "probe.liggghts", r"[Rr]euse of region ID.*the command: \S*/probe\.liggghts:3: region probe block"),
+    # ... a misspelt variable: LIGGGHTS' error->one, which writes nothing to the log
+    ("LIGGGHTS error->one in a command: an undefined variable", False,
+     sub(DEM, "fix integr all nve/sphere", "fix integr all nve/sphere\nvariable wrong equal ${nosuchvariable}"),
+     DEM, r"ERROR on proc 0: Substitution for illegal variable.*the command: \S*in\.liggghts:\d+: variable wrong equal \$\{nosuchvariable\}"),
     # error->one: LIGGGHTS writes it to that rank's screen only and calls MPI_Abort
     ("LIGGGHTS error on one rank (error->one: seed not a prime)", False,
      sub(DEM, "fix integr all nve/sphere", "displace_atoms all random 2e-5 2e-5 2e-5 1234 units box\nfix integr all nve/sphere"),
