@@ -432,9 +432,14 @@ bed_monitor() {
 # particles.csv (rows up to that step kept, later ones made anew); returns the solver's status
 bed_run() {
     local run=$1 label=$2 tend=$3 resume=${4:-}
-    # BED_NP > 1: in parallel (the run folder decomposed: processor*/)
-    local solver=(cfdDemFoam)
-    [ "${BED_NP:-1}" -gt 1 ] && solver=(mpirun -np "$BED_NP" cfdDemFoam -parallel)
+    # BED_NP > 1: in parallel (the run folder decomposed: processor*/); a decomposed run
+    # folder (decomposePar and mpirun by hand) continues on as many ranks as it has
+    local solver=(cfdDemFoam) np=${BED_NP:-}
+    if [ -z "$np" ] && [ -n "$resume" ] && [ -d "$run/processor0" ]; then
+        np=$(cd "$run" && ls -d processor[0-9]* | wc -l)
+        echo "[$label] $run is decomposed: continued on $np ranks (mpirun -np $np cfdDemFoam -parallel)"
+    fi
+    [ "${np:-1}" -gt 1 ] && solver=(mpirun -np "$np" cfdDemFoam -parallel)
     if [ -n "$resume" ]; then
         { echo; echo "// ---- continued from its latest checkpoint (DEM step $resume), $(date)"; } >> "$run/log.cfdDemFoam"
         (cd "$run" && exec "${solver[@]}" >> log.cfdDemFoam 2>&1) &

@@ -150,6 +150,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     guard_(dict, mesh)
 {
     readSettings();
+    pressureSolverCheck();
     smoothing_.reset(new diffusionSmoothing(mesh, smoothingLength_));
     voidage_ = voidageModel::New(dict, mesh);
     drag_ = dragModel::New(dict, rhoF_, rhoF_*nuF_);

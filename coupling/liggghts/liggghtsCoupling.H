@@ -120,6 +120,8 @@ private:
     scalar startTime_ = 0;
 
     void readSettings();
+    // the pressure solver's GAMG settings against the ranks' cells (parallel)
+    void pressureSolverCheck() const;
     void startupChecks(const volVectorField& U) const;
     //- start-up: each rank's particle and cell counts (min / mean / max), to see the balance
     void balanceReport() const;

@@ -2,6 +2,36 @@
 #include "liggghtsCoupling.H"
 #include "demEngine.h"
 
+// OpenFOAM v1912's GAMG gathering its coarsest level on one rank (processorAgglomerator)
+// while coarsening more than one level at once (mergeLevels > 1) stops in the first
+// pressure solve ("Attempt to cast type processor to type GAMGInterface", or a segmentation
+// fault) when a rank holds few cells. Measured on a bed of 2 x 2 x n cells per rank: 300
+// cells with nCellsInCoarsestLevel 10 and 400 with 20 fail; 400 with 10 and 800 with 20 run.
+// Refused below 40 x nCellsInCoarsestLevel cells on any rank, naming the file and the fix.
+void Foam::cfdDem::liggghtsCoupling::pressureSolverCheck() const
+{
+    if (!Pstream::parRun()) return;
+    label cellsMin = mesh_.nCells();
+    reduce(cellsMin, minOp<label>());
+    const dictionary& solvers = mesh_.solutionDict().subDict("solvers");
+    for (const word name : {"p", "pFinal"})
+    {
+        const dictionary* d = solvers.findDict(name);
+        if (!d || d->getOrDefault<word>("solver", "") != "GAMG") continue;
+        if (!d->found("processorAgglomerator") || d->getOrDefault<label>("mergeLevels", 1) <= 1) continue;
+        const label coarsest = d->getOrDefault<label>("nCellsInCoarsestLevel", 10);
+        if (cellsMin >= 40*coarsest) continue;
+        FatalIOErrorInFunction(*d)
+            << "solvers." << name << ": GAMG with processorAgglomerator "
+            << d->get<word>("processorAgglomerator") << " and mergeLevels "
+            << d->get<label>("mergeLevels") << " stops OpenFOAM v1912 in the first pressure solve"
+            << " when a rank holds fewer than about 40 x nCellsInCoarsestLevel = " << 40*coarsest
+            << " cells; this decomposition gives a rank " << cellsMin << " cells. Remove"
+            << " processorAgglomerator (or mergeLevels) from system/fvSolution, or run on fewer ranks"
+            << exit(FatalIOError);
+    }
+}
+
 void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) const
 {
     const scalar dt = mesh_.time().deltaTValue();

@@ -155,6 +155,24 @@ def test_run(work):
     check(p.returncode == 0 and len(d["t"]) == len(dumps) and os.path.exists(os.path.join(case, "results", "summary.json")),
           "./Allrun --report: particles.csv has a row per dump (%d of %d) and summary.json is written"
           % (len(d["t"]), len(dumps)))
+    # ... decomposed by hand, ./Allrun --continue goes on in parallel, on as many ranks; on
+    # this narrow bed (200 cells a rank) the shipped GAMG settings would stop OpenFOAM in the
+    # first pressure solve: refused at start naming the file, then run without the gathering
+    q = subprocess.run(["decomposePar", "-latestTime"], cwd=run, env=env, capture_output=True, text=True, timeout=120)
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", "--continue")
+    with open(os.path.join(run, "log.cfdDemFoam")) as f:
+        out = f.read()
+    check(q.returncode == 0 and p.returncode != 0 and "continued on 2 ranks" in p.stdout
+          and "system/fvSolution" in out and "gives a rank 200 cells" in out and "Attempt to cast" not in out,
+          "a decomposed run of 200 cells a rank with processorAgglomerator and mergeLevels 2: refused at start, naming fvSolution")
+    for f in (os.path.join(case, "system", "fvSolution"), os.path.join(run, "system", "fvSolution")):
+        with open(f) as g:
+            t = g.read()
+        with open(f, "w") as g:
+            g.write(re.sub(r"(?m)^\s*processorAgglomerator\s+\w+;\n", "", t))
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", "--continue")
+    check(p.returncode == 0 and "continued on 2 ranks" in p.stdout and os.path.isdir(os.path.join(run, "processor1", "0.02")),
+          "... without processorAgglomerator, ./Allrun --continue goes on with mpirun -np 2 to its new end (0.02 s)")
 
 
 def run_safety(case, env, run):

@@ -544,15 +544,6 @@ def _text(value):
     return "{ " + " ".join(f"{k} {_text(e.value)};" for k, e in value.items()) + " }"
 
 
-def _first_difference(now, run):
-    """(line number in `now`, its text, the run's) of the first line that differs"""
-    for i, (a, b) in enumerate(zip(now, run)):
-        if a != b:
-            return i + 1, a, b
-    n = min(len(now), len(run))
-    return n + 1, now[n] if n < len(now) else "(end of file)", run[n] if n < len(run) else "(end of file)"
-
-
 def continuable(case, run, dem, contact):
     """what differs between a case as it is now and a run folder made from it, as lines for
     Allrun --continue's message (empty: the run may continue): caseParameters, the case's
@@ -593,10 +584,29 @@ def continuable(case, run, dem, contact):
         if skip is not None:
             now = [ln if not skip.match(ln) else "" for ln in now]
             was = [ln if not skip.match(ln) else "" for ln in was]
-        if now != was:
-            n, x, y = _first_difference(now, was)
-            out.append(f"    {now_f}:{n}: '{x.strip()}' now, the run ({run_f}) has '{y.strip()}'")
+        # what the file says, not its comments and spacing (a comment edited in the case
+        # does not stop a continued run)
+        liggghts = now_f.endswith(".liggghts") or os.path.basename(now_f).startswith("in.")
+        a, b = _content(now, now_f, liggghts), _content(was, run_f, liggghts)
+        if [t for _, t in a] != [t for _, t in b]:
+            k = next((i for i, (x, y) in enumerate(zip(a, b)) if x[1] != y[1]), min(len(a), len(b)))
+            n = a[k][0] if k < len(a) else len(now)
+            m = b[k][0] if k < len(b) else len(was)
+            x = now[n - 1].strip() if k < len(a) else "(end of file)"
+            y = was[m - 1].strip() if k < len(b) else "(end of file)"
+            out.append(f"    {now_f}:{n}: '{x}' now, the run ({run_f}:{m}) has '{y}'")
     return out
+
+
+def _content(lines, path, liggghts):
+    """(line, token) of a file's content: a LIGGGHTS script's words before its '#', an
+    OpenFOAM dictionary's tokens (foamdict: comments removed)"""
+    if liggghts:
+        return [(i + 1, w) for i, ln in enumerate(lines) for w in ln.split("#")[0].split()]
+    try:
+        return [(ln, t) for t, ln in foamdict.tokens("\n".join(lines), path)]
+    except foamdict.DictError:
+        return [(i + 1, w) for i, ln in enumerate(lines) for w in ln.split()]
 
 
 def main(argv):
