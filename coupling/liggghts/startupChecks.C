@@ -5,8 +5,9 @@
 // OpenFOAM v1912's GAMG gathering its coarsest level on one rank (processorAgglomerator)
 // while coarsening more than one level at once (mergeLevels > 1) stops in the first
 // pressure solve ("Attempt to cast type processor to type GAMGInterface", or a segmentation
-// fault) when a rank holds few cells. Measured on a bed of 2 x 2 x n cells per rank: 300
-// cells with nCellsInCoarsestLevel 10 and 400 with 20 fail; 400 with 10 and 800 with 20 run.
+// fault) when a rank holds few cells. Measured with OpenFOAM's icoFoam on 2 x 2 x n cells a
+// rank (tests/solver/test_gamg_limit.py): 300 cells with nCellsInCoarsestLevel 10 and 600
+// with 20 fail; 400 with 10 and 800 with 20 run.
 // Refused below 40 x nCellsInCoarsestLevel cells on any rank, naming the file and the fix.
 void Foam::cfdDem::liggghtsCoupling::pressureSolverCheck() const
 {
