@@ -256,6 +256,15 @@ def test_mismatch(work):
         f.write("particleDiamter 0.001;\n")
     expect_error(case, env, "misspelt entry in caseParameters", "caseParameters:", "'particleDiamter'",
                  "did you mean 'particleDiameter'")
+    # ... a ';' missing in caseParameters: the entry runs on into the next one
+    case = copy_case(os.path.join(work, "semicolon-parameters"))
+    cp = os.path.join(case, "caseParameters")
+    with open(cp) as f:
+        s = f.read()
+    with open(cp, "w") as f:
+        f.write(re.sub(r"(?m)^(variants\s+\([^)]*\));", r"\1", s, count=1))
+    expect_error(case, env, "a ';' missing in caseParameters", "caseParameters:", "entry 'variants'",
+                 "runs on into the entry", "a ';' missing")
     # ... a ';' missing after an entry Allrun sets: it would swallow the next line
     case = copy_case(os.path.join(work, "semicolon"))
     set_entry(os.path.join(case, "constant", "couplingProperties"), "smoothingLength", "0.001")

@@ -170,6 +170,11 @@ def load(case):
         raise ParameterError(str(e))
     p = {}
     for key, e in entries.items():
+        # an entry holding another entry's name swallowed it: a ';' missing before it
+        swallowed = [t for t in (e.value if isinstance(e.value, list) else []) if t in SCHEMA]
+        if swallowed:
+            raise ParameterError(f"{e.where()}: it runs on into the entry '{swallowed[0]}' "
+                                 f"(a ';' missing at the end of its line?)")
         if key not in SCHEMA:
             # the entry it resembles: the same letters in another case, else the closest
             # spelling (a letter missing, doubled or swapped)
