@@ -34,6 +34,15 @@ BED_DEM=${BED_DEM:-$BED_COMMON/DEM}    # the DEM scripts (bed_params: the case's
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
+# bed_help <Allrun> <its arguments>: with --help or -h among them, print the Allrun's first
+# comment (its usage) and exit 0
+bed_help() {
+    local script=$1; shift
+    case " $* " in
+        *" --help "*|*" -h "*) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$script"; exit 0 ;;
+    esac
+}
+
 # bed_check_time <option> <value>: stop unless <value> is a time > 0 [s]
 bed_check_time() {
     "$BED_PY" -c "import math, sys; t = float(sys.argv[1]); sys.exit(0 if math.isfinite(t) and t > 0 else 1)" "$2" 2>/dev/null \
@@ -340,8 +349,8 @@ bed_continue() {
 
 # bed_start <case> <rundir> <contact file> <phi> <restart> [endTime] [phi2]: the run folder
 # for bed_run: a new one (bed_prepare), or with BED_CONTINUE=1 the killed run continued
-# (bed_continue; a given endTime replaces the run's) once bed_continue_check finds it made
-# from the same inputs.  A new run over an earlier one keeps that earlier one in
+# (bed_continue; a given endTime replaces the run's), which the Allrun has checked with
+# bed_continue_check, every run before any is continued.  A new run over an earlier one keeps that earlier one in
 # <run folder's parent>/previous/ until it completes (bed_run), so a run that fails at its
 # start loses nothing.  Sets BED_RESUME to the checkpoint's DEM step (empty for a new run):
 # bed_run ... "$BED_RESUME"
@@ -349,7 +358,6 @@ bed_start() {
     local case=$1 run=$2 t step
     BED_RESUME=""
     if [ "${BED_CONTINUE:-0}" = 1 ]; then
-        bed_continue_check "$@"
         read -r t step <<<"$(bed_continue "$run")"
         echo "[continue] $run: from its checkpoint at t = $t s of gas (DEM step $step)"
         [ -z "${6:-}" ] || sed -i "s/^endTime .*/endTime         $6;/" "$run/system/controlDict"
