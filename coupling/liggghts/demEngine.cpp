@@ -116,19 +116,23 @@ namespace
         return "";
     }
 
-    // the log's lines, and the index of its last ERROR line (none: its end)
-    std::vector<std::string> readLog(std::size_t& error, bool& found)
+    // the log's lines, and in error the index of its last ERROR line (none: its end)
+    std::vector<std::string> readLog(std::size_t& error)
     {
         std::ifstream in(exitLog);
         std::vector<std::string> log;
-        found = false;
-        for (std::string line; std::getline(in, line);)
-        {
-            if (line.compare(0, 5, "ERROR") == 0) { error = log.size(); found = true; }
-            log.push_back(line);
-        }
-        if (!found) error = log.size();
+        for (std::string line; std::getline(in, line);) log.push_back(line);
+        error = log.size();
+        for (std::size_t i = log.size(); i-- > 0;)
+            if (log[i].compare(0, 5, "ERROR") == 0) { error = i; break; }
         return log;
+    }
+
+    // "    the command: file:line: text" on stderr when the error came from a script line
+    void reportFailedCommand(const std::vector<std::string>& log, std::size_t error)
+    {
+        const std::string where = failedCommand(log, error);
+        if (!where.empty()) std::fprintf(stderr, "    the command: %s\n", where.c_str());
     }
 
     // at exit after LIGGGHTS' error->all (which closed the log): the log's last ERROR
@@ -138,15 +142,13 @@ namespace
     {
         if (!exitReport || exitRank != 0) return;
         std::size_t error = 0;
-        bool found = false;
-        const std::vector<std::string> log = readLog(error, found);
-        if (!found) return;
+        const std::vector<std::string> log = readLog(error);
+        if (error == log.size()) return;
         std::cout.flush();
         if (!errorShown)
             std::fprintf(stderr, "\ncfdDem: LIGGGHTS stopped in DEM script %s:\n    %s\n    (full LIGGGHTS output in %s)\n",
                          exitScript.c_str(), log[error].c_str(), exitLog.c_str());
-        const std::string where = failedCommand(log, error);
-        if (!where.empty()) std::fprintf(stderr, "    the command: %s\n", where.c_str());
+        reportFailedCommand(log, error);
     }
 
     // LIGGGHTS' screen without demScreen: only its ERROR lines, to stderr at once.
@@ -189,10 +191,8 @@ namespace
                 // error->one writes nothing to the log: the command is the log's last
                 if (exitLogFile) std::fflush(exitLogFile);
                 std::size_t error = 0;
-                bool found = false;
-                const std::vector<std::string> log = readLog(error, found);
-                const std::string where = found ? std::string() : failedCommand(log, error);
-                if (!where.empty()) std::fprintf(stderr, "    the command: %s\n", where.c_str());
+                const std::vector<std::string> log = readLog(error);
+                if (error == log.size()) reportFailedCommand(log, error);
                 std::fflush(stdout);
                 std::fflush(stderr);
                 std::_Exit(1);

@@ -527,10 +527,10 @@ def record(run, pairs):
 
 # caseParameters entries a continued run may change: its end (Allrun --gas-time / --end)
 CONTINUE_MAY_CHANGE = {"gasTime"}
-# lines of the run's copy that Allrun itself sets for the run (its end, --dt / --ci, the
-# restart), compared through DEM/run-parameters.liggghts and the caseParameters instead
-# (its end, --dt / --ci, the restart), and what a continued run may change: the
-# decomposition of the gas and of the particles (a checkpoint reads on any)
+# lines not compared: those Allrun itself sets in the run's copy (its end, --dt / --ci,
+# compared through DEM/run-parameters.liggghts and caseParameters instead), and what a
+# continued run may change, the decomposition of the gas and of the particles (a
+# checkpoint reads on any)
 _RUN_SET = {os.path.join("system", "controlDict"): re.compile(r"^(endTime|startFrom|deltaT)\b"),
             os.path.join("constant", "couplingProperties"): re.compile(r"^couplingInterval\b"),
             "in.fluidize": re.compile(r"^\s*processors\b")}
@@ -555,16 +555,16 @@ def continuable(case, run, dem, contact):
     0/, constant/, system/, and of the DEM scripts those the coupled run reads (in.fluidize,
     materials.liggghts, its contact file)"""
     out = []
-    a, b = os.path.join(case, FILE), os.path.join(run, FILE)
-    if os.path.isfile(a) and os.path.isfile(b):
-        now, was = foamdict.read(a), foamdict.read(b)
+    here, there = os.path.join(case, FILE), os.path.join(run, FILE)
+    if os.path.isfile(here) and os.path.isfile(there):
+        now, was = foamdict.read(here), foamdict.read(there)
         for k in list(now) + [k for k in was if k not in now]:
             if k in CONTINUE_MAY_CHANGE:
                 continue
             va = _text(now[k].value) if k in now else "(no entry)"
             vb = _text(was[k].value) if k in was else "(no entry)"
             if va != vb:
-                where = now[k].where() if k in now else f"{a}: entry '{k}'"
+                where = now[k].where() if k in now else f"{here}: entry '{k}'"
                 out.append(f"    {where}: {va} now, the run has {vb}")
     pairs = []
     for top in ("0", "constant", "system"):
