@@ -160,22 +160,27 @@ bed_settle_wet() {
 # bed_conventions: "overlap gap wall byweight" of the wet runs
 bed_conventions() { echo "${BED_OVERLAP:-hold} ${BED_GAP:-full} ${BED_WALL:-seed} ${BED_BYWEIGHT:-0}"; }
 
+# bed_settle_key: every input of the settling of the current BED_* parameters, and the
+# scripts it reads (without their comments: an edited command settles again, an edited
+# comment does not), as one line; bed_settle reuses a settled bed of the same key, and a
+# run keeps the key of its bed (DEM/settled.key) for bed_continue_check
+bed_settle_key() {
+    local scripts f files=("$BED_DEM/in.settle" "$BED_DEM/materials.liggghts" "$BED_DEM/${BED_SETTLE_CONTACT:-contact.liggghts}")
+    for f in "${files[@]}"; do [ -r "$f" ] || bed_die "cannot read the DEM script $f"; done
+    scripts=$(sed -e 's/#.*//' -e 's/[[:space:]]*$//' "${files[@]}" | grep -v '^$' | md5sum | cut -c1-12)
+    echo "N=$BED_N d=$BED_D rho=$BED_RHO Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=${BED_SETTLE_SEED:-15485863}$(bed_settle_wet)${BED_KN:+ kn=$BED_KN gn=$BED_GN mu=$BED_MU} scripts=$scripts"
+}
+
 # bed_settle <dir>: insert and settle the bed with LIGGGHTS alone -> <dir>/settled.restart
 # (reused when it was made with the same parameters)
 # (LIGGGHTS 3.8 crashes in Region::reset_random with -screen none: screen goes to a file)
 bed_settle() {
-    local dir=$1
-    local seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
-    # the key: every input of the settling, and the scripts it reads (an edited script settles again)
-    local scripts
-    scripts=$(cat "$BED_DEM/in.settle" "$BED_DEM/materials.liggghts" \
-              "$BED_DEM/${BED_SETTLE_CONTACT:-contact.liggghts}" | md5sum | cut -c1-12) \
-        || bed_die "cannot read the DEM scripts in $BED_DEM"
+    local dir=$1 key seed=${BED_SETTLE_SEED:-15485863}    # insertion seed (a prime > 10000)
+    key=$(bed_settle_key) || exit 1
     # the contact of the case's own particles (caseParameters: normalStiffness, restitution,
     # friction -> kn, gn, mu), else materials.liggghts' (the paper's)
     local mat=()
     [ -n "${BED_KN:-}" ] && mat=(-var kn "$BED_KN" -var gn "$BED_GN" -var mu "$BED_MU")
-    local key="N=$BED_N d=$BED_D rho=$BED_RHO Lx=$BED_LX Ly=$BED_LY Lz=$BED_LZ tsettle=$BED_TSETTLE dt=$(bed_settle_dt) seed=$seed$(bed_settle_wet)${BED_KN:+ kn=$BED_KN gn=$BED_GN mu=$BED_MU} scripts=$scripts"
     local contact=${BED_SETTLE_CONTACT:-contact.liggghts} ov gp wl bw
     read -r ov gp wl bw <<<"$(bed_conventions)"
     mkdir -p "$dir"
@@ -256,6 +261,8 @@ bed_prepare() {
     ci=$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$run/constant/couplingProperties")
     [ -n "$ci" ] || bed_die "$case/constant/couplingProperties: no couplingInterval entry"
     bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" > "$run/DEM/run-parameters.liggghts"
+    # what settled the bed the run starts from (bed_continue_check compares it)
+    [ ! -f "$(dirname "$restart")/settled.key" ] || cp "$(dirname "$restart")/settled.key" "$run/DEM/settled.key"
     [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
     (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
     # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.pvd (particles, written
@@ -394,9 +401,10 @@ bed_keep_previous() {
 # parameters (dt, couplingInterval, liquid, contact, the settled bed), its caseParameters
 # (all but gasTime, which a continued run may extend) and the case's files it uses (0/,
 # constant/, system/ less the run's end and decomposition; in.fluidize less its processors
-# grid, materials and the contact file). A continued run keeps the inputs it started with;
-# anything else would run one set of inputs and report another.  An Allrun of several runs
-# checks them all before it continues any (and before settling).
+# grid, materials and the contact file) and the settling of its bed (bed_settle_key). A
+# continued run keeps the inputs it started with; anything else would run one set of inputs
+# and report another.  An Allrun of several runs checks them all before it continues any
+# (and before settling).
 bed_continue_check() {
     local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs rc=0 skip='^$'
     [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
@@ -410,6 +418,15 @@ bed_continue_check() {
     [ -z "$diffs" ] || diffs="    $run/DEM/run-parameters.liggghts (the options and caseParameters of the DEM):
 $diffs
 "
+    # the settling of the bed the run started from (a run made before runs kept it has none)
+    local key
+    key=$(bed_settle_key) || exit 1
+    if [ -f "$run/DEM/settled.key" ] && [ "$(cat "$run/DEM/settled.key")" != "$key" ]; then
+        diffs+="    $run/DEM/settled.key (the settling: its parameters and the scripts in.settle, materials.liggghts, ${BED_SETTLE_CONTACT:-contact.liggghts} without comments):
+        now:         $key
+        the run has: $(cat "$run/DEM/settled.key")
+"
+    fi
     local more
     more=$("$BED_PY" "$CFDDEM_ROOT/tools/cfddem/case/parameters.py" continuable "$case" "$run" "$BED_DEM" "$contact") || rc=$?
     [ "$rc" -le 1 ] || bed_die "--continue: cannot compare $run with the case (see above)"

@@ -196,6 +196,31 @@ def run_safety(case, env, run):
     check(p.returncode != 0 and "run-parameters.liggghts" in out and "variable restart" in out
           and "[settle]" not in out and sorted(os.listdir(run)) == before,
           "--continue without the first run's --short: refused before settling, naming the DEM parameter that differs")
+    # ... and after the settling changed: the case's own DEM/ scripts (a copy of the shipped
+    # ones), in.settle's insertion velocity edited; an added comment is no difference
+    dem = os.path.join(case, "DEM")
+    shutil.copytree(os.path.join(root, "cases", "common", "DEM"), dem)
+    settle = os.path.join(dem, "in.settle")
+    with open(settle) as f:
+        script = f.read()
+    with open(settle, "w") as f:
+        f.write("# my own settling\n" + script)
+    set_entry(cp, "gasVelocity", "1.4")
+    p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
+    out = p.stdout + p.stderr
+    check(p.returncode != 0 and "'gasVelocity'" in out and "settled.key" not in out and "in.settle" not in out,
+          "--continue with the case's own copy of the DEM scripts and a comment added to in.settle: only gasVelocity differs")
+    with open(cp, "w") as f:
+        f.write(original)
+    assert "vel constant 0. 0. -0.3" in script
+    with open(settle, "w") as f:
+        f.write(script.replace("vel constant 0. 0. -0.3", "vel constant 0. 0. -0.5"))
+    p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
+    out = p.stdout + p.stderr
+    check(p.returncode != 0 and "settled.key (the settling" in out and "[settle]" not in out
+          and sorted(os.listdir(run)) == before,
+          "--continue after in.settle's insertion velocity changed: refused before settling, naming the settling")
+    shutil.rmtree(dem)
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", "--continue")
     check(p.returncode != 0 and "no run to continue in" in p.stderr and "run/dry" in p.stderr,
           "--continue of a run never started (run/dry): refused, naming the folder")
