@@ -258,13 +258,15 @@ def main(argv=None):
                 eta = wall * (1 - frac) / frac if frac > 0 else float("nan")
                 label = a.label or os.path.basename(os.path.abspath(a.case))
                 eta_s = "%6.0f s" % eta if math.isfinite(eta) else "   ?  "
+                # no pressure sample before the gas's first step (the settled bed): said so
+                dp_s = "%.1f Pa" % row[7] if math.isfinite(row[7]) else "(no gas sample yet)"
                 if len(snap) == 0:
-                    print("[%s] t = %.4f s  wall %6.0f s  ETA %s  no particles in the bed  dP = %.1f Pa"
-                          % (label, t, wall, eta_s, row[7]), flush=True)
+                    print("[%s] t = %.4f s  wall %6.0f s  ETA %s  no particles in the bed  dP = %s"
+                          % (label, t, wall, eta_s, dp_s), flush=True)
                 else:
-                    print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %s  dP = %.1f Pa  H = %.1f mm  N = %d%s"
+                    print("[%s] t = %.4f s  wall %6.0f s  ETA %s  M = %s  dP = %s  H = %.1f mm  N = %d%s"
                           % (label, t, wall, eta_s, "%.3f" % M if math.isfinite(M) else "undefined",
-                             row[7], row[4] * 1e3, len(snap),
+                             dp_s, row[4] * 1e3, len(snap),
                              "" if math.isnan(row[8]) else "  bridges %d" % row[8])
                           + ("" if agg["agglomerates"] is None else
                              "  agglomerates %d (largest %.0f %%)" % (agg["agglomerates"], 100 * agg["largest_agglomerate_share"])),
