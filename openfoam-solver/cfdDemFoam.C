@@ -21,6 +21,7 @@ Description
 #include "fvCFD.H"
 #include "pimpleControl.H"
 #include "couplingModel.H"
+#include "checkedEntry.H"
 #include "profiling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

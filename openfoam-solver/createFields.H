@@ -11,8 +11,8 @@ IOdictionary transportProperties
         IOobject::NO_WRITE
     )
 );
-const dimensionedScalar rho("rho", dimDensity, transportProperties);
-const dimensionedScalar nu("nu", dimViscosity, transportProperties);
+const dimensionedScalar rho(cfdDem::dimensionedEntry(transportProperties, "rho", dimDensity));
+const dimensionedScalar nu(cfdDem::dimensionedEntry(transportProperties, "nu", dimViscosity));
 if (!(rho.value() > 0) || !(nu.value() > 0))
 {
     FatalIOErrorInFunction(transportProperties)

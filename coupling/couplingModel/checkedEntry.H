@@ -7,12 +7,18 @@
 
         alphaMin_ = checkedEntry<scalar>(d, "alphaMin", 0.3,
             [](scalar a){ return a > 0 && a < 1; }, "in (0, 1)");
+
+    and a dimensioned entry in other units than the expected ones is refused with
+    an exit (OpenFOAM's own check aborts, with a stack trace and SIGABRT):
+
+        rho = dimensionedEntry(transportProperties, "rho", dimDensity);
 \*---------------------------------------------------------------------------*/
 
 #ifndef cfdDem_checkedEntry_H
 #define cfdDem_checkedEntry_H
 
 #include "dictionary.H"
+#include "dimensionedScalar.H"
 
 namespace Foam
 {
@@ -42,6 +48,37 @@ T checkedEntry(const dictionary& d, const word& key, Predicate ok, const char* r
     {
         FatalIOErrorInFunction(d)
             << "Entry '" << key << "' is " << value << ": it must be " << rule
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+// a required scalar in the units dims: "key value;" or "key [dims] value;"; stops when
+// the entry gives other units
+inline dimensionedScalar dimensionedEntry(const dictionary& d, const word& key, const dimensionSet& dims)
+{
+    const entry* e = d.findEntry(key, keyType::LITERAL);
+    if (!e)
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry '" << key << "' not found in dictionary " << d.name()
+            << exit(FatalIOError);
+    }
+    bool unitsGiven = false;
+    for (const token& t : e->stream())
+    {
+        unitsGiven = unitsGiven || t == token::BEGIN_SQR;
+    }
+    if (!unitsGiven)
+    {
+        return dimensionedScalar(key, dims, d);
+    }
+    const dimensionedScalar value(key, d);    // the units as given, compared here
+    if (value.dimensions() != dims)
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry '" << key << "' has the dimensions " << value.dimensions()
+            << ": it must be " << dims << " (or no dimensions, meaning these)"
             << exit(FatalIOError);
     }
     return value;

@@ -131,8 +131,8 @@ void Foam::cfdDem::liggghtsCoupling::readSettings()
         IOobject("transportProperties", mesh_.time().constant(), mesh_,
                  IOobject::MUST_READ, IOobject::NO_WRITE, false)
     );
-    rhoF_ = dimensionedScalar("rho", dimDensity, transport).value();
-    nuF_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    rhoF_ = cfdDem::dimensionedEntry(transport, "rho", dimDensity).value();
+    nuF_ = cfdDem::dimensionedEntry(transport, "nu", dimViscosity).value();
     if (!(rhoF_ > 0) || !(nuF_ > 0))
     {
         FatalIOErrorInFunction(transport)

@@ -1,4 +1,5 @@
 #include "prescribedBedSurface.H"
+#include "checkedEntry.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
@@ -68,8 +69,8 @@ Foam::cfdDem::prescribedBedSurface::prescribedBedSurface
         d_ = positiveEntry(props_, "particleDiameter", false);
         const dictionary& transport =
             mesh.lookupObject<IOdictionary>("transportProperties");
-        rho_ = transport.get<dimensionedScalar>("rho").value();
-        mu_ = rho_*transport.get<dimensionedScalar>("nu").value();
+        rho_ = cfdDem::dimensionedEntry(transport, "rho", dimDensity).value();
+        mu_ = rho_*cfdDem::dimensionedEntry(transport, "nu", dimViscosity).value();
     }
     else
     {

@@ -37,7 +37,7 @@ set group all diameter 0.001 density 2500
         continue
     msg = [l for l in out.splitlines() if bad in l]
     print(f"[{tag}] exit {rc}; message: {msg[0].strip() if msg else '(none)'}")
-    chk.true(f"{tag}: non-zero exit", rc != 0, f"(exit {rc})")
+    chk.true(f"{tag}: exit 1 (the solver's stop, not a signal)", rc == 1, f"(exit {rc})")
     if bad.startswith("Entry"):
         chk.true(f"{tag}: message names the entry and the values it takes",
                  any("manyToMany" in l and "allreduce" in l for l in msg))

@@ -103,19 +103,19 @@ TABLE = [
     # couplingProperties: values and types
     ("couplingInterval 0", False, props(couplingInterval=0), CP, r"'couplingInterval' is 0: it must be a whole number >= 1"),
     ("couplingInterval negative", False, props(couplingInterval=-5), CP, r"'couplingInterval' is -5: it must be a whole number >= 1"),
-    ("couplingInterval not a number", False, props(couplingInterval="ten"), CP, r"couplingInterval|label"),
-    ("couplingInterval not an integer", False, props(couplingInterval=2.5), CP, r"couplingInterval|label"),
+    ("couplingInterval not a number", False, props(couplingInterval="ten"), CP, r"expected label.*word 'ten'.*couplingProperties\.couplingInterval"),
+    ("couplingInterval not an integer", False, props(couplingInterval=2.5), CP, r"expected label.*double 2\.5.*couplingProperties\.couplingInterval"),
     ("alphaMin 0", False, props(alphaMin=0), CP, r"'alphaMin' is 0: it must be in \(0, 1\)"),
     ("alphaMin above 1", False, props(alphaMin=1.2), CP, r"'alphaMin' is 1.2: it must be in \(0, 1\)"),
     ("smoothingLength negative", False, props(smoothingLength=-0.001), CP, r"'smoothingLength' is -0.001: it must be >= 0"),
-    ("alphaMin not a number", False, props(alphaMin="low"), CP, r"alphaMin|scalar"),
+    ("alphaMin not a number", False, props(alphaMin="low"), CP, r"expected scalar.*word 'low'.*couplingProperties\.alphaMin"),
     ("unknown modelType", False, props(modelType="C"), CP, r"modelType C unknown"),
     ("unknown voidage model", False, props(voidage="bogus"), CP, r"[Uu]nknown .*bogus"),
     ("unknown drag model", False, props(drag="Ergun"), CP, r"[Uu]nknown .*Ergun"),
     ("unknown interpolation", False, props(interpolation="linear"), CP, r"'interpolation' must be cell or cellPoint"),
     ("unknown gasVelocity", False, props(gasVelocity="W"), CP, r"'gasVelocity' must be phi"),
-    ("gasFeedback not a switch", False, props(gasFeedback="maybe"), CP, r"gasFeedback|[Ss]witch|maybe"),
-    ("demScreen not a switch", False, props(demScreen="loud"), CP, r"demScreen|[Ss]witch|loud"),
+    ("gasFeedback not a switch", False, props(gasFeedback="maybe"), CP, r"Expected 'true/false'.*found maybe.*couplingProperties\.gasFeedback"),
+    ("demScreen not a switch", False, props(demScreen="loud"), CP, r"Expected 'true/false'.*found loud.*couplingProperties\.demScreen"),
     ("guard: unknown key", False, sub(CP, "modelType B;", "modelType B;\nguard { maxOverlap 0.1; }"), CP, r"Unknown entry 'guard.maxOverlap'"),
     ("guard: maxCFL 0", False, sub(CP, "modelType B;", "modelType B;\nguard { maxCFL 0; }"), CP, r"'maxCFL' is 0: it must be > 0"),
     # the DEM script
@@ -168,7 +168,8 @@ TABLE = [
     ("rho negative", False, sub(TP, f"rho {ck.RHO_F};", "rho -1.2;"), TP, r"rho.*must .*positive"),
     ("nu zero", False, sub(TP, "nu ", "nu 0; //"), TP, r"nu.*must .*positive|positive.*nu"),
     ("rho missing", False, sub(TP, f"rho {ck.RHO_F};", ""), TP, r"rho.*not found"),
-    ("rho with wrong dimensions", False, sub(TP, f"rho {ck.RHO_F};", f"rho [0 2 -1 0 0 0 0] {ck.RHO_F};"), TP, r"[Dd]imensions|dimension"),
+    ("nu in other units", False, sub(TP, "nu ", "nu [m^2 s^-2] "), TP, r"Entry 'nu' has the dimensions \[0 2 -2 0 0 0 0\]: it must be \[0 2 -1 0 0 0 0\]"),
+    ("rho with wrong dimensions", False, sub(TP, f"rho {ck.RHO_F};", f"rho [0 2 -1 0 0 0 0] {ck.RHO_F};"), TP, r"Entry 'rho' has the dimensions \[0 2 -1 0 0 0 0\]: it must be \[1 -3 0 0 0 0 0\]"),
     # fields the solver relies on
     ("0/U missing", False, remove("0/U"), "0/U", r"cannot find file|[Cc]annot open"),
     ("0/p missing", False, remove("0/p"), "0/p", r"cannot find file|[Cc]annot open"),
@@ -238,7 +239,8 @@ def serial():
         stepped = "cfdDem timing" in out
         # one message: in a serial run no MPI_ABORT banner buries it (error->one)
         banner = "MPI_ABORT" in out or "ORTE_ERROR_LOG" in out
-        ok = rc not in (0, "timeout") and m is not None and named and not stepped and not banner
+        # exit 1: the solver's own stop (FatalError exit); a signal (an abort, a crash) is no message
+        ok = rc == 1 and m is not None and named and not stepped and not banner
         msg = m.group(0) if m else "(no match)"
         print(f"{'ok  ' if ok else 'FAIL'} {i:2d} {name}: exit {rc}, {sec:.1f} s, message /{rx}/ -> '{msg[:110]}'"
               + ("" if named else f"; file '{fname}' not named") + ("; MPI_ABORT banner" if banner else ""))
@@ -255,6 +257,13 @@ def serial():
         ok = rc == 0 and m is not None
         print(f"{'ok  ' if ok else 'FAIL'} warn {name}: exit {rc}, message /{rx}/ -> '{m.group(0)[:110] if m else '(none)'}'")
         chk.failed += not ok
+    # the units written out, as OpenFOAM's tutorials do, are the expected ones: the run goes on
+    case = os.path.join(work, "units-given")
+    shutil.copytree(bases[False], case, ignore=shutil.ignore_patterns("log.*", "0.0*", "1e-*", "2e-*"))
+    both(sub(TP, f"rho {ck.RHO_F};", f"rho [1 -3 0 0 0 0 0] {ck.RHO_F};"), sub(TP, "nu ", "nu [m^2 s^-1] "))(case)
+    rc, out, _ = run_solver(case)
+    chk.true("rho [1 -3 0 0 0 0 0] and nu [m^2 s^-1] given with their units: runs, 2 couplings",
+             rc == 0 and "couplings 2" in out, f"(exit {rc})")
     print(f"{len(TABLE)} distinct bad inputs (+{len(WARN)} warning)")
     chk.done()
 
@@ -304,7 +313,7 @@ def np2():
         rc, out, sec = run_solver(case, np=2, timeout=limit + 30)
         m = re.search(rx, one_line(out))
         expect_rc0 = "run goes on" in name
-        ok = (rc == 0 if expect_rc0 else rc not in (0, "timeout")) and sec < limit and m is not None
+        ok = (rc == 0 if expect_rc0 else rc == 1) and sec < limit and m is not None    # 1: a stop, not a signal
         print(f"{'ok  ' if ok else 'FAIL'} np2 {name}: exit {rc} after {sec:.1f} s (limit {limit:.0f} s), "
               f"message /{rx}/ -> '{m.group(0)[:120] if m else '(none)'}'")
         if not ok:

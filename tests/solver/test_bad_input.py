@@ -27,7 +27,7 @@ for name, file, entry, value, expect in cases:
     p = subprocess.run([st.SOLVER], cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True, env=dict(os.environ, PWD=case))
     found = [e for e in expect if e in p.stdout]
-    ok = p.returncode != 0 and len(found) == len(expect)
+    ok = p.returncode == 1 and len(found) == len(expect)    # 1: the solver's stop, not a signal
     print('%-14s %s = %-12s exit %d, message names %s: %s'
           % (name, entry, value, p.returncode, expect, 'ok' if ok else 'FAIL'))
     if not ok:
