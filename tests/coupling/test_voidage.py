@@ -45,6 +45,7 @@ def divided_reference(P, lo, hi, n):
     return [1 - v / Vc for v in Vs], whole
 
 
+eps_divided = None    # the unsmoothed divided voidage, serial: the smoothed run is compared with it
 for voidage, smooth in (("centre", 0), ("divided", 0), ("divided", 0.006)):
     tag = voidage + (f"-smoothed{smooth:g}" if smooth else "")
     case = ck.work_dir(f"voidage-{tag}-np{nprocs}")
@@ -78,10 +79,14 @@ dump pos all custom 1000 atoms.dump id x y z radius
     if smooth and nprocs == 1:
         # the filter spreads: the densest cell holds less than without it, none goes negative
         eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
-        chk.true(f"{tag} np{nprocs}: eps in (0, 1] everywhere", eps is None or all(0 < e <= 1 for e in eps))
+        if chk.true(f"{tag} np{nprocs}: eps written per cell, in (0, 1] everywhere",
+                    eps is not None and len(eps) == 125 and all(0 < e <= 1 for e in eps)):
+            chk.below(f"{tag} np{nprocs}: the densest cell's solid fraction, below the unsmoothed run's "
+                      f"{max(1 - e for e in eps_divided):.4f}", max(1 - e for e in eps), max(1 - e for e in eps_divided))
     if voidage == "divided" and nprocs == 1 and not smooth:
         eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
-        if chk.true("divided np1: the written voidfraction has a value per cell", eps is not None):
+        eps_divided = eps
+        if chk.true("divided np1: the written voidfraction has a value per cell", eps is not None and len(eps) == 125):
             ref, whole = divided_reference(ck.read_dump(f"{case}/atoms.dump"), lo, hi, n)
             err = max(abs(a - b) for a, b in zip(eps, ref))
             print(f"[divided] {whole} particles wholly inside one cell, the others cut by faces or walls")
