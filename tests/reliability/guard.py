@@ -63,6 +63,7 @@ if which == "kejump":
     bed(case, 0.004, kick)
     rc, out, sec = solve(case)
     g = outcome(case, rc, out, sec, r"^kinetic energy jump", must_stop=True)
+    tck = None
     if g:
         quantity, step, t, where, state = g
         chk.true(f"stopped at the exchange right after the kick: DEM step {stop_step}", int(step) == stop_step, f"(step {step})")
@@ -84,7 +85,9 @@ if which == "kejump":
     rc2, out2, sec2 = solve(ctrl)
     print("control: the same kick under maxKineticEnergyJump 2e4")
     outcome(ctrl, rc2, out2, sec2, must_run=True)
-    # the guard's checkpoint continues: the same limits, the kick is in the past
+    # the guard's checkpoint continues: the same limits, the kick is in the past (finite
+    # fields at the stop: its last state must be a checkpoint)
+    chk.true("the guard's last state is a checkpoint to continue from", tck is not None)
     if g and tck:
         c = continue_case(case, "continued", lambda c: set_end(c, 0.0025))
         rc3, out3, sec3 = solve(c)
@@ -151,6 +154,7 @@ elif which == "restart":
                  abs(float(t) - (TJ + N1 * DT)) < 1e-12 and int(step) == round(float(t) / DT), f"(t = {t}, step {step})")
         chk.true("names the cell", re.search(r"cell \d+", where) is not None, f"('{where.strip()}')")
         tck = t if state.startswith(f"checkpoint {t}/") else None
+    chk.true("the guard's last state is a checkpoint to continue from", tck is not None)
 
     if tck:
         def gentler(c):

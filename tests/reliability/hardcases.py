@@ -47,7 +47,9 @@ elif which == "dt5x":
     column(case, 0.008, 0.008, 0.032, 0.004, dt, 2, 400 * dt * 2, 0.5,
            lattice(0.0012, (0.0005, 0.0005, 0.0005), (0.0075, 0.0075, 0.012)))
     rc, out, sec = solve(case)
-    outcome(case, rc, out, sec, r"overlap|kinetic energy|CFL|NaN")
+    # unstable by construction: it must not run on; the overlaps grow step by step until the
+    # guard's limit (0.3 R) is passed
+    outcome(case, rc, out, sec, r"overlap / smaller radius = \S+ above the limit 0.3", must_stop=True)
 
 elif which == "outlet":
     # 0.5 mm glass spheres, gas 5 m/s: terminal velocity (Di Felice at eps = 1) below 5 m/s,
@@ -62,7 +64,7 @@ elif which == "outlet":
     column(case, 0.005, 0.005, 0.04, 0.0025, 2e-6, 50, 0.08, 5.0,
            lattice(0.001, (0.0003, 0.0003, 0.025), (0.0047, 0.0047, 0.031)), d=d, writeInterval=0.005)
     rc, out, sec = solve(case)
-    outcome(case, rc, out, sec)
+    outcome(case, rc, out, sec, must_run=True)    # leaving particles are no reason to stop
     n0, n1 = atoms_in_log(case)
     left = re.findall(r"(\d+) left in total", out)
     nleft = int(left[-1]) if left else 0
