@@ -6,11 +6,13 @@ The bed cases' pressure solver gathers its coarsest level on the first rank
 OpenFOAM v1912 stops in the first pressure solve with that pair ("Attempt to cast type
 processor to type GAMGInterface", or a segmentation fault) when a rank holds few cells, and
 cfdDemFoam refuses a decomposition below 40 x nCellsInCoarsestLevel cells a rank
-(coupling/liggghts/startupChecks.C).  This test runs OpenFOAM's own icoFoam, not cfdDem, on
-a box of 4 x 2 x nz cells cut in two (2 x 2 x nz a rank) with those settings, and asserts
-that the rule's boundary is where OpenFOAM's behaviour changes: at 40 x n cells a rank it
-runs, below it (here 3/4 of it) it fails, for n = 10 (the default) and 20.  Should another
-OpenFOAM build move the limit, the rule must move with it.
+(coupling/liggghts/startupChecks.C).  This test runs OpenFOAM's own icoFoam on a box of
+4 x 2 x nz cells cut in two (2 x 2 x nz a rank) with those settings, and asserts that the
+rule's boundary is where OpenFOAM's behaviour changes: at 40 x n cells a rank it runs, below
+it (here 3/4 of it) it stops with the cast error or a segmentation fault, for n = 10 (the
+default) and 20.  Should another OpenFOAM build move the limit, the rule must move with it.
+Then cfdDemFoam on the same meshes (8 particles, 2 couplings) must refuse the points where
+icoFoam fails, naming system/fvSolution and the cells a rank, and run the others.
 
     test_gamg_limit.py [--csv PATH]    PATH: every run's cells a rank, n and outcome
 """
@@ -75,6 +77,29 @@ boundaryField { lid { type zeroGradient; } walls { type zeroGradient; } }
 """)
 
 
+def coupled_case(case, nz, coarsest):
+    """the same box and pressure solver for cfdDemFoam: 8 spheres at rest, two couplings"""
+    sys.path.insert(0, os.path.join(os.environ["CFDDEM_ROOT"], "tools"))
+    from cfddem.case import casekit as ck
+    hi = (0.04, 0.02, 0.01 * nz)
+    ck.box_case(case, (0, 0, 0), hi, (4, 2, nz), deltaT=1e-4, endTime=2e-4,
+                coupling=dict(demScript="in.liggghts", couplingInterval=10, voidage="centre", modelType="B"))
+    with open(f"{case}/system/fvSolution") as f:
+        text = f.read()
+    gamg = ("p { solver GAMG; smoother DIC; processorAgglomerator masterCoarsest; mergeLevels 2; "
+            f"nCellsInCoarsestLevel {coarsest}; tolerance 1e-10; relTol 0; }}")
+    assert "p { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }" in text
+    write(f"{case}/system/fvSolution",
+          text.replace("p { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }", gamg))
+    write(f"{case}/in.liggghts", ck.dem_header((0, 0, 0), hi, 1e-5, 10) + """lattice sc 0.004 origin 0.5 0.5 0.5
+region pts block 0.001 0.009 0.001 0.009 0.001 0.009 units box
+create_atoms 1 region pts units box
+set group all diameter 0.001 density 2500
+""")
+    write(f"{case}/system/decomposeParDict", HEADER % ("dictionary", "decomposeParDict")
+          + "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+
+
 def run(cmd, case, log, timeout=120):
     with open(os.path.join(case, log), "w") as f:
         try:
@@ -93,13 +118,34 @@ def main():
         ok = run(["blockMesh"], case, "log.blockMesh") == 0 and run(["decomposePar"], case, "log.decomposePar") == 0
         rc = run(["mpirun", "-np", "2", "icoFoam", "-parallel"], case, "log.icoFoam") if ok else "no mesh"
         log = open(os.path.join(case, "log.icoFoam"), errors="replace").read() if ok else ""
-        outcome = "runs" if rc == 0 and "End" in log else \
-            ("cast error" if "Attempt to cast type processor to type GAMGInterface" in log else f"fails (exit {rc})")
-        good = (outcome == "runs") == must_run
+        if rc == 0 and "End" in log:
+            outcome = "runs"
+        elif "Attempt to cast type processor to type GAMGInterface" in log:
+            outcome = "cast error"
+        elif "Segmentation fault" in log or "signal 11" in log:
+            outcome = "segmentation fault"
+        else:
+            outcome = f"fails otherwise (exit {rc})"    # neither of the two: not this limit
+        good = outcome == "runs" if must_run else outcome in ("cast error", "segmentation fault")
         failed += not good
-        rule = "runs" if per_rank >= 40 * coarsest else "refused by cfdDemFoam"
         print(f"{'ok  ' if good else 'FAIL'} {per_rank} cells a rank, nCellsInCoarsestLevel {coarsest}: "
-              f"OpenFOAM {outcome}; expected {'runs' if must_run else 'fails'} (the rule 40 x n: {rule})", flush=True)
+              f"OpenFOAM {outcome}; expected {'runs' if must_run else 'the cast error or a segmentation fault'}",
+              flush=True)
+        # cfdDemFoam's own start-up check on the same mesh and pressure solver
+        cc = os.path.join(work, f"coupled_cells{per_rank}_n{coarsest}")
+        coupled_case(cc, per_rank // 4, coarsest)
+        ok = run(["blockMesh"], cc, "log.blockMesh") == 0 and run(["decomposePar"], cc, "log.decomposePar") == 0
+        rc = run(["mpirun", "-np", "2", "cfdDemFoam", "-parallel"], cc, "log.cfdDemFoam") if ok else "no mesh"
+        log = open(os.path.join(cc, "log.cfdDemFoam"), errors="replace").read() if ok else ""
+        refused = rc == 1 and "system/fvSolution" in log and f"gives a rank {per_rank} cells" in log \
+            and "cfdDem timing" not in log
+        ran = rc == 0 and "couplings 2" in log
+        rule = "runs" if ran else ("refused by cfdDemFoam" if refused else f"fails (exit {rc})")
+        good = ran if must_run else refused
+        failed += not good
+        print(f"{'ok  ' if good else 'FAIL'} {per_rank} cells a rank, nCellsInCoarsestLevel {coarsest}: "
+              f"cfdDemFoam {rule}; expected {'runs' if must_run else 'refused at start, naming system/fvSolution'}",
+              flush=True)
         rows.append(dict(cells_per_rank=per_rank, nCellsInCoarsestLevel=coarsest, openfoam=outcome,
                          cfddem_rule=rule))
     if path:
