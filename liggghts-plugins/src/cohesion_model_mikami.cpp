@@ -20,9 +20,10 @@ using namespace LAMMPS_NS;
 
 namespace
 {
-    // LIGGGHTS' Settings offers on/off, yes/no and double keywords only; a
-    // keyword with named options (seed|original) needs the EnumSetting the
-    // class already has, inserted into its private keyword table.  The
+    // LIGGGHTS' Settings offers on/off, yes/no and double keywords, whose errors name
+    // the word but not the values a keyword takes ("unknown option ... 'quarter'"), and
+    // a double read with atof ("abc" becomes 0).  cohesion mikami's keywords are
+    // settings of its own, inserted into Settings' private keyword table.  The
     // standard explicit-instantiation rule (no access check on the template
     // arguments) yields a pointer to that member without touching the header.
     typedef std::map<std::string, Setting*> SettingMap;
@@ -31,20 +32,103 @@ namespace
     struct Expose { friend typename Tag::type settingsTable(Tag) { return Member; } };
     template struct Expose<SettingsTable, &Settings::settings>;
 
-    void registerEnum(Settings &settings, const std::string &name, int &variable,
-                      const char *options[], int nOptions, const char *defaultOption)
+    // a keyword with named values (mikami_gap full|half); a wrong value is refused
+    // naming the keyword, the word and the values it takes
+    template<typename T>
+    class OptionSetting : public Setting
+    {
+    public:
+        typedef T value_type;
+        OptionSetting(const std::string &name) : Setting(name, 1) {}
+        void addOption(const std::string &option, T value) { names_.push_back(option); values_.push_back(value); }
+        void setDefault(T value) { current_.setValue(value); }
+        void registerTarget(T &target) { current_.registerTarget(target); }
+        int parseArguments(char **args)
+        {
+            if (name != args[0]) return 0;
+            for (size_t k = 0; k < names_.size(); ++k)
+                if (names_[k] == args[1]) { current_.setValue(values_[k]); return 2; }
+            error_message = "cohesion mikami: " + name + " '" + args[1] + "': use " + list();
+            return -1;
+        }
+        void print_value(FILE *out)
+        {
+            for (size_t k = 0; k < names_.size(); ++k)
+                if (values_[k] == current_.getValue()) { fprintf(out, "%s", names_[k].c_str()); return; }
+        }
+        std::string list() const
+        {
+            std::string all;
+            for (size_t k = 0; k < names_.size(); ++k) all += (k ? k + 1 == names_.size() ? " or " : ", " : "") + names_[k];
+            return all;
+        }
+    private:
+        std::vector<std::string> names_;
+        std::vector<T> values_;
+        ValuePropagator<T> current_;
+    };
+
+    // a keyword with a number (mikami_partners_every 10); a word that is not one is refused
+    class NumberSetting : public Setting
+    {
+    public:
+        typedef double value_type;
+        NumberSetting(const std::string &name) : Setting(name, 1) {}
+        void setDefault(double value) { current_.setValue(value); }
+        void registerTarget(double &target) { current_.registerTarget(target); }
+        int parseArguments(char **args)
+        {
+            if (name != args[0]) return 0;
+            char *end = 0;
+            const double v = strtod(args[1], &end);
+            if (end == args[1] || *end != '\0')
+            {
+                error_message = "cohesion mikami: " + name + " '" + args[1] + "': not a number";
+                return -1;
+            }
+            current_.setValue(v);
+            return 2;
+        }
+        void print_value(FILE *out) { fprintf(out, "%g", current_.getValue()); }
+    private:
+        ValuePropagator<double> current_;
+    };
+
+    // the setting `name` of the table, made (an S) when the keyword is new to it
+    template<typename S>
+    S *keyword(Settings &settings, const std::string &name)
     {
         SettingMap &table = settings.*settingsTable(SettingsTable());
-        EnumSetting<int> *setting = 0;
-        if (table.find(name) == table.end())
-        {
-            setting = new EnumSetting<int>(name);
+        if (table.find(name) == table.end()) table[name] = new S(name);
+        return dynamic_cast<S*>(table[name]);
+    }
+
+    void registerOption(Settings &settings, const std::string &name, int &variable,
+                        const char *options[], int nOptions, int defaultValue)
+    {
+        OptionSetting<int> *setting = keyword<OptionSetting<int> >(settings, name);
+        if (!setting) return;
+        if (setting->list().empty())
             for (int i = 0; i < nOptions; ++i) setting->addOption(options[i], i);
-            setting->setDefault(defaultOption);
-            table[name] = setting;
-        }
-        else setting = dynamic_cast<EnumSetting<int>*>(table[name]);
-        if (setting) setting->registerTarget(variable);
+        setting->setDefault(defaultValue);
+        setting->registerTarget(variable);
+    }
+
+    void registerOnOff(Settings &settings, const std::string &name, bool &variable, bool defaultValue)
+    {
+        OptionSetting<bool> *setting = keyword<OptionSetting<bool> >(settings, name);
+        if (!setting) return;
+        if (setting->list().empty()) { setting->addOption("on", true); setting->addOption("off", false); }
+        setting->setDefault(defaultValue);
+        setting->registerTarget(variable);
+    }
+
+    void registerNumber(Settings &settings, const std::string &name, double &variable, double defaultValue)
+    {
+        NumberSetting *setting = keyword<NumberSetting>(settings, name);
+        if (!setting) return;
+        setting->setDefault(defaultValue);
+        setting->registerTarget(variable);
     }
 
     const char *CALLER = "cohesion_model mikami";
@@ -150,20 +234,18 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
 void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
 {
     static const char *scalings[] = { "seed", "original" };   // order of Mikami::VolumeScaling
-    registerEnum(settings, "mikami_volume_scaling", scaling_, scalings, 2, "seed");
-    settings.registerOnOff("mikami_hysteresis", hysteresis_, true);
+    registerOption(settings, "mikami_volume_scaling", scaling_, scalings, 2, Mikami::SEED);
+    registerOnOff(settings, "mikami_hysteresis", hysteresis_, true);
     static const char *overlaps[] = { "hold", "none" };       // order of OVERLAP_*
-    registerEnum(settings, "mikami_overlap", overlap_, overlaps, 2, "hold");
+    registerOption(settings, "mikami_overlap", overlap_, overlaps, 2, OVERLAP_HOLD);
     static const char *gaps[] = { "full", "half" };           // order of Mikami::GapConvention
-    registerEnum(settings, "mikami_gap", gap_, gaps, 2, "full");
+    registerOption(settings, "mikami_gap", gap_, gaps, 2, Mikami::FULL_GAP);
     static const char *walls[] = { "seed", "bounded" };       // order of WALL_*
-    registerEnum(settings, "mikami_wall", wallForm_, walls, 2, "seed");
-    // the pair style records the partners (and resets the walls' flags)
-    if (!is_wall_)
-    {
-        settings.registerOnOff("mikami_partners", wantPartners_, false);
-        settings.registerDoubleSetting("mikami_partners_every", partnersEvery_, 1.0);
-    }
+    registerOption(settings, "mikami_wall", wallForm_, walls, 2, WALL_SEED);
+    // the pair style records the partners (and resets the walls' flags); a wall given
+    // them is refused in postSettings
+    registerOnOff(settings, "mikami_partners", wantPartners_, false);
+    registerNumber(settings, "mikami_partners_every", partnersEvery_, 1.0);
 }
 
 // liquidContent, or liquidWeightFraction with liquidDensity: one or the other
@@ -226,6 +308,29 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
     }
     if (force->cg_active())
         error->cg(FLERR, CALLER);
+    // the properties are in SI units (N/m, kg/m3, degrees): a value far from any liquid's
+    // is most likely another unit
+    if (comm->me == 0)
+    {
+        char msg[300];
+        if (strcmp(update->unit_style, "si") != 0)
+        {
+            snprintf(msg, sizeof(msg), "%s: units %s: surfaceTension is read in N/m, liquidDensity in kg/m3 and "
+                     "the particles' sizes in m (units si)", CALLER, update->unit_style);
+            error->warning(FLERR, msg);
+        }
+        if (surfaceTension_ == 0.0)
+        {
+            snprintf(msg, sizeof(msg), "%s: surfaceTension 0: the bridges form and rupture but carry no force", CALLER);
+            error->warning(FLERR, msg);
+        }
+        else if (surfaceTension_ > 1.0)
+        {
+            snprintf(msg, sizeof(msg), "%s: surfaceTension %g N/m is above that of any liquid at room temperature "
+                     "(water 0.072 N/m, mercury 0.49 N/m): a value in mN/m?", CALLER, surfaceTension_);
+            error->warning(FLERR, msg);
+        }
+    }
 
     const int ntypes = registry.max_type();
     double thetaMax = 0.0;
@@ -240,6 +345,14 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
             error->all(FLERR, msg);
         }
         thetaMax = std::max(thetaMax, contactAngle_[t]);
+        // 0 < theta < 1.6 degrees: the angle in radians by mistake (pi/2 = 1.57)?
+        if (contactAngle_[t] > 0.0 && contactAngle_[t] < 1.6*M_PI/180.0 && comm->me == 0)
+        {
+            char msg[256];
+            snprintf(msg, sizeof(msg), "%s: contactAngle, atom type %d: %g degrees; the angle is read in degrees "
+                     "(a value in radians?)", CALLER, t, contactAngle_[t]*180.0/M_PI);
+            error->warning(FLERR, msg);
+        }
     }
     // V^ of equal wet spheres of each type: outside 1e-5 ... 0.05 the regression is extrapolated
     for (int t = 1; t <= ntypes && comm->me == 0; ++t)
@@ -316,8 +429,9 @@ void CohesionModel<COHESION_MIKAMI>::connectToProperties(PropertyRegistry &regis
         }
     }
 
-    // live-bridge counts: fix property/atom liquidBridges, [1] pp, [2] pw
-    bridges_ = liquidBridges();
+    // live-bridge counts: fix property/atom liquidBridges, [1] pp, [2] pw (the pair
+    // style made it; a wall only looks it up)
+    bridges_ = is_wall_ ? perAtomFix("liquidBridges", 2, false) : liquidBridges();
     if (is_wall_)
     {
         // the pair style resets the counts each step; without it wall counts would pile up
@@ -404,9 +518,17 @@ FixPropertyAtom *CohesionModel<COHESION_MIKAMI>::liquidBridges()
 
 void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, ContactModelBase *)
 {
-    liquidBridges();
-    // at pair_style, before the walls and dumps: a wall cannot add a fix while it is being made
-    if (is_wall_) return;
+    if (is_wall_)
+    {
+        if (wantPartners_ || partnersEvery_ != 1.0)
+            error->all(FLERR, "cohesion mikami: mikami_partners and mikami_partners_every belong to the "
+                       "pair style (pair_style gran ... cohesion mikami mikami_partners on), not to a wall: "
+                       "the pair style records the walls' bridges too");
+        // a wall cannot add a fix while it is being made (LIGGGHTS crashes in
+        // FixWallGran::post_create): the pair style makes liquidBridges
+        return;
+    }
+    liquidBridges();                        // at pair_style, before the walls and dumps
     const double every = partnersEvery_;
     if (!(every >= 1.0) || every != double(int(every)))
     {

@@ -20,6 +20,41 @@ namespace CfdDem
 using namespace LIGGGHTS;
 using namespace LIGGGHTS::ContactModels;
 
+// Every cohesion mikami keyword takes a value.  LIGGGHTS' settings parser reads the word
+// after a keyword without checking the end of the command (it gets a stale word of an
+// earlier command, or crashes), so a mikami_ keyword given last is refused before it runs
+// (register_mikami.cpp)
+void refuseKeywordWithoutValue(LAMMPS_NS::LAMMPS *lmp, int nargs, char **args, const char *command);
+
+// LIGGGHTS' granular pair style and wall with that check first
+template<typename Model>
+class MikamiPair : public PairStyles::Granular<Model>
+{
+    LAMMPS_NS::LAMMPS *lmp_;
+public:
+    MikamiPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
+        : PairStyles::Granular<Model>(lmp, parent, hash), lmp_(lmp) {}
+    virtual void settings(int nargs, char **args, IContactHistorySetup *hsetup)
+    {
+        refuseKeywordWithoutValue(lmp_, nargs, args, "pair_style gran");
+        PairStyles::Granular<Model>::settings(nargs, args, hsetup);
+    }
+};
+
+template<typename Model>
+class MikamiWall : public Walls::Granular<Model>
+{
+    LAMMPS_NS::LAMMPS *lmp_;
+public:
+    MikamiWall(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran *parent, int64_t hash)
+        : Walls::Granular<Model>(lmp, parent, hash), lmp_(lmp) {}
+    virtual void settings(int nargs, char **args, IContactHistorySetup *hsetup)
+    {
+        refuseKeywordWithoutValue(lmp_, nargs, args, "fix wall/gran");
+        Walls::Granular<Model>::settings(nargs, args, hsetup);
+    }
+};
+
 template<typename T>
 PairStyles::IGranularPairStyle *createPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
 { return new T(lmp, parent, hash); }
@@ -34,8 +69,8 @@ void registerCombination()
 {
     typedef GranStyle<NORMAL, TANGENTIAL, COHESION_MIKAMI, ROLLING, SURFACE_DEFAULT> Style;
     typedef ContactModel<Style> Model;
-    PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE, &createPair<PairStyles::Granular<Model> >);
-    Walls::Factory::instance().addStyle("gran", Style::HASHCODE, &createWall<Walls::Granular<Model> >);
+    PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE, &createPair<MikamiPair<Model> >);
+    Walls::Factory::instance().addStyle("gran", Style::HASHCODE, &createWall<MikamiWall<Model> >);
 }
 
 // all tangential and rolling models supported with one normal model

@@ -12,6 +12,7 @@
 #include "mikami_styles.h"
 #include "error.h"
 
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -119,4 +120,12 @@ struct RegisterMikami
 };
 
 RegisterMikami registerMikami;
+}
+
+void CfdDem::refuseKeywordWithoutValue(LAMMPS_NS::LAMMPS *lmp, int nargs, char **args, const char *command)
+{
+    if (nargs < 1 || strncmp(args[nargs - 1], "mikami_", 7) != 0) return;
+    const std::string msg = std::string(command) + ": cohesion mikami keyword " + args[nargs - 1]
+        + " needs a value (the keywords and their values: liggghts-plugins/README.md)";
+    lmp->error->all(FLERR, msg.c_str());
 }

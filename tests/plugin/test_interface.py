@@ -7,7 +7,10 @@
 - an unsupported combination stops with a message listing the supported ones;
 - the stock liggghts with LD_PRELOAD of the plugin gives the launcher's result;
 - contactAngle > 0 warns; missing or bad properties and a primitive-wall skin
-  below the rupture distance stop with a message naming the entry.
+  below the rupture distance stop with a message naming the entry;
+- a wet wall under a dry pair style bridges the wall only (pp elastic, pw loses the
+  rupture energy); a wet wall defined before the pair style gives the same run;
+- a keyword without its value, or with a value it does not take, stops naming it.
 """
 import math
 
@@ -96,6 +99,74 @@ def main():
     _, log = L.run(lines, "skin", expect_error=True)
     c.true("skin 1e-5 m < pw rupture distance: error asks for a larger skin",
            "ERROR" in log and "neighbor" in log and "rupture distance" in log)
+
+    # a wet wall under a dry pair style (the walls' bridges only): the pair collision is
+    # elastic and dry (its rebound keeps the impact energy), the wall's loses the rupture
+    # energy; the walls then count no bridges, as the warning says
+    lines, (E_pp, E_pw) = collision_script()
+    impact_pp = E_pp + M.rupture_energy(M.pair_volume(PHI, R, PHI, R), R)
+    dry = []
+    for l in lines:
+        if l.startswith("pair_style"):
+            l = l.replace(" cohesion mikami mikami_hysteresis on", "")
+        elif l.startswith("compute n"):
+            continue
+        elif l.startswith("thermo_style"):
+            l = l.replace(" c_nb c_nw", "")
+        dry.append(l)
+    assert not any("cohesion mikami" in l for l in dry if l.startswith("pair_style"))
+    runs, log = L.run(dry, "drypair_wetwall")
+    ke_pp, ke_pw = energies(runs[0][-1])
+    c.close("dry pair style, wet wall: pp rebound energy = impact energy [J]", ke_pp, impact_pp, 0.01)
+    c.close("dry pair style, wet wall: pw rebound energy [J]", ke_pw, E_pw, 0.01)
+    c.true("  ... warns that walls count bridges only with the mikami pair style",
+           "walls count live bridges (f_liquidBridges[2]) only together with" in log)
+    # the wet wall defined before the pair style: the same run, bit for bit
+    lines, _ = collision_script()
+    k = next(i for i, l in enumerate(lines) if l.startswith("pair_style"))
+    w = next(i for i, l in enumerate(lines) if l.startswith("fix wall"))
+    swapped = lines[:k] + [lines[w]] + lines[k:w] + lines[w + 1:]
+    a, _ = L.run(lines, "order_pair_wall")
+    b, _ = L.run(swapped, "order_wall_pair")
+    c.true("wet wall defined before the pair style: the same run (bitwise)", a == b and len(a[0]) > 5)
+
+    # values far from any liquid's warn (SI units): no force, mN/m, radians, other units
+    for what, kw, edit, warning in (
+            ("surfaceTension 0", dict(gamma=0.0), None, "surfaceTension 0: the bridges form and rupture but carry no force"),
+            ("surfaceTension 73 (mN/m)", dict(gamma=73.0), None, "surfaceTension 73 N/m is above that of any liquid"),
+            ("contactAngle 0.5236 (radians)", dict(theta=(0.5236,)), None, "the angle is read in degrees (a value in radians?)"),
+            ("units cgs", {}, ("units si", "units cgs"), "units cgs: surfaceTension is read in N/m")):
+        lines, _ = collision_script(**kw)
+        if edit:
+            lines = [l.replace(*edit) for l in lines]
+        _, log = L.run(lines, "warn-" + what.split()[0] + str(len(what)))
+        c.true("%s: warns" % what, "WARNING" in log and warning in log)
+    lines, _ = collision_script()
+    _, log = L.run(lines, "nowarn")
+    c.true("the paper's values (0.073 N/m, 0 degrees, si): no warning", "WARNING" not in log)
+
+    # keywords: a value missing at the end, a value not among those the keyword takes
+    lines, _ = collision_script()
+    bad = [("pair: mikami_gap without a value", "pair_style", " mikami_gap",
+            "pair_style gran: cohesion mikami keyword mikami_gap needs a value"),
+           ("wall: mikami_wall without a value", "fix wall", " mikami_wall",
+            "fix wall/gran: cohesion mikami keyword mikami_wall needs a value"),
+           ("pair: mikami_partners_every without a value", "pair_style", " mikami_partners on mikami_partners_every",
+            "keyword mikami_partners_every needs a value"),
+           ("pair: mikami_gap quarter", "pair_style", " mikami_gap quarter",
+            "mikami_gap 'quarter': use full or half"),
+           ("pair: mikami_hysteresis yes", "pair_style", " mikami_hysteresis yes",
+            "mikami_hysteresis 'yes': use on or off"),
+           ("wall: mikami_wall bound", "fix wall", " mikami_wall bound",
+            "mikami_wall 'bound': use seed or bounded"),
+           ("pair: mikami_partners_every abc", "pair_style", " mikami_partners on mikami_partners_every abc",
+            "mikami_partners_every 'abc': not a number"),
+           ("wall: mikami_partners on", "fix wall", " mikami_partners on",
+            "mikami_partners and mikami_partners_every belong to the pair style")]
+    for i, (what, start, extra, message) in enumerate(bad):
+        script = [l + extra if l.startswith(start) else l for l in lines]
+        _, log = L.run(script, "keyword%d" % i, expect_error=True)
+        c.true("%s: refused, naming it" % what, "ERROR" in log and message in log)
     c.finish()
 
 
