@@ -19,5 +19,7 @@ function(cfddem_add_test name)
         LABELS "${T_LABEL}"
         TIMEOUT ${T_TIMEOUT}
         PROCESSORS ${T_PROCESSORS}
-        ENVIRONMENT "${CFDDEM_TEST_ENV};CFDDEM_TEST_WORK=${_work}")
+        # CFDDEM_REUSE_RUN (a developer's shortcut: check an earlier run's outputs again)
+        # is cleared, so a test under ctest always makes what it checks
+        ENVIRONMENT "${CFDDEM_TEST_ENV};CFDDEM_TEST_WORK=${_work};CFDDEM_REUSE_RUN=")
 endfunction()

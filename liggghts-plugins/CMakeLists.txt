@@ -4,8 +4,7 @@
 # linked in.  LD_PRELOAD=libliggghts_mikami.so liggghts ... works as well.
 file(GLOB PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT PLUGIN_SOURCES)
-    message(STATUS "liggghts-plugins: no sources yet, target skipped")
-    return()
+    message(FATAL_ERROR "liggghts-plugins: no sources in ${CMAKE_CURRENT_SOURCE_DIR}/src")
 endif()
 add_library(liggghts_mikami SHARED ${PLUGIN_SOURCES})
 target_include_directories(liggghts_mikami PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,7 +1,7 @@
 # LIGGGHTS plugin (cohesion mikami): label `plugin`.  Each test prints the figure
 # it checks and its independent reference (hand values, mikami_reference.py).
 if(NOT TARGET liggghts_mikami)
-    return()
+    message(FATAL_ERROR "tests/plugin: the plugin target liggghts_mikami is missing (liggghts-plugins/CMakeLists.txt)")
 endif()
 set(_py /usr/bin/python3)
 set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
