@@ -154,12 +154,19 @@ if not np2:
         # U_mf from the curve: fixed-bed branch (rising, dP < 0.9 plateau) fitted with a U + b U^2
         rise = [(U, dp) for dr, U, dp, *_ in pts if dr == "rising"]
         plateau = [dp for dr, U, dp, _, _, wall, _ in pts if U >= 1.15 * U_mf_ref and wall < SUPPORTED * W]
-        if not plateau:
+        # a ladder with two rising velocities below U_mf (by design; the short run gives model A
+        # one, for its closure checks) must give the fit: fewer fixed-bed points is a failure
+        designed = sum(1 for U, _ in rise if U < 0.9 * U_mf_ref)
+        if designed < 2:
+            print(f"[{name}] {designed} rising velocity below U_mf in this ladder: no U_mf fit")
+            continue
+        if not chk.true(f"[{name}] fully fluidized levels above 1.15 U_mf for the plateau", len(plateau) >= 1,
+                        f"({len(plateau)})"):
             continue
         Pm = sum(plateau) / len(plateau)
         fix = [(U, dp) for U, dp in rise if dp < 0.9 * Pm]
-        if len(fix) < 2:
-            print(f"[{name}] {len(fix)} fixed-bed point(s): no U_mf fit (needs 2)")
+        if not chk.true(f"[{name}] the {designed} rising velocities below U_mf are fixed-bed points "
+                        f"(dP < 0.9 plateau) for the U_mf fit", len(fix) >= designed, f"({len(fix)})"):
             continue
         s11 = sum(U ** 2 for U, _ in fix); s12 = sum(U ** 3 for U, _ in fix); s22 = sum(U ** 4 for U, _ in fix)
         r1 = sum(U * dp for U, dp in fix); r2 = sum(U * U * dp for U, dp in fix)
