@@ -207,7 +207,8 @@ def main():
     lines, _ = script(name="wallkw")
     lines = [l + " mikami_partners on" if l.startswith("fix wall1") else l for l in lines]
     _, log = L.run(lines, "wallkw", expect_error=True)
-    c.true("mikami_partners on a wall: refused (a pair-style keyword)", "ERROR" in log)
+    c.true("mikami_partners on a wall: refused (a pair-style keyword)",
+           "ERROR" in log and "mikami_partners and mikami_partners_every belong to the pair style" in log)
     c.finish()
 
 
