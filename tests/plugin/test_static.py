@@ -6,6 +6,7 @@ touched gets no force, with hysteresis off it does.
 
 usage: test_static.py pp|pw
 """
+import math
 import sys
 
 import liggghts_run as L
@@ -18,11 +19,11 @@ R = M.R
 
 def simulated_force(geometry, gap, phi=(1e-3,), radii=(R, R), types=(1, 1), scaling="seed",
                     hysteresis="off", model="hooke/stiffness", tangential="history", rolling=None,
-                    name="static"):
+                    name="static", theta_deg=0.0):
     """m dv/dt of atom 1 (and atom 2 for pp), from the velocity after NSTEP steps"""
     kw = "mikami_volume_scaling %s mikami_hysteresis %s" % (scaling, hysteresis)
     ntypes = max(max(types), len(phi))
-    lines = L.header(ntypes=ntypes, phi=phi, theta=(0.0,) * ntypes, keywords=kw, dt=DT, model=model,
+    lines = L.header(ntypes=ntypes, phi=phi, theta=(theta_deg,) * ntypes, keywords=kw, dt=DT, model=model,
                      tangential=tangential, rolling=rolling, wall="primitive" if geometry == "pw" else None)
     if geometry == "pp":
         r1, r2 = radii
@@ -44,15 +45,15 @@ def simulated_force(geometry, gap, phi=(1e-3,), radii=(R, R), types=(1, 1), scal
     return -m1 * last["vz1"] / (NSTEP * DT), None, last["nw"]
 
 
-def reference(geometry, gap, phi_i, phi_j=None, Ri=R, Rj=R, scaling="seed"):
+def reference(geometry, gap, phi_i, phi_j=None, Ri=R, Rj=R, scaling="seed", theta=0.0):
     if geometry == "pp":
         V = M.pair_volume(phi_i, Ri, phi_j, Rj)
         Reff = 2 * Ri * Rj / (Ri + Rj)
     else:
         V = phi_i * M.sphere_volume(Ri)
         Reff = Ri
-    return (M.force(gap, V, Reff, geometry=geometry, scaling=scaling),
-            M.rupture_distance(V, Reff, geometry=geometry, scaling=scaling))
+    return (M.force(gap, V, Reff, theta=theta, geometry=geometry, scaling=scaling),
+            M.rupture_distance(V, Reff, theta=theta, geometry=geometry, scaling=scaling))
 
 
 def main(geometry):
@@ -81,6 +82,20 @@ def main(geometry):
     for frac in (0.3, 1.05):
         F1, _, nb = simulated_force(geometry, frac * hc, hysteresis="on", name="hys%g" % frac)
         c.close("%s hysteresis on, never touched, h=%.2f h_c: m a [N]" % (geometry, frac), F1, 0.0, 0.0, atol=1e-20)
+
+    # a contact angle of 40 degrees (fix property/global contactAngle, read in degrees):
+    # eqs. (15)/(19) and (17)/(21) with theta in radians, inside and beyond the longer h_c
+    theta = math.radians(40.0)
+    _, hc = reference(geometry, 0.0, 1e-3, 1e-3, theta=theta)
+    for frac in (0.3, 1.05):
+        F_ref, _ = reference(geometry, frac * hc, 1e-3, 1e-3, theta=theta)
+        F1, _, _ = simulated_force(geometry, frac * hc, theta_deg=40.0, name="theta40-%g" % frac)
+        if F_ref > 0:
+            c.close("%s contactAngle 40 deg, h=%.2f h_c(40 deg): m a [N]" % (geometry, frac), F1, F_ref, 1e-6)
+        else:
+            c.close("%s contactAngle 40 deg, h=%.2f h_c(40 deg): m a [N]" % (geometry, frac), F1, 0.0, 0.0, atol=1e-20)
+    c.true("%s: h_c at 40 deg is longer than at 0 deg (eq. %s)" % (geometry, "15" if geometry == "pp" else "19"),
+           hc > reference(geometry, 0.0, 1e-3, 1e-3)[1])
 
     # while overlapping the force is the h = 0 value (+ the linear spring, k = 800 N/m)
     delta = 1e-7
