@@ -20,6 +20,7 @@ Description
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "IFstream.H"
 #include "couplingModel.H"
 #include "checkedEntry.H"
 #include "profiling.H"
@@ -37,6 +38,7 @@ int main(int argc, char *argv[])
     #include "postProcess.H"
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "checkControlDict.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"
@@ -100,6 +102,13 @@ int main(int argc, char *argv[])
         if (runTime.writeTime() || ended || lastStep)
         {
             pPa = rho*p;
+        }
+        // a time folder written again (a run continued from an earlier checkpoint over
+        // later folders) must not hold an older particle state beside the new gas fields
+        // until the new restart is complete
+        if ((runTime.writeTime() || ended || lastStep) && Pstream::master())
+        {
+            rm(runTime.globalPath()/runTime.timeName()/"liggghts.restart");
         }
         if (ended)
         {

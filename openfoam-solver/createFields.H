@@ -22,6 +22,41 @@ if (!(rho.value() > 0) || !(nu.value() > 0))
 
 #include "readGravitationalAcceleration.H"
 
+// the units of the fields as read: OpenFOAM's own check of a sum of mismatched fields
+// aborts (a stack trace, SIGABRT) deep in the first step; p is kinematic (p/rho)
+auto checkUnits = [](const fileName& file, const dimensionSet& found, const dimensionSet& expected, const char* what)
+{
+    if (found != expected)
+    {
+        FatalErrorInFunction
+            << file.c_str() << " has dimensions " << found << "; expected " << expected
+            << " (" << what << ")" << exit(FatalError);
+    }
+};
+checkUnits(runTime.path()/runTime.constant()/"g", g.dimensions(), dimAcceleration, "m/s2");
+
+// system/fvSolution PIMPLE: each loop must run at least once (0 would leave the gas
+// unsolved while the run goes on writing)
+{
+    const dictionary& d = pimple.dict();
+    cfdDem::checkedEntry<label>(d, "nOuterCorrectors", 1, [](label n){ return n >= 1; }, ">= 1");
+    cfdDem::checkedEntry<label>(d, "nCorrectors", 1, [](label n){ return n >= 1; }, ">= 1");
+    cfdDem::checkedEntry<label>(d, "nNonOrthogonalCorrectors", 0, [](label n){ return n >= 0; }, ">= 0");
+}
+
+// purgeWrite 1 deletes the last complete checkpoint when the next time folder is written,
+// before its particles' restart is: a run stopped in between has nothing to continue from
+{
+    const label purge = runTime.controlDict().getOrDefault<label>("purgeWrite", 0);
+    if (purge == 1)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'purgeWrite' is 1: with the particles' restart written after the gas"
+            << " fields, it must be 0 (keep all) or >= 2 (the previous checkpoint stays"
+            << " until the new one is complete)" << exit(FatalIOError);
+    }
+}
+
 // Coupling: constant/couplingProperties (couplingModel, modelType)
 Info<< "Reading couplingProperties\n" << endl;
 IOdictionary couplingProperties
@@ -52,6 +87,7 @@ volScalarField p
     IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+checkUnits(p.objectPath(), p.dimensions(), dimPressure/dimDensity, "kinematic pressure p/rho, m2/s2: the solver writes pPa in Pa");
 
 Info<< "Reading field U (interstitial gas velocity)\n" << endl;
 volVectorField U
@@ -59,6 +95,7 @@ volVectorField U
     IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+checkUnits(U.objectPath(), U.dimensions(), dimVelocity, "m/s");
 
 Info<< "Reading fields voidfraction, Ksl, Us\n" << endl;
 volScalarField voidfraction
@@ -67,6 +104,35 @@ volScalarField voidfraction
     mesh
 );
 voidfraction.oldTime();     // keep eps at the previous step for d(eps)/dt, eq. (7)
+checkUnits(voidfraction.objectPath(), voidfraction.dimensions(), dimless, "a volume fraction");
+// eps in (0, 1] in every cell and on every patch: the fluxes divide by it, and a fixed
+// inlet value sets the gas let in (eps_b U_b S)
+{
+    auto outside = [](scalar e){ return !(e > 0 && e <= 1); };
+    label bad = -1;
+    forAll(voidfraction, i) { if (outside(voidfraction[i])) { bad = i; break; } }
+    word where = bad >= 0 ? word("cell " + Foam::name(bad)) : word::null;
+    scalar value = bad >= 0 ? voidfraction[bad] : 0;
+    forAll(voidfraction.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pf = voidfraction.boundaryField()[patchi];
+        forAll(pf, i)
+        {
+            if (where.empty() && outside(pf[i]))
+            {
+                where = "patch " + pf.patch().name() + ", face " + Foam::name(i);
+                value = pf[i];
+            }
+        }
+    }
+    if (returnReduce(!where.empty(), orOp<bool>()))
+    {
+        if (!where.empty()) Pout<< voidfraction.objectPath() << ": " << where << " has " << value << endl;
+        FatalErrorInFunction
+            << voidfraction.objectPath() << " has values outside (0, 1] (the first is printed"
+            << " above); the gas volume fraction must be in (0, 1]" << exit(FatalError);
+    }
+}
 
 volScalarField Ksl
 (
@@ -85,6 +151,7 @@ volVectorField Us
     IOobject("Us", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+checkUnits(Us.objectPath(), Us.dimensions(), dimVelocity, "the particles' mean velocity, m/s");
 
 // Pressure in Pa, written with the other fields
 volScalarField pPa

@@ -55,6 +55,13 @@ Foam::cfdDem::couplingGuard::couplingGuard(const dictionary& couplingDict, const
     maxCFL_(1),
     maxKEJump_(1e3)
 {
+    if (couplingDict.found("guard", keyType::LITERAL) && !couplingDict.isDict("guard", keyType::LITERAL))
+    {
+        // guard off; would be ignored: the guard stays on
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'guard' must be a dictionary, e.g. guard { active false; } or"
+            << " guard { maxCFL 0.8; }" << exit(FatalIOError);
+    }
     const dictionary* g = couplingDict.findDict("guard");
     if (!g) return;
     for (const entry& e : *g)

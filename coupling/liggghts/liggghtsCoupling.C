@@ -729,7 +729,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         startTime_ = mesh_.time().value() - dtCfd;
         exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
         started_ = true;
-        startupChecks(U);
+        particleChecksDone_ = startupChecks(U);
         double rhoHi = 0;
         dem_->densityRange(rhoParticle_, rhoHi);
         guardCheck(U, voidfraction, Ksl, Us, false);
@@ -750,6 +750,13 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     time_.dem += seconds(t0, steadyClock::now());
 
     exchange(U, p, voidfraction, Ksl, Us);
+    if (!particleChecksDone_ && nParticles() > 0)
+    {
+        // particles inserted after the start: their checks (and the guard's density) now
+        particleChecksDone_ = startupChecks(U);
+        double rhoHi = 0;
+        dem_->densityRange(rhoParticle_, rhoHi);
+    }
     auto t1 = steadyClock::now();
     guardCheck(U, voidfraction, Ksl, Us, true);
     time_.guard += seconds(t1, steadyClock::now());
@@ -880,7 +887,10 @@ void Foam::cfdDem::liggghtsCoupling::writeCheckpoint(const word& timeName) const
         {
             FatalErrorInFunction << "cannot write " << os.name() << exit(FatalError);
         }
-        if (n > 0) Foam::mv(file + ".tmp", file);
+        if (n > 0 && !Foam::mv(file + ".tmp", file))
+        {
+            FatalErrorInFunction << "cannot rename " << file << ".tmp to " << file << exit(FatalError);
+        }
     }
 }
 

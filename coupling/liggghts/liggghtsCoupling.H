@@ -109,6 +109,7 @@ private:
     scalarField Vs_;                       // solid volume per cell [m3]
 
     bool started_ = false;
+    bool particleChecksDone_ = false;
     bool restarted_ = false;               // from a checkpoint with its coupling forces
     label nCouplings_ = 0;
     label nLost_ = 0;
@@ -122,7 +123,9 @@ private:
     void readSettings();
     // the pressure solver's GAMG settings against the ranks' cells (parallel)
     void pressureSolverCheck() const;
-    void startupChecks(const volVectorField& U) const;
+    // the start-up checks of particles and cells; false when there are no particles yet
+    // (they run again at the first coupling with particles)
+    bool startupChecks(const volVectorField& U) const;
     //- start-up: each rank's particle and cell counts (min / mean / max), to see the balance
     void balanceReport() const;
     void exchange

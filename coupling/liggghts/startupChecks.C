@@ -33,7 +33,7 @@ void Foam::cfdDem::liggghtsCoupling::pressureSolverCheck() const
     }
 }
 
-void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) const
+bool Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) const
 {
     const scalar dt = mesh_.time().deltaTValue();
     const scalar muF = rhoF_*nuF_;
@@ -53,8 +53,9 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
     balanceReport();
     if (rMax <= 0)
     {
-        Info<< "cfdDem check: no particles yet, particle checks skipped" << nl;
-        return;
+        Info<< "cfdDem check: no particles yet: the particle checks run at the first coupling"
+            << " with particles" << nl;
+        return false;
     }
     double rhoLo = 0, rhoHi = 0;
     dem_->densityRange(rhoLo, rhoHi);
@@ -142,6 +143,7 @@ void Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
             << " the cell faces (docs/mesh-independence); smoothingLength " << 2*rMax
             << " (one diameter) with particleVoidage and interpolation cellPoint removes it" << nl;
     }
+    return true;
 }
 
 void Foam::cfdDem::liggghtsCoupling::balanceReport() const

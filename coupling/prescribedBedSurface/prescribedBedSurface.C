@@ -26,6 +26,35 @@ namespace
         }
         return v;
     }
+
+    // prescribedBedSurfaceProps { ... }: a dictionary (a single value would make
+    // OpenFOAM abort) with no entry the model does not read (a typo would fall back
+    // to a default in silence)
+    const Foam::dictionary& propsDict(const Foam::dictionary& d)
+    {
+        const Foam::word key("prescribedBedSurfaceProps");
+        if (!d.isDict(key))
+        {
+            FatalIOErrorInFunction(d)
+                << "Entry '" << key << "' is missing or not a dictionary: "
+                << key << " { epsBed ...; z0 ...; KslModel ...; }" << Foam::exit(Foam::FatalIOError);
+        }
+        const Foam::dictionary& props = d.subDict(key);
+        static const Foam::wordList known
+        {
+            "epsBed", "z0", "amplitude", "frequency", "width", "axis", "KslModel", "KslBed", "particleDiameter"
+        };
+        for (const Foam::entry& e : props)
+        {
+            if (!known.found(e.keyword()))
+            {
+                FatalIOErrorInFunction(props)
+                    << "Unknown entry '" << key << "." << e.keyword() << "'; known: " << known
+                    << Foam::exit(Foam::FatalIOError);
+            }
+        }
+        return props;
+    }
 }
 
 Foam::cfdDem::prescribedBedSurface::prescribedBedSurface
@@ -35,7 +64,7 @@ Foam::cfdDem::prescribedBedSurface::prescribedBedSurface
 )
 :
     couplingModel(dict, mesh),
-    props_(dict.subDict("prescribedBedSurfaceProps")),
+    props_(propsDict(dict)),
     epsBed_(props_.get<scalar>("epsBed")),
     z0_(props_.get<scalar>("z0")),
     amplitude_(positiveEntry(props_, "amplitude", true)),

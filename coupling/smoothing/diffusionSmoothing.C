@@ -35,7 +35,19 @@ Foam::cfdDem::diffusionSmoothing::diffusionSmoothing(const fvMesh& mesh, scalar 
     }
     const scalar cmax = gMax(coeff/mesh_.V());
     const scalar tau = 0.5*sqr(length_);
-    steps_ = label(std::ceil(tau*cmax/0.5 - 1e-12));
+    // a length of many cells (a value in mm read as m) would take millions of sweeps per
+    // coupling (or overflow the count): refused; 1e4 sweeps is a length of about 100 cells
+    const scalar sweeps = tau*cmax/0.5;
+    if (!(sweeps <= 1e4))
+    {
+        FatalErrorInFunction
+            << (mesh_.time().path()/mesh_.time().constant()/"couplingProperties").c_str()
+            << ": smoothingLength " << length_ << " m needs " << sweeps
+            << " diffusion sweeps per coupling on this mesh (more than 1e4, a length of about"
+            << " 100 cells); it is in m, and a few particle diameters are usual"
+            << exit(FatalError);
+    }
+    steps_ = label(std::ceil(sweeps - 1e-12));
     steps_ = max(steps_, label(1));
     dtau_ = tau/steps_;
 }

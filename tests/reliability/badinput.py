@@ -164,6 +164,17 @@ TABLE = [
           sub(DEM, "diameter 0.001 density 2500", "diameter 0.0005 density 0.5"),
           sub(CD, f"deltaT {DT * N};", f"deltaT {DT * 100};"), sub(CD, f"endTime {2 * DT * N};", f"endTime {2 * DT * 100};")),
      None, r"coupling time 0.001 s exceeds the particle relaxation time 0.000385"),
+    ("the same, particles inserted after the start", False,
+     # no particle at the start: the checks run at the first coupling with particles
+     both(props(couplingInterval=100), sub(DEM, f"couple_every {N} mpi", "couple_every 100 mpi"),
+          sub(DEM, "create_atoms 1 region pts units box\nset group all diameter 0.001 density 2500\n",
+              "fix pts all particletemplate/sphere 15485863 atom_type 1 density constant 0.5 radius constant 0.00025\n"
+              "fix pdd all particledistribution/discrete 32452843 1 pts 1.0\n"
+              "fix ins all insert/pack seed 49979687 distributiontemplate pdd start 50 insert_every 1000 overlapcheck yes "
+              "all_in yes particles_in_region 8 region pts\n"),
+          sub(CD, f"deltaT {DT * N};", f"deltaT {DT * 100};"), sub(CD, f"endTime {2 * DT * N};", f"endTime {2 * DT * 100};")),
+     None, r"no particles yet: the particle checks run at the first coupling with particles.*"
+           r"coupling time 0.001 s exceeds the particle relaxation time 0.000385"),
     # gas properties
     ("rho negative", False, sub(TP, f"rho {ck.RHO_F};", "rho -1.2;"), TP, r"rho.*must .*positive"),
     ("nu zero", False, sub(TP, "nu ", "nu 0; //"), TP, r"nu.*must .*positive|positive.*nu"),
@@ -174,6 +185,22 @@ TABLE = [
     ("0/U missing", False, remove("0/U"), "0/U", r"cannot find file|[Cc]annot open"),
     ("0/p missing", False, remove("0/p"), "0/p", r"cannot find file|[Cc]annot open"),
     ("Ksl with wrong dimensions", False, sub("0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"), "Ksl", r"expected \[1 -3 -1 0 0 0 0\]"),
+    ("p in Pa (not kinematic)", False, sub("0/p", "[0 2 -2 0 0 0 0]", "[1 -1 -2 0 0 0 0]"), "0/p",
+     r"0/p has dimensions \[1 -1 -2 0 0 0 0\]; expected \[0 2 -2 0 0 0 0\] \(kinematic pressure"),
+    ("U with wrong dimensions", False, sub("0/U", "[0 1 -1 0 0 0 0]", "[0 1 -2 0 0 0 0]"), "0/U", r"0/U has dimensions \[0 1 -2 0 0 0 0\]; expected \[0 1 -1 0 0 0 0\]"),
+    ("g with wrong dimensions", False, sub("constant/g", "[0 1 -2 0 0 0 0]", "[0 1 -1 0 0 0 0]"), "constant/g", r"constant/g has dimensions \[0 1 -1 0 0 0 0\]; expected \[0 1 -2 0 0 0 0\]"),
+    ("voidfraction 0 in the cells", False, sub("0/voidfraction", "internalField uniform 1;", "internalField uniform 0;"), "0/voidfraction",
+     r"cell 0 has 0 .*values outside \(0, 1\]"),
+    ("voidfraction 0 at the inlet", False, sub("0/voidfraction", "inlet  { type fixedValue; value uniform 1; }", "inlet  { type fixedValue; value uniform 0; }"),
+     "0/voidfraction", r"patch inlet, face 0 has 0 .*values outside \(0, 1\]"),
+    ("PIMPLE nOuterCorrectors 0", False, sub("system/fvSolution", "nOuterCorrectors 1;", "nOuterCorrectors 0;"), "fvSolution",
+     r"'nOuterCorrectors' is 0: it must be >= 1"),
+    ("PIMPLE nCorrectors 0", False, sub("system/fvSolution", "nCorrectors 2;", "nCorrectors 0;"), "fvSolution", r"'nCorrectors' is 0: it must be >= 1"),
+    ("purgeWrite 1", False, sub(CD, "adjustTimeStep no;", "adjustTimeStep no; purgeWrite 1;"), CD, r"'purgeWrite' is 1: .*must be 0 \(keep all\) or >= 2"),
+    ("writeInterval 0", False, sub(CD, "writeInterval 0.0002;", "writeInterval 0;"), CD, r"'writeInterval' is 0: it must be > 0"),
+    ("writeInterval negative", False, sub(CD, "writeInterval 0.0002;", "writeInterval -1;"), CD, r"'writeInterval' is -1: it must be > 0"),
+    ("guard given a value, not a dictionary", False, sub(CP, "modelType B;", "modelType B;\nguard off;"), CP, r"Entry 'guard' must be a dictionary"),
+    ("smoothingLength in mm (2 for 2 mm)", False, props(smoothingLength=2), CP, r"smoothingLength 2 m needs .* diffusion sweeps per coupling"),
     # the CFD mesh must contain the DEM domain
     ("DEM domain larger than the CFD mesh", False,
      sub(DEM, "region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 0 0.04"), DEM, r"DEM domain .* not inside the CFD mesh"),
