@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Bad input stops cfdDemFoam with a non-zero exit and a message naming the
-file and the entry: an unknown modelType, an unknown KslModel, a negative
+file and the entry: an unknown modelType, an unknown KslModel, a misspelt
+entry of prescribedBedSurfaceProps or a value in its place, a negative
 Ksl in 0/ and a voidfraction above 1 (what a broken coupling model would hand
 over) are all refused before they travel into the gas equations."""
 import os
@@ -12,6 +13,10 @@ cases = [
      ['couplingProperties', 'modelType C unknown']),
     ('KslModel', 'constant/couplingProperties', 'prescribedBedSurfaceProps.KslModel', 'Ergun',
      ['couplingProperties', 'KslModel Ergun unknown']),
+    ('propsTypo', 'constant/couplingProperties', 'prescribedBedSurfaceProps.axsi', '(0 0 1)',
+     ['couplingProperties', "Unknown entry 'prescribedBedSurfaceProps.axsi'"]),
+    ('propsValue', 'constant/couplingProperties', 'prescribedBedSurfaceProps', '1',
+     ['couplingProperties', "Entry 'prescribedBedSurfaceProps' is missing or not a dictionary"]),
     ('negativeKsl', '0/Ksl', 'internalField', 'uniform -1',
      ['negative Ksl', 'prescribed']),
     ('voidfraction', '0/voidfraction', 'internalField', 'uniform 1.5',
@@ -19,7 +24,7 @@ cases = [
 ]
 for name, file, entry, value, expect in cases:
     case = st.case_dir('bad-' + name, st.TEMPLATE)
-    if name == 'KslModel':
+    if name in ('KslModel', 'propsTypo', 'propsValue'):
         st.set_entry(case, 'constant/couplingProperties', 'couplingModel', 'prescribedBedSurface')
     st.set_entry(case, file, entry, value)
     st.set_entry(case, 'system/controlDict', 'endTime', 0.0002)
