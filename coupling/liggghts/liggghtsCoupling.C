@@ -281,7 +281,8 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
                << " " << hi[2] << ")";
             return os.str();
         };
-        if (!inside && dict.getOrDefault<Switch>("allowDemOutsideMesh", false))
+        allowDemOutsideMesh_ = dict.getOrDefault<Switch>("allowDemOutsideMesh", false);
+        if (!inside && allowDemOutsideMesh_)
         {
             WarningInFunction
                 << "the DEM domain " << domain().c_str() << " of " << script << " reaches beyond the CFD mesh " << bb
@@ -729,6 +730,16 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         startTime_ = mesh_.time().value() - dtCfd;
         exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
         started_ = true;
+        // inside the DEM box but outside a mesh that is not a box (a hole, a curved wall):
+        // such particles would get no gas force and no volume for the whole run
+        if (nLost_ > 0 && !allowDemOutsideMesh_)
+        {
+            FatalErrorInFunction
+                << nLost_ << " particle(s) of the DEM script are outside the CFD mesh at the start"
+                << " (ids in the warning above): they would get no gas force and no volume;"
+                << " move them into the mesh, or set allowDemOutsideMesh true in"
+                << " constant/couplingProperties if that is meant" << exit(FatalError);
+        }
         particleChecksDone_ = startupChecks(U);
         double rhoHi = 0;
         dem_->densityRange(rhoParticle_, rhoHi);

@@ -113,6 +113,7 @@ private:
     bool restarted_ = false;               // from a checkpoint with its coupling forces
     label nCouplings_ = 0;
     label nLost_ = 0;
+    bool allowDemOutsideMesh_ = false;     // particles outside the mesh at the start: a warning, not a stop
     scalar thirdLawError_ = 0;             // |sum f_i + int F dV| / sum|f_i|
     vector particleForce_ = Zero;          // sum of drag over the particles [N]
     vector gasSource_ = Zero;              // int Ksl (U - Us) dV [N]

@@ -82,6 +82,23 @@ def remove(relpath):
     return f
 
 
+def l_shaped_mesh(case):
+    """the mesh without its corner x > 5 mm, z < 10 mm: the DEM box is still its bounding box,
+    and the lattice's 4 particles in that corner are outside the mesh"""
+    vs = " ".join(f"({x} {y} {z})" for z in (0, 0.01, 0.02) for y in (0, 0.01) for x in (0, 0.005, 0.01))
+    ck.foam(f"{case}/system/blockMeshDict", "dictionary", f"""
+scale 1;
+vertices ( {vs} );
+blocks ( hex (0 1 4 3 6 7 10 9) (1 2 2) simpleGrading (1 1 1)
+         hex (6 7 10 9 12 13 16 15) (1 2 2) simpleGrading (1 1 1)
+         hex (7 8 11 10 13 14 17 16) (1 2 2) simpleGrading (1 1 1) );
+boundary ( inlet {{ type patch; faces ((0 3 4 1)); }}
+           outlet {{ type patch; faces ((12 13 16 15) (13 14 17 16)); }} );
+defaultPatch {{ name walls; type wall; }}
+""")
+    ck.run(["blockMesh"], case, "log.blockMesh")
+
+
 def both(*fs):
     def f(case):
         for g in fs:
@@ -208,6 +225,8 @@ TABLE = [
      both(sub(DEM, "region domain block 0 0.01 0 0.01 0 0.02", "region domain block 0 0.01 0 0.01 -0.01 0.02"),
           sub(DEM, "region pts block 0.001 0.009 0.001 0.009 0.001 0.009", "region pts block 0.001 0.009 0.001 0.009 -0.009 0.009")),
      DEM, r"DEM domain .* not inside the CFD mesh|outside the CFD mesh at start"),
+    ("particles outside a mesh that is not a box", False, l_shaped_mesh, CP,
+     r"4 particle\(s\) of the DEM script are outside the CFD mesh at the start.*allowDemOutsideMesh true"),
     # Mikami liquid-bridge properties
     ("surfaceTension negative", True, sub(DEM, "surfaceTension scalar 0.073", "surfaceTension scalar -0.073"), DEM, r"surfaceTension is -0.073, need >= 0"),
     ("liquidContent negative", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype -1e-3"), DEM, r"liquidContent, atom type 1: value -0.001"),
