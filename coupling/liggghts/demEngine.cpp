@@ -291,6 +291,21 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
     }
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
 
+    // LIGGGHTS starts its log afresh: the log of an earlier run in this folder (a run
+    // continued or started again by hand) is kept as <log>.1, .2, ... as Allrun keeps it
+    int rank = 0;
+    MPI_Comm_rank(comm_, &rank);
+    if (rank == 0)
+    {
+        std::ifstream earlier(logFile);
+        if (earlier.good() && earlier.peek() != std::ifstream::traits_type::eof())
+        {
+            earlier.close();
+            int n = 1;
+            while (std::ifstream(logFile + "." + std::to_string(n)).good()) ++n;
+            std::rename(logFile.c_str(), (logFile + "." + std::to_string(n)).c_str());
+        }
+    }
     std::vector<std::string> args{"liggghts", "-log", logFile, "-echo", "log"};
     if (!screen)
     {

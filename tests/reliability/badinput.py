@@ -310,6 +310,12 @@ def serial():
     rc, out, _ = run_solver(case)
     chk.true("rho [1 -3 0 0 0 0 0] and nu [m^2 s^-1] given with their units: runs, 2 couplings",
              rc == 0 and "couplings 2" in out, f"(exit {rc})")
+    # run again in the same folder (by hand, no Allrun): the first run's LIGGGHTS log is kept
+    first = open(f"{case}/log.liggghts").read()
+    rc, out, _ = run_solver(case)
+    kept = os.path.exists(f"{case}/log.liggghts.1") and open(f"{case}/log.liggghts.1").read() == first
+    chk.true("a second run in the same folder keeps the first run's log.liggghts as log.liggghts.1",
+             rc == 0 and kept and os.path.getsize(f"{case}/log.liggghts") > 0)
     print(f"{len(TABLE)} distinct bad inputs (+{len(WARN)} warning)")
     chk.done()
 
