@@ -26,34 +26,29 @@ using namespace LIGGGHTS::ContactModels;
 // (register_mikami.cpp)
 void refuseKeywordWithoutValue(LAMMPS_NS::LAMMPS *lmp, int nargs, char **args, const char *command);
 
-// LIGGGHTS' granular pair style and wall with that check first
-template<typename Model>
-class MikamiPair : public PairStyles::Granular<Model>
+// LIGGGHTS' granular pair style (Base = PairStyles::Granular<Model>, Parent = PairGran) or
+// wall (Walls::Granular<Model>, FixWallGran) with that check first
+template<typename Base, typename Parent, const char *(*Command)()>
+class KeywordValuesChecked : public Base
 {
     LAMMPS_NS::LAMMPS *lmp_;
 public:
-    MikamiPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
-        : PairStyles::Granular<Model>(lmp, parent, hash), lmp_(lmp) {}
+    KeywordValuesChecked(LAMMPS_NS::LAMMPS *lmp, Parent *parent, int64_t hash)
+        : Base(lmp, parent, hash), lmp_(lmp) {}
     virtual void settings(int nargs, char **args, IContactHistorySetup *hsetup)
     {
-        refuseKeywordWithoutValue(lmp_, nargs, args, "pair_style gran");
-        PairStyles::Granular<Model>::settings(nargs, args, hsetup);
+        refuseKeywordWithoutValue(lmp_, nargs, args, Command());
+        Base::settings(nargs, args, hsetup);
     }
 };
 
+inline const char *pairCommand() { return "pair_style gran"; }
+inline const char *wallCommand() { return "fix wall/gran"; }
+
 template<typename Model>
-class MikamiWall : public Walls::Granular<Model>
-{
-    LAMMPS_NS::LAMMPS *lmp_;
-public:
-    MikamiWall(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran *parent, int64_t hash)
-        : Walls::Granular<Model>(lmp, parent, hash), lmp_(lmp) {}
-    virtual void settings(int nargs, char **args, IContactHistorySetup *hsetup)
-    {
-        refuseKeywordWithoutValue(lmp_, nargs, args, "fix wall/gran");
-        Walls::Granular<Model>::settings(nargs, args, hsetup);
-    }
-};
+using MikamiPair = KeywordValuesChecked<PairStyles::Granular<Model>, LAMMPS_NS::PairGran, pairCommand>;
+template<typename Model>
+using MikamiWall = KeywordValuesChecked<Walls::Granular<Model>, LAMMPS_NS::FixWallGran, wallCommand>;
 
 template<typename T>
 PairStyles::IGranularPairStyle *createPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)
