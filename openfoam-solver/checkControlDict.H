@@ -6,6 +6,8 @@
     IFstream is(file);
     label depth = 0;
     token t;
+    scalar interval = 1;          // the last top-level writeInterval wins, as in OpenFOAM
+    bool found = false;
     while (is.good() && !is.eof() && is.read(t).good())
     {
         if (t.isPunctuation())
@@ -16,12 +18,16 @@
         }
         if (depth != 0 || !t.isWord() || t.wordToken() != "writeInterval") continue;
         token v;
-        if (is.read(v).good() && v.isNumber() && !(v.number() > 0))
+        if (is.read(v).good() && v.isNumber())
         {
-            FatalIOErrorInFunction(is)
-                << "Entry 'writeInterval' is " << v.number() << ": it must be > 0 (the time"
-                << " or number of steps between checkpoints)" << exit(FatalIOError);
+            interval = v.number();
+            found = true;
         }
-        break;
+    }
+    if (found && !(interval > 0))
+    {
+        FatalIOErrorInFunction(is)
+            << "Entry 'writeInterval' is " << interval << ": it must be > 0 (the time"
+            << " or number of steps between checkpoints)" << exit(FatalIOError);
     }
 }

@@ -33,7 +33,7 @@ auto checkUnits = [](const fileName& file, const dimensionSet& found, const dime
             << " (" << what << ")" << exit(FatalError);
     }
 };
-checkUnits(runTime.path()/runTime.constant()/"g", g.dimensions(), dimAcceleration, "m/s2");
+checkUnits(runTime.globalPath()/runTime.constant()/"g", g.dimensions(), dimAcceleration, "m/s2");
 
 // system/fvSolution PIMPLE: each loop must run at least once (0 would leave the gas
 // unsolved while the run goes on writing)

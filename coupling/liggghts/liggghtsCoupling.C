@@ -219,6 +219,7 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();
+    fromCheckpoint_ = fromCheckpoint;
     if (exchangeType_ == exchangeType::manyToMany)
     {
         // the processor map: every rank's box of cells (slightly grown, as locate's)
@@ -486,6 +487,21 @@ void Foam::cfdDem::liggghtsCoupling::locateParticles()
     reportLost(lost.size(), lost);
 }
 
+void Foam::cfdDem::liggghtsCoupling::checkParticlesInMesh() const
+{
+    // particles of a new run inside the DEM box but outside a mesh that is not a box (a
+    // hole, a curved wall) would get no gas force and no volume for the whole run; a run
+    // continued from a checkpoint keeps the particles that left the mesh on its way
+    if (nLost_ > 0 && !allowDemOutsideMesh_ && !fromCheckpoint_)
+    {
+        FatalErrorInFunction
+            << nLost_ << " particle(s) are outside the CFD mesh at their first coupling"
+            << " (ids in the warning above): they would get no gas force and no volume;"
+            << " move them into the mesh, or set allowDemOutsideMesh true in"
+            << " constant/couplingProperties if that is meant" << exit(FatalError);
+    }
+}
+
 void Foam::cfdDem::liggghtsCoupling::reportLost(label nLost, const labelList& ids)
 {
     if (nLost != nLost_)
@@ -730,17 +746,8 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         startTime_ = mesh_.time().value() - dtCfd;
         exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
         started_ = true;
-        // inside the DEM box but outside a mesh that is not a box (a hole, a curved wall):
-        // such particles would get no gas force and no volume for the whole run
-        if (nLost_ > 0 && !allowDemOutsideMesh_)
-        {
-            FatalErrorInFunction
-                << nLost_ << " particle(s) of the DEM script are outside the CFD mesh at the start"
-                << " (ids in the warning above): they would get no gas force and no volume;"
-                << " move them into the mesh, or set allowDemOutsideMesh true in"
-                << " constant/couplingProperties if that is meant" << exit(FatalError);
-        }
         particleChecksDone_ = startupChecks(U);
+        if (particleChecksDone_) checkParticlesInMesh();
         double rhoHi = 0;
         dem_->densityRange(rhoParticle_, rhoHi);
         guardCheck(U, voidfraction, Ksl, Us, false);
@@ -765,6 +772,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     {
         // particles inserted after the start: their checks (and the guard's density) now
         particleChecksDone_ = startupChecks(U);
+        checkParticlesInMesh();
         double rhoHi = 0;
         dem_->densityRange(rhoParticle_, rhoHi);
     }
@@ -823,6 +831,8 @@ std::string Foam::cfdDem::liggghtsCoupling::writeLastState(bool finite, bool dem
         pPa == dimensionedScalar("rho", dimDensity, rhoF_)*mesh_.lookupObject<volScalarField>("p");
     }
     if (averages_.valid()) averages_->update();
+    // no older particle state beside the new gas fields until the new restart is complete
+    if (Pstream::master()) rm(restartFile(time.timeName()));
     time.writeNow();
     writeCheckpoint(time.timeName());
     return "checkpoint " + std::string(time.timeName()) + "/ (gas fields and liggghts.restart:"

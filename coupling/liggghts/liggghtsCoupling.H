@@ -113,7 +113,8 @@ private:
     bool restarted_ = false;               // from a checkpoint with its coupling forces
     label nCouplings_ = 0;
     label nLost_ = 0;
-    bool allowDemOutsideMesh_ = false;     // particles outside the mesh at the start: a warning, not a stop
+    bool allowDemOutsideMesh_ = false;
+    bool fromCheckpoint_ = false;          // continued from a coupled checkpoint     // particles outside the mesh at the start: a warning, not a stop
     scalar thirdLawError_ = 0;             // |sum f_i + int F dV| / sum|f_i|
     vector particleForce_ = Zero;          // sum of drag over the particles [N]
     vector gasSource_ = Zero;              // int Ksl (U - Us) dV [N]
@@ -127,6 +128,8 @@ private:
     // the start-up checks of particles and cells; false when there are no particles yet
     // (they run again at the first coupling with particles)
     bool startupChecks(const volVectorField& U) const;
+    // particles outside the mesh at their first coupling: a stop unless allowDemOutsideMesh
+    void checkParticlesInMesh() const;
     //- start-up: each rank's particle and cell counts (min / mean / max), to see the balance
     void balanceReport() const;
     void exchange

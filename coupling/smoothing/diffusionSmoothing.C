@@ -36,15 +36,16 @@ Foam::cfdDem::diffusionSmoothing::diffusionSmoothing(const fvMesh& mesh, scalar 
     const scalar cmax = gMax(coeff/mesh_.V());
     const scalar tau = 0.5*sqr(length_);
     // a length of many cells (a value in mm read as m) would take millions of sweeps per
-    // coupling (or overflow the count): refused; 1e4 sweeps is a length of about 100 cells
+    // coupling (or overflow the count): refused; 1e4 sweeps is a length of about 40 cells
+    // of a 3-D hexahedral mesh (about 6 (L/dx)^2 sweeps)
     const scalar sweeps = tau*cmax/0.5;
     if (!(sweeps <= 1e4))
     {
         FatalErrorInFunction
-            << (mesh_.time().path()/mesh_.time().constant()/"couplingProperties").c_str()
+            << (mesh_.time().globalPath()/mesh_.time().constant()/"couplingProperties").c_str()
             << ": smoothingLength " << length_ << " m needs " << sweeps
             << " diffusion sweeps per coupling on this mesh (more than 1e4, a length of about"
-            << " 100 cells); it is in m, and a few particle diameters are usual"
+            << " 40 cells); it is in m, and a few particle diameters are usual"
             << exit(FatalError);
     }
     steps_ = label(std::ceil(sweeps - 1e-12));

@@ -208,7 +208,8 @@ def run_safety(case, env, run):
     set_entry(cp, "gasVelocity", "1.4")
     p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
     out = p.stdout + p.stderr
-    check(p.returncode != 0 and "'gasVelocity'" in out and "settled.key" not in out and "in.settle" not in out,
+    check(p.returncode != 0 and "'gasVelocity'" in out and "settled.key" not in out and "in.settle" not in out
+          and "run-parameters.liggghts" not in out,
           "--continue with the case's own copy of the DEM scripts and a comment added to in.settle: only gasVelocity differs")
     with open(cp, "w") as f:
         f.write(original)

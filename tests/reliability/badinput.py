@@ -226,7 +226,17 @@ TABLE = [
           sub(DEM, "region pts block 0.001 0.009 0.001 0.009 0.001 0.009", "region pts block 0.001 0.009 0.001 0.009 -0.009 0.009")),
      DEM, r"DEM domain .* not inside the CFD mesh|outside the CFD mesh at start"),
     ("particles outside a mesh that is not a box", False, l_shaped_mesh, CP,
-     r"4 particle\(s\) of the DEM script are outside the CFD mesh at the start.*allowDemOutsideMesh true"),
+     r"4 particle\(s\) are outside the CFD mesh at their first coupling.*allowDemOutsideMesh true"),
+    ("particles inserted later outside a mesh that is not a box", False,
+     both(l_shaped_mesh,
+          sub(DEM, "create_atoms 1 region pts units box\nset group all diameter 0.001 density 2500\n",
+              "fix pts all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.0005\n"
+              "fix pdd all particledistribution/discrete 32452843 1 pts 1.0\n"
+              "region corner block 0.0055 0.0095 0.0005 0.0095 0.0005 0.0095 units box\n"
+              "fix ins all insert/pack seed 49979687 distributiontemplate pdd start 5 insert_every 1000 overlapcheck yes "
+              "all_in yes particles_in_region 4 region corner\n")), CP,
+     r"no particles yet: the particle checks run at the first coupling with particles.*"
+     r"4 particle\(s\) are outside the CFD mesh at their first coupling"),
     # Mikami liquid-bridge properties
     ("surfaceTension negative", True, sub(DEM, "surfaceTension scalar 0.073", "surfaceTension scalar -0.073"), DEM, r"surfaceTension is -0.073, need >= 0"),
     ("liquidContent negative", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype -1e-3"), DEM, r"liquidContent, atom type 1: value -0.001"),
