@@ -97,8 +97,8 @@ int main()
         char s[100];
         std::snprintf(s, sizeof(s), "pw bounded V^=%g: f^(0) = exp(-0.012 lnV + 1.2) + C", Vh);
         check(s, bridge(particleWallBounded, Vh, 0.0).force(0.0), std::exp(-0.012*lnV + 1.2) + 0.013*lnV + 0.18, 1e-14);
-        std::snprintf(s, sizeof(s), "pw bounded V^=%g: h^_c as seed (eq. 19)", Vh);
-        check(s, bridge(particleWallBounded, Vh, 0.0).hc, bridge(particleWall, Vh, 0.0).hc, 0.0);
+        std::snprintf(s, sizeof(s), "pw bounded V^=%g: h^_c of eq. (19), 0.95 V^0.32", Vh);
+        check(s, bridge(particleWallBounded, Vh, 0.0).hc, 0.95*std::pow(Vh, 0.32), 1e-14);
     }
     check("pw bounded V^=1e-3 f^(0.02) (mikami_reference.py)", bridge(particleWallBounded, 1e-3, 0.0).force(0.02),
           std::exp(-1.9*std::pow(1e-3, -0.51)*0.02 - 0.012*std::log(1e-3) + 1.2) + 0.013*std::log(1e-3) + 0.18, 1e-14);
@@ -131,8 +131,8 @@ int main()
     {
         const double rho_p = 2500.0, rho_l = 1000.0, w = 1e-3, m = rho_p*Vp;
         check("weight pair volume, equal spheres = m w/rho_l", pairVolumeFromWeight(m, w, m, w, rho_l), m*w/rho_l, 1e-15);
-        check("  = pairVolume with phi = w rho_p/rho_l", pairVolumeFromWeight(m, w, m, w, rho_l),
-              pairVolume(w*rho_p/rho_l, R, w*rho_p/rho_l, R), 1e-14);
+        check("  = phi V_p with phi = w rho_p/rho_l (2.5e-3 V_p)", pairVolumeFromWeight(m, w, m, w, rho_l),
+              2.5e-3*Vp, 1e-14);
         check("weight pair volume wet-dry = m w/(2 rho_l)", pairVolumeFromWeight(m, w, m, 0.0, rho_l), 0.5*m*w/rho_l, 1e-15);
         check("weight wall volume = m w/rho_l", wallVolumeFromWeight(m, w, rho_l), m*w/rho_l, 1e-15);
     }
