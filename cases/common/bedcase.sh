@@ -239,6 +239,29 @@ bed_record() {
         || bed_die "could not write $1/inputs.json"
 }
 
+# bed_run_inputs <rundir>: the bed, settling, DEM step, gas time (BED_TGAS_RUN) and Lacey
+# block a run was made with (its inputs.json), for a report of a run made earlier or by hand
+# in a --prepare folder: the case's caseParameters may have changed since, or the run was
+# --short.  A run folder without inputs.json keeps the case's values
+bed_run_inputs() {
+    local f=$1/inputs.json vars
+    [ -f "$f" ] || return 0
+    vars=$("$BED_PY" - "$f" <<'PY'
+import json, shlex, sys
+d = json.load(open(sys.argv[1]))
+names = {"nParticles": "BED_N", "particleDiameter": "BED_D", "particleDensity": "BED_RHO",
+         "settleTime": "BED_TSETTLE", "settleTimeStep": "BED_SETTLE_DT", "demTimeStep": "BED_DT",
+         "gasTime": "BED_TGAS_RUN", "laceyBlock": "BED_BLOCK"}
+for key, var in names.items():
+    if d.get(key) not in (None, ""):
+        print("%s=%s" % (var, shlex.quote(str(d[key]))))
+if d.get("bedSize"):
+    print("read -r BED_LX BED_LY BED_LZ <<< %s" % shlex.quote(str(d["bedSize"])))
+PY
+) || bed_die "cannot read $f"
+    eval "$vars"
+}
+
 # bed_settle_steps: the DEM step at which the coupled run starts (the end of the settling)
 bed_settle_steps() { "$BED_PY" -c "print(round($BED_TSETTLE/$(bed_settle_dt)))"; }
 

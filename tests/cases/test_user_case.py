@@ -148,13 +148,22 @@ def test_run(work):
     dumps = glob.glob(os.path.join(run, "DEM", "post", "dump*.liggghts"))
     check(q.returncode == 0 and os.path.isdir(os.path.join(run, "0.01")) and dumps,
           "cfdDemFoam by hand in the prepared folder runs to its end (0.01 s of gas) and dumps particles")
-    # ... and its post-processing: --report reads the dumps there are
+    # ... and its post-processing: --report, as the user guide gives it (without the first
+    # call's --short and --gas-time), reads the dumps there are with the run's own times
     os.remove(os.path.join(case, "results", "summary.json"))
-    p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "dry", "--report")
+    p = allrun(case, env, "--only", "dry", "--report")
     d = read_csv(os.path.join(run, "postProcessing", "particles.csv")) if p.returncode == 0 else {"t": []}
     check(p.returncode == 0 and len(d["t"]) == len(dumps) and os.path.exists(os.path.join(case, "results", "summary.json")),
           "./Allrun --report: particles.csv has a row per dump (%d of %d) and summary.json is written"
           % (len(d["t"]), len(dumps)))
+    with open(os.path.join(case, "results", "summary.json")) as f:
+        dry = json.load(f).get("dry", {})
+    check(abs(d["t"][0] - 0.15) < 1e-9 and dry.get("t_gas_start_s") == 0.15 and dry.get("dp_bed_mean_Pa") is not None,
+          "... on the run's --short settling (gas from 0.15 s, not caseParameters' 0.25 s), with a mean dP (%s)"
+          % dry.get("dp_bed_mean_Pa"))
+    p = allrun(case, env, "--report")
+    check(p.returncode != 0 and "run/wet has no particle dumps" in p.stderr and "--only dry" in p.stderr,
+          "./Allrun --report with a variant never run: refused, naming it and --only")
     # ... decomposed by hand, ./Allrun --continue goes on in parallel, on as many ranks; on
     # this narrow bed (200 cells a rank) the shipped GAMG settings would stop OpenFOAM in the
     # first pressure solve: refused at start naming the file, then run without the gathering
