@@ -360,7 +360,22 @@ def test_mismatch(work):
     # 5. too few Lacey samples for the bed
     case = copy_case(os.path.join(work, "lacey"))
     set_entry(os.path.join(case, "caseParameters"), "laceyBlock", "(0.016 0.008 0.016)")
-    expect_error(case, env, "Lacey blocks too large", "'laceyBlock'", "use laceyBlock")
+    err = expect_error(case, env, "Lacey blocks too large", "'laceyBlock'", "use laceyBlock")
+    # ... the block it proposes keeps the Lacey index defined: about 60 particles or more on
+    # average, so caseParameters accepts it without the warning of a marginal block
+    # (2000 spheres in a 16 mm bed: the marginal 2.2 mm block holds 44 and warns)
+    param = [sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case]
+    proposal = re.search(r"use laceyBlock (\([^)]*\))", err).group(1)
+    set_entry(os.path.join(case, "caseParameters"), "laceyBlock", proposal)
+    q = subprocess.run(param, capture_output=True, text=True)
+    check(q.returncode == 0 and "warning" not in q.stderr, "the proposed laceyBlock %s: accepted, no warning" % proposal)
+    cp = os.path.join(case, "caseParameters")
+    for key, value in (("nParticles", "2000"), ("bedSize", "(0.016 0.008 0.2)"), ("cells", "(4 2 50)"),
+                       ("laceyBlock", "(0.0022 0.008 0.0022)")):
+        set_entry(cp, key, value)
+    q = subprocess.run(param, capture_output=True, text=True)
+    check(q.returncode == 0 and "'laceyBlock'" in q.stderr and "holds about 44 particles" in q.stderr,
+          "a marginal laceyBlock (44 particles a block): runs, with a warning naming it")
     # 6. the solver's own check: a DEM box narrower than the mesh (a run folder edited by
     #    hand after Allrun: the settled bed of a 16 mm bed under the 32 mm mesh)
     case = copy_case(os.path.join(work, "box"))

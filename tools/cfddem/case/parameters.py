@@ -42,6 +42,10 @@ CONVENTIONS = ("printed", "no-overlap", "bounded-wall", "dry-walls", "group-code
 VARIANTS = ("dry", "wet")
 
 
+# set-ups that run but are likely not what was meant: printed once, by `shell`
+WARNINGS = []
+
+
 class ParameterError(Exception):
     pass
 
@@ -255,20 +259,27 @@ def _consistency(p):
                                  f"normalStiffness {contact(p)[0]:g} N/m and these spheres) with "
                                  f"{tc / p[key]:.1f} steps; at least 10 are needed (20-50 usual): a "
                                  f"smaller step, or a softer normalStiffness")
-    # Lacey samples: blocks holding > 40 particles, at least 20 of them in the settled bed
+    # Lacey samples: blocks holding > 40 particles, at least 20 of them in the settled bed.
+    # A block of 40 on average leaves about half the blocks below 40 (and fewer once the bed
+    # expands): what is proposed holds 60 on average, and a block below that warns
     b = p["laceyBlock"]
     nblocks = math.floor(lx / b[0] + 1e-9) * math.floor(ly / b[1] + 1e-9) * math.floor(h_settled / b[2] + 1e-9)
     per_block = 0.6 * b[0] * b[1] * b[2] / vp
     if nblocks < 20 or per_block <= 40:
         # a block (s Ly s) over the bed's depth that would do, if any
         ok = [sz for sz in (k * 1e-4 for k in range(1, 2000))
-              if 0.6 * sz * sz * ly / vp > 40 and math.floor(lx / sz) * math.floor(h_settled / sz) >= 20]
+              if 0.6 * sz * sz * ly / vp >= 60 and math.floor(lx / sz) * math.floor(h_settled / sz) >= 20]
         fix = (f"use laceyBlock ({ok[0]:.3g} {ly:g} {ok[0]:.3g}) (blocks over the bed's depth)" if ok else
                "no block size does for this bed: use more particles or a wider bed")
         raise ParameterError(
             f"{E['laceyBlock'].where()}: ({b[0]:g} {b[1]:g} {b[2]:g}) gives about {nblocks} sample blocks of "
             f"{per_block:.0f} particles in the settled bed ({h_settled * 1e3:.1f} mm high); the Lacey index "
             f"needs at least 20 blocks of more than 40 particles: {fix}")
+    if per_block < 60:
+        WARNINGS.append(f"{E['laceyBlock'].where()}: ({b[0]:g} {b[1]:g} {b[2]:g}) holds about "
+                        f"{per_block:.0f} particles in the settled bed: blocks of fewer than 40 are left out "
+                        f"of the Lacey index, and when fewer than 20 blocks are left it is undefined; about "
+                        f"60 or more on average keeps it defined in an expanded bed")
 
 
 # ---------------------------------------------------------------------- the case files
@@ -632,6 +643,9 @@ def main(argv):
             return 1 if out else 0
         p = load(argv[2])
         if argv[1] == "shell":
+            # once per Allrun: its first reading of caseParameters
+            for w in WARNINGS:
+                print(f"Allrun: warning: {w}", file=sys.stderr)
             print(shell(p))
         else:
             generate(argv[2], p)
