@@ -357,6 +357,18 @@ def test_mismatch(work):
     with open(os.path.join(case, "caseParameters"), "a") as f:
         f.write("normalStiffness 3e5;\n")
     expect_error(case, env, "DEM step too coarse for normalStiffness", "'demTimeStep'", "steps; at least 10")
+    # a relative CFDDEM_ROOT, and a relative PATH entry holding cfddem, mean from where
+    # Allrun is called, not from its case folder
+    case = copy_case(os.path.join(work, "relative"))
+    path = os.pathsep.join(d for d in os.environ["PATH"].split(os.pathsep) if os.path.abspath(d or ".") != root)
+    bare = {k: v for k, v in os.environ.items() if k != "CFDDEM_ROOT"}
+    rel = os.path.relpath(root, work)
+    for what, extra in (("CFDDEM_ROOT", {"CFDDEM_ROOT": rel, "PATH": path}),
+                        ("PATH", {"PATH": rel + os.pathsep + path})):
+        q = subprocess.run([os.path.join("relative", "my-study", "Allrun"), "--help"], cwd=work,
+                           env=dict(bare, **extra), capture_output=True, text=True, timeout=60)
+        check(q.returncode == 0 and "Quickstart" in q.stdout,
+              "a relative %s (%s), Allrun called from another folder: the package is found" % (what, rel))
     # 5. too few Lacey samples for the bed
     case = copy_case(os.path.join(work, "lacey"))
     set_entry(os.path.join(case, "caseParameters"), "laceyBlock", "(0.016 0.008 0.016)")
