@@ -388,6 +388,24 @@ def test_mismatch(work):
     q = subprocess.run(param, capture_output=True, text=True)
     check(q.returncode == 0 and "'laceyBlock'" in q.stderr and "holds about 44 particles" in q.stderr,
           "a marginal laceyBlock (44 particles a block): runs, with a warning naming it")
+    # values in another unit are named by their own entry (not by a consequence elsewhere)
+    for key, value, needle in (("particleDiameter", "1", "more than half the bed's width"),
+                               ("particleDensity", "2.5", "lighter than any solid particle")):
+        case = copy_case(os.path.join(work, "unit-" + key))
+        set_entry(os.path.join(case, "caseParameters"), key, value)
+        expect_error(case, env, "%s %s (another unit)" % (key, value), "'%s'" % key, needle)
+    # a physicist's name for an entry: pointed to the entry
+    case = copy_case(os.path.join(work, "synonym"))
+    with open(os.path.join(case, "caseParameters"), "a") as f:
+        f.write("superficialVelocity 1.6;\n")
+    expect_error(case, env, "superficialVelocity for gasVelocity", "'superficialVelocity'", "did you mean 'gasVelocity'")
+    # the bed made taller without more cells: 16 mm cells in height run, with a warning
+    case = copy_case(os.path.join(work, "tall"))
+    set_entry(os.path.join(case, "caseParameters"), "bedSize", "(0.032 0.008 0.8)")
+    q = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
+                       capture_output=True, text=True)
+    check(q.returncode == 0 and "'cells'" in q.stderr and "16 particle diameters" in q.stderr,
+          "bedSize 0.8 m high with the 50 cells of 0.2 m: runs, with a warning naming cells")
     # 6. the solver's own check: a DEM box narrower than the mesh (a run folder edited by
     #    hand after Allrun: the settled bed of a 16 mm bed under the 32 mm mesh)
     case = copy_case(os.path.join(work, "box"))

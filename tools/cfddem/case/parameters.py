@@ -42,6 +42,15 @@ CONVENTIONS = ("printed", "no-overlap", "bounded-wall", "dry-walls", "group-code
 VARIANTS = ("dry", "wet")
 
 
+# names a physicist may write for an entry (the hint of an unknown entry)
+SYNONYMS = {"phi": "liquidContent", "liquidvolume": "liquidContent", "superficialvelocity": "gasVelocity",
+            "u0": "gasVelocity", "uin": "gasVelocity", "inletvelocity": "gasVelocity", "velocity": "gasVelocity",
+            "dp": "particleDiameter", "diameter": "particleDiameter", "rhop": "particleDensity",
+            "density": "particleDensity", "n": "nParticles", "numberofparticles": "nParticles",
+            "dt": "demTimeStep", "kn": "normalStiffness", "e": "restitution", "mu": "friction",
+            "endtime": "gasTime", "tend": "gasTime", "mesh": "cells", "domain": "bedSize"}
+
+
 # set-ups that run but are likely not what was meant: printed once, by `shell`
 WARNINGS = []
 
@@ -182,8 +191,10 @@ def load(case):
         if key not in SCHEMA:
             # the entry it resembles: the same letters in another case, else the closest
             # spelling (a letter missing, doubled or swapped)
-            close = [k for k in SCHEMA if k.lower() == key.lower()] or \
-                difflib.get_close_matches(key, list(SCHEMA), n=1, cutoff=0.8)
+            close = [k for k in SCHEMA if k.lower() == key.lower()]
+            if not close and key.lower() in SYNONYMS:
+                close = [SYNONYMS[key.lower()]]
+            close = close or difflib.get_close_matches(key, list(SCHEMA), n=1, cutoff=0.8)
             hint = f" (did you mean '{close[0]}'?)" if close else ""
             raise ParameterError(f"{e.where()}: unknown entry{hint}; known entries: {', '.join(SCHEMA)}")
         reader, check, what = SCHEMA[key]
@@ -222,6 +233,13 @@ def _consistency(p):
     lx, ly, lz = p["bedSize"]
     d, N = p["particleDiameter"], p["nParticles"]
     vp = math.pi * d ** 3 / 6
+    # a particle as large as the bed, or lighter than any solid: another unit (mm, g/cm3)?
+    if d > 0.5 * min(lx, ly):
+        raise ParameterError(f"{E['particleDiameter'].where()}: {d} m is more than half the bed's width "
+                             f"({min(lx, ly)} m, bedSize): in m (a diameter in mm?)")
+    if p["particleDensity"] < 50:
+        raise ParameterError(f"{E['particleDensity'].where()}: {p['particleDensity']} kg/m3 is lighter than "
+                             f"any solid particle (glass 2500, polymer 900-1400 kg/m3): in kg/m3 (g/cm3 given?)")
     # the settled bed (solid fraction about 0.6) must fit, and the insertion box (0.15) too
     h_settled = N * vp / (0.6 * lx * ly)
     h_insert = d / 2 + N * vp / 0.15 / (lx * ly)
@@ -238,6 +256,10 @@ def _consistency(p):
     if min(dx) * max(dx) * sorted(dx)[1] < vp:
         raise ParameterError(f"{E['cells'].where()}: cells of {dx[0]:.3g} x {dx[1]:.3g} x {dx[2]:.3g} m are "
                              f"smaller than one particle ({vp:.3g} m3)")
+    if dx[2] > 5 * d:
+        WARNINGS.append(f"{E['cells'].where()}: cells {dx[2] * 1e3:.3g} mm high, {dx[2] / d:.0f} particle "
+                        f"diameters: the bed's expansion and its bubbles are not resolved in height (cells "
+                        f"of 2-5 diameters are usual; bedSize changed without cells?)")
     # time steps and intervals
     ci, dt = p["couplingInterval"], p["demTimeStep"]
     cfd = dt * ci
