@@ -49,6 +49,14 @@ bed_check_time() {
         || bed_die "$1 $2: must be a time > 0 [s]"
 }
 
+# bed_check_cfd_steps <option> <time>: stop unless <time> is a whole number of CFD steps
+# (BED_DT x BED_CI, after every option is read), as caseParameters' gasTime must be
+bed_check_cfd_steps() {
+    "$BED_PY" -c "import sys; t, c = float(sys.argv[1]), float(sys.argv[2]); n = round(t / c); sys.exit(0 if n >= 1 and abs(n * c - t) <= 1e-9 * t else 1)" \
+        "$2" "$("$BED_PY" -c "print($BED_DT * $BED_CI)")" 2>/dev/null \
+        || bed_die "$1 $2: not a whole number of CFD steps of $("$BED_PY" -c "print('%g' % ($BED_DT * $BED_CI))") s (DEM dt $BED_DT s x couplingInterval $BED_CI)"
+}
+
 # bed_check_liquid <option> <value>...: stop unless each value is a liquid content in [0, 1)
 # (liquid volume per particle volume)
 bed_check_liquid() {

@@ -329,6 +329,7 @@ def test_mismatch(work):
     case = copy_case(os.path.join(work, "options"))
     for args, needle in ((["--gas-time", "abc"], "--gas-time abc: must be a time > 0"),
                          (["--gas-time", "-1"], "--gas-time -1: must be a time > 0"),
+                         (["--gas-time", "0.02505"], "--gas-time 0.02505: not a whole number of CFD steps of 0.0001 s"),
                          (["--phi", "1.5"], "--phi 1.5: must be a liquid content in [0, 1)"),
                          (["--only", "dry", "--convention", "nosuch"], "unknown bridge convention 'nosuch'")):
         p = allrun(case, env, "--short", *args, timeout=120)
