@@ -12,6 +12,7 @@ package found through PATH only; then set-up mistakes that must stop the run.
 """
 import glob
 import json
+import math
 import os
 import re
 import shutil
@@ -400,6 +401,20 @@ def test_mismatch(work):
     with open(os.path.join(case, "caseParameters"), "a") as f:
         f.write("superficialVelocity 1.6;\n")
     expect_error(case, env, "superficialVelocity for gasVelocity", "'superficialVelocity'", "did you mean 'gasVelocity'")
+    # a gas velocity in cm/s (160 for 1.6 m/s): above the terminal velocity, a warning naming
+    # it; the reference: casekit's own Di Felice force at eps = 1 against the buoyant weight
+    sys.path.insert(0, os.path.join(root, "tools"))
+    from cfddem.case import casekit as ck
+    mg = 2500 * math.pi * 1e-3 ** 3 / 6 * 9.81 * (1 - ck.RHO_F / 2500)
+    ut = ck.bisect(lambda v: ck.difelice_force(1.0, v, 5e-4) - mg, 1e-3, 50)
+    case = copy_case(os.path.join(work, "fast"))
+    set_entry(os.path.join(case, "caseParameters"), "gasVelocity", "160")
+    q = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
+                       capture_output=True, text=True)
+    m = re.search(r"terminal velocity \(([0-9.]+) m/s", q.stderr)
+    check(q.returncode == 0 and "'gasVelocity'" in q.stderr and m is not None and abs(float(m.group(1)) - ut) < 0.01,
+          "gasVelocity 160 (cm/s meant): a warning naming it, terminal velocity %s m/s (by hand %.3f)"
+          % (m.group(1) if m else "?", ut))
     # the bed made taller without more cells: 16 mm cells in height run, with a warning
     case = copy_case(os.path.join(work, "tall"))
     set_entry(os.path.join(case, "caseParameters"), "bedSize", "(0.032 0.008 0.8)")

@@ -228,6 +228,32 @@ def steps(p, key, dt=None):
     return n
 
 
+def _gas_properties(case):
+    """(rho [kg/m3], nu [m2/s]) of the case's constant/transportProperties, None if unreadable"""
+    try:
+        e = foamdict.read(os.path.join(case, "constant", "transportProperties"))
+        return tuple(float(e[k].value[-1]) for k in ("rho", "nu"))
+    except (foamdict.DictError, KeyError, ValueError, IndexError, TypeError):
+        return None
+
+
+def terminal_velocity(d, rho_p, rho, nu):
+    """the settling velocity of one sphere in the gas: buoyant weight = Di Felice's drag at
+    eps = 1, 0.5 rho u^2 pi d^2/4 (0.63 + 4.8/sqrt(Re))^2, solved by bisection"""
+    weight = math.pi / 6 * d ** 3 * (rho_p - rho) * 9.81
+
+    def excess(u):
+        re = max(u * d / nu, 1e-12)
+        return 0.5 * rho * u * u * math.pi / 4 * d * d * (0.63 + 4.8 / math.sqrt(re)) ** 2 - weight
+    lo, hi = 0.0, 1.0
+    while excess(hi) < 0 and hi < 1e4:
+        hi *= 2
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if excess(mid) < 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
 def _consistency(p):
     E = p["_entries"]
     lx, ly, lz = p["bedSize"]
@@ -240,6 +266,15 @@ def _consistency(p):
     if p["particleDensity"] < 50:
         raise ParameterError(f"{E['particleDensity'].where()}: {p['particleDensity']} kg/m3 is lighter than "
                              f"any solid particle (glass 2500, polymer 900-1400 kg/m3): in kg/m3 (g/cm3 given?)")
+    # a gas velocity above the particles' terminal velocity carries the bed away (cm/s given?)
+    gas = _gas_properties(os.path.dirname(os.path.abspath(p["_path"])))
+    if gas and p["gasVelocity"] > 0:
+        ut = terminal_velocity(d, p["particleDensity"], *gas)
+        if p["gasVelocity"] > ut:
+            WARNINGS.append(f"{E['gasVelocity'].where()}: {p['gasVelocity']:g} m/s is above the particles' "
+                            f"terminal velocity ({ut:.3g} m/s, a single sphere with Di Felice's drag in the "
+                            f"gas of constant/transportProperties): the gas carries the bed out of the column "
+                            f"(a velocity in cm/s?)")
     # the settled bed (solid fraction about 0.6) must fit, and the insertion box (0.15) too
     h_settled = N * vp / (0.6 * lx * ly)
     h_insert = d / 2 + N * vp / 0.15 / (lx * ly)
