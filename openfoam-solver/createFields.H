@@ -46,16 +46,9 @@ checkUnits(runTime.globalPath()/runTime.constant()/"g", g.dimensions(), dimAccel
 
 // purgeWrite 1 deletes the last complete checkpoint when the next time folder is written,
 // before its particles' restart is: a run stopped in between has nothing to continue from
-{
-    const label purge = runTime.controlDict().getOrDefault<label>("purgeWrite", 0);
-    if (purge == 1)
-    {
-        FatalIOErrorInFunction(runTime.controlDict())
-            << "Entry 'purgeWrite' is 1: with the particles' restart written after the gas"
-            << " fields, it must be 0 (keep all) or >= 2 (the previous checkpoint stays"
-            << " until the new one is complete)" << exit(FatalIOError);
-    }
-}
+cfdDem::checkedEntry<label>(runTime.controlDict(), "purgeWrite", 0, [](label n){ return n != 1; },
+    "0 (keep all) or >= 2: the particles' restart is written after the gas fields, and the"
+    " previous checkpoint must stay until the new one is complete");
 
 // Coupling: constant/couplingProperties (couplingModel, modelType)
 Info<< "Reading couplingProperties\n" << endl;
@@ -139,12 +132,7 @@ volScalarField Ksl
     IOobject("Ksl", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
-if (Ksl.dimensions() != dimDensity/dimTime)
-{
-    FatalErrorInFunction
-        << "Ksl in " << Ksl.objectPath() << " has dimensions " << Ksl.dimensions()
-        << "; expected [1 -3 -1 0 0 0 0] (kg/m3/s)" << exit(FatalError);
-}
+checkUnits(Ksl.objectPath(), Ksl.dimensions(), dimDensity/dimTime, "kg/m3/s");
 
 volVectorField Us
 (
