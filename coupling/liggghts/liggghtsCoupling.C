@@ -487,6 +487,14 @@ void Foam::cfdDem::liggghtsCoupling::locateParticles()
     reportLost(lost.size(), lost);
 }
 
+void Foam::cfdDem::liggghtsCoupling::particleChecks(const volVectorField& U)
+{
+    particleChecksDone_ = startupChecks(U);
+    if (particleChecksDone_) checkParticlesInMesh();
+    double rhoHi = 0;
+    dem_->densityRange(rhoParticle_, rhoHi);    // the guard's particle density
+}
+
 void Foam::cfdDem::liggghtsCoupling::checkParticlesInMesh() const
 {
     // particles of a new run inside the DEM box but outside a mesh that is not a box (a
@@ -746,10 +754,7 @@ void Foam::cfdDem::liggghtsCoupling::evolve
         startTime_ = mesh_.time().value() - dtCfd;
         exchange(U, p, voidfraction, Ksl, Us);     // forces for the first interval
         started_ = true;
-        particleChecksDone_ = startupChecks(U);
-        if (particleChecksDone_) checkParticlesInMesh();
-        double rhoHi = 0;
-        dem_->densityRange(rhoParticle_, rhoHi);
+        particleChecks(U);
         guardCheck(U, voidfraction, Ksl, Us, false);
     }
     else
@@ -768,14 +773,8 @@ void Foam::cfdDem::liggghtsCoupling::evolve
     time_.dem += seconds(t0, steadyClock::now());
 
     exchange(U, p, voidfraction, Ksl, Us);
-    if (!particleChecksDone_ && nParticles() > 0)
-    {
-        // particles inserted after the start: their checks (and the guard's density) now
-        particleChecksDone_ = startupChecks(U);
-        checkParticlesInMesh();
-        double rhoHi = 0;
-        dem_->densityRange(rhoParticle_, rhoHi);
-    }
+    // particles inserted after the start: their checks now
+    if (!particleChecksDone_ && nParticles() > 0) particleChecks(U);
     auto t1 = steadyClock::now();
     guardCheck(U, voidfraction, Ksl, Us, true);
     time_.guard += seconds(t1, steadyClock::now());

@@ -130,6 +130,9 @@ private:
     bool startupChecks(const volVectorField& U) const;
     // particles outside the mesh at their first coupling: a stop unless allowDemOutsideMesh
     void checkParticlesInMesh() const;
+    // both, and the guard's particle density: at the start, or at the first coupling with
+    // particles when a run starts with none (particleChecksDone_)
+    void particleChecks(const volVectorField& U);
     //- start-up: each rank's particle and cell counts (min / mean / max), to see the balance
     void balanceReport() const;
     void exchange
