@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <algorithm>
+#include <utility>
 #include <vector>
 #include <stdint.h>
 
@@ -103,22 +104,15 @@ namespace
         return dynamic_cast<S*>(table[name]);
     }
 
-    void registerOption(Settings &settings, const std::string &name, int &variable,
-                        const char *options[], int nOptions, int defaultValue)
+    // a keyword and the values it takes, each with its value of the model's variable
+    template<typename T>
+    void registerOption(Settings &settings, const std::string &name, T &variable,
+                        const std::vector<std::pair<const char*, T> > &options, T defaultValue)
     {
-        OptionSetting<int> *setting = keyword<OptionSetting<int> >(settings, name);
+        OptionSetting<T> *setting = keyword<OptionSetting<T> >(settings, name);
         if (!setting) return;
         if (setting->list().empty())
-            for (int i = 0; i < nOptions; ++i) setting->addOption(options[i], i);
-        setting->setDefault(defaultValue);
-        setting->registerTarget(variable);
-    }
-
-    void registerOnOff(Settings &settings, const std::string &name, bool &variable, bool defaultValue)
-    {
-        OptionSetting<bool> *setting = keyword<OptionSetting<bool> >(settings, name);
-        if (!setting) return;
-        if (setting->list().empty()) { setting->addOption("on", true); setting->addOption("off", false); }
+            for (size_t k = 0; k < options.size(); ++k) setting->addOption(options[k].first, options[k].second);
         setting->setDefault(defaultValue);
         setting->registerTarget(variable);
     }
@@ -233,18 +227,21 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
 
 void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
 {
-    static const char *scalings[] = { "seed", "original" };   // order of Mikami::VolumeScaling
-    registerOption(settings, "mikami_volume_scaling", scaling_, scalings, 2, Mikami::SEED);
-    registerOnOff(settings, "mikami_hysteresis", hysteresis_, true);
-    static const char *overlaps[] = { "hold", "none" };       // order of OVERLAP_*
-    registerOption(settings, "mikami_overlap", overlap_, overlaps, 2, OVERLAP_HOLD);
-    static const char *gaps[] = { "full", "half" };           // order of Mikami::GapConvention
-    registerOption(settings, "mikami_gap", gap_, gaps, 2, Mikami::FULL_GAP);
-    static const char *walls[] = { "seed", "bounded" };       // order of WALL_*
-    registerOption(settings, "mikami_wall", wallForm_, walls, 2, WALL_SEED);
+    typedef std::vector<std::pair<const char*, int> > Named;
+    typedef std::vector<std::pair<const char*, bool> > OnOff;
+    const OnOff onOff{{"on", true}, {"off", false}};
+    registerOption(settings, "mikami_volume_scaling", scaling_,
+                   Named{{"seed", Mikami::SEED}, {"original", Mikami::ORIGINAL}}, int(Mikami::SEED));
+    registerOption(settings, "mikami_hysteresis", hysteresis_, onOff, true);
+    registerOption(settings, "mikami_overlap", overlap_, Named{{"hold", OVERLAP_HOLD}, {"none", OVERLAP_NONE}},
+                   int(OVERLAP_HOLD));
+    registerOption(settings, "mikami_gap", gap_, Named{{"full", Mikami::FULL_GAP}, {"half", Mikami::HALF_GAP}},
+                   int(Mikami::FULL_GAP));
+    registerOption(settings, "mikami_wall", wallForm_, Named{{"seed", WALL_SEED}, {"bounded", WALL_BOUNDED}},
+                   int(WALL_SEED));
     // the pair style records the partners (and resets the walls' flags); a wall given
     // them is refused in postSettings
-    registerOnOff(settings, "mikami_partners", wantPartners_, false);
+    registerOption(settings, "mikami_partners", wantPartners_, onOff, false);
     registerNumber(settings, "mikami_partners_every", partnersEvery_, 1.0);
 }
 
