@@ -415,6 +415,13 @@ def test_mismatch(work):
     check(q.returncode == 0 and "'gasVelocity'" in q.stderr and m is not None and abs(float(m.group(1)) - ut) < 0.01,
           "gasVelocity 160 (cm/s meant): a warning naming it, terminal velocity %s m/s (by hand %.3f)"
           % (m.group(1) if m else "?", ut))
+    # gasTime in ms: runs (a long run may be meant), with a warning naming it and its steps
+    case = copy_case(os.path.join(work, "long"))
+    set_entry(os.path.join(case, "caseParameters"), "gasTime", "600")
+    q = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
+                       capture_output=True, text=True)
+    check(q.returncode == 0 and "'gasTime'" in q.stderr and "3e+08 DEM steps" in q.stderr,
+          "gasTime 600 (ms meant): a warning naming it, 600 / 2e-6 = 3e+08 DEM steps")
     # the bed made taller without more cells: 16 mm cells in height run, with a warning
     case = copy_case(os.path.join(work, "tall"))
     set_entry(os.path.join(case, "caseParameters"), "bedSize", "(0.032 0.008 0.8)")
@@ -430,8 +437,21 @@ def test_mismatch(work):
     set_entry(cp, "cells", "(4 2 50)")
     set_entry(cp, "nParticles", "2500")
     set_entry(cp, "laceyBlock", "(0.004 0.008 0.003)")
+    # ... in a folder holding an earlier wet run's report (its figures and summary)
+    os.makedirs(os.path.join(case, "results"))
+    earlier = ("snapshots-wet.png", "agglomerates-wet.png", "agglomerates.png", "bridges.png", "summary.json")
+    for f in earlier:
+        with open(os.path.join(case, "results", f), "w") as g:
+            g.write("an earlier wet run's report\n")
     p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "dry")
     check(p.returncode == 0, "a 16 mm bed runs")
+    res = sorted(os.listdir(os.path.join(case, "results")))
+    stale = [f for f in res if open(os.path.join(case, "results", f), "rb").read() == b"an earlier wet run's report\n"]
+    with open(os.path.join(case, "results", "summary.json")) as f:
+        labels = sorted(json.load(f))
+    check(not stale and not {"snapshots-wet.png", "agglomerates-wet.png", "agglomerates.png"} & set(res)
+          and "snapshots-dry.png" in res and labels == ["dry"] and "removed the earlier report" in p.stdout,
+          "a dry-only run's report replaces the earlier wet one's in results/ (now: %s, summary of %s)" % (res, labels))
     run = os.path.join(case, "run", "dry")
     for f in glob.glob(os.path.join(run, "[1-9]*")) + glob.glob(os.path.join(run, "0.*")):
         shutil.rmtree(f)

@@ -297,6 +297,12 @@ def _consistency(p):
                         f"of 2-5 diameters are usual; bedSize changed without cells?)")
     # time steps and intervals
     ci, dt = p["couplingInterval"], p["demTimeStep"]
+    # a bed settles in a fraction of a second and mixes in seconds: a minute or more of
+    # either is a time in another unit (ms?) or a run of weeks
+    for key, step in (("settleTime", p["settleTimeStep"]), ("gasTime", dt)):
+        if p[key] > 60:
+            WARNINGS.append(f"{E[key].where()}: {p[key]:g} s is {p[key] / step:.3g} DEM steps (a bed settles "
+                            f"in a fraction of a second and mixes in seconds): in s (a time in ms?)")
     cfd = dt * ci
     for key in ("dumpInterval", "vtkInterval"):
         steps(p, key)

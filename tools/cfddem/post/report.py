@@ -9,6 +9,7 @@ The mixing time is the first time after which the Lacey index M stays above 0.8
 ("not reached" otherwise).  A summary is written to OUT/summary.json.
 """
 import argparse
+import glob
 import json
 import math
 import os
@@ -19,6 +20,21 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspa
 from cfddem.post import plots                         # noqa: E402
 from cfddem.post.dumps import read_dump, dump_files   # noqa: E402
 from cfddem.post import agglomerates as agg            # noqa: E402
+
+
+# what a report writes into OUT (the per-run figures name their run)
+REPORT_FILES = ("summary.json", "time-series.png", "bridges.png", "agglomerates.png",
+                "snapshots-*.png", "agglomerates-*.png", "agglomerate-sizes-*.png")
+
+
+def clear_earlier_report(out):
+    """a report of other runs (a wet run before a dry-only one) would leave its figures
+    beside this one's: they go, the runs' own data (particles.csv, dumps) stay"""
+    gone = sorted({f for pat in REPORT_FILES for f in glob.glob(os.path.join(out, pat))})
+    for f in gone:
+        os.remove(f)
+    if gone:
+        print("report: removed the earlier report in %s (%d files); the runs' data are untouched" % (out, len(gone)))
 
 
 def mixing_time(t, M, threshold=0.8):
@@ -75,6 +91,7 @@ def main(argv=None):
             return 2
         data.append((label, case, d))
     os.makedirs(a.out, exist_ok=True)
+    clear_earlier_report(a.out)
 
     runs, summary = [], {}
     for label, case, d in data:
