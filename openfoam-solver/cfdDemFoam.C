@@ -23,6 +23,9 @@ Description
 #include "IFstream.H"
 #include "couplingModel.H"
 #include "checkedEntry.H"
+#include "firstOverRanks.H"
+#include "OStringStream.H"
+#include <fstream>
 #include "profiling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -41,6 +44,7 @@ int main(int argc, char *argv[])
     #include "checkControlDict.H"
     #include "createTime.H"
     #include "createMesh.H"
+    #include "checkDecomposition.H"
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"

@@ -18,18 +18,21 @@
             ++nBad;
         }
     }
-    if (returnReduce(nBad, sumOp<label>()))
+    const label nBadAll = returnReduce(nBad, sumOp<label>());
+    if (nBadAll)
     {
+        OStringStream cell;
         if (firstBad >= 0)
         {
-            Pout<< "cell " << firstBad << ": voidfraction "
-                << voidfraction[firstBad] << ", Ksl " << Ksl[firstBad]
-                << ", Us " << Us[firstBad] << endl;
+            if (Pstream::parRun()) cell << "processor " << Pstream::myProcNo() << ", ";
+            cell << "cell " << firstBad << ": voidfraction " << voidfraction[firstBad]
+                << ", Ksl " << Ksl[firstBad] << ", Us " << Us[firstBad];
         }
         FatalErrorInFunction
             << "couplingModel " << coupling->type() << " returned "
-            << returnReduce(nBad, sumOp<label>()) << " cells with voidfraction"
+            << nBadAll << " cells with voidfraction"
             << " outside (0, 1], negative Ksl or non-finite values at time "
-            << runTime.timeName() << exit(FatalError);
+            << runTime.timeName() << " (the first: " << cfdDem::firstOverRanks(cell.str()).c_str() << ")"
+            << exit(FatalError);
     }
 }

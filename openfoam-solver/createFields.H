@@ -118,12 +118,14 @@ checkUnits(voidfraction.objectPath(), voidfraction.dimensions(), dimless, "a vol
             }
         }
     }
-    if (returnReduce(!where.empty(), orOp<bool>()))
+    const string first = cfdDem::firstOverRanks
+    (
+        where.empty() ? string::null : string(voidfraction.objectPath() + ": " + where + " has " + Foam::name(value))
+    );
+    if (!first.empty())
     {
-        if (!where.empty()) Pout<< voidfraction.objectPath() << ": " << where << " has " << value << endl;
         FatalErrorInFunction
-            << voidfraction.objectPath() << " has values outside (0, 1] (the first is printed"
-            << " above); the gas volume fraction must be in (0, 1]" << exit(FatalError);
+            << first.c_str() << " (values outside (0, 1]): the gas volume fraction must be in (0, 1]" << exit(FatalError);
     }
 }
 

@@ -289,6 +289,26 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
         MPI_Init(nullptr, nullptr);
         ownsMpi_ = true;
     }
+    if (ownsMpi_)
+    {
+        // a serial OpenFOAM under mpirun (-parallel forgotten): every rank would be a whole
+        // gas solver writing the same case folder, while LIGGGHTS split the particles
+        int worldRanks = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &worldRanks);
+        if (worldRanks > 1)
+        {
+            MPI_Finalize();
+            ownsMpi_ = false;
+            throw launchError
+            (
+                "the solver runs serially on each of " + std::to_string(worldRanks) + " MPI ranks"
+                " (mpirun without -parallel): each would solve the whole gas in the same case"
+                " folder and write over the others' time folders. Run in parallel with"
+                " `mpirun -np " + std::to_string(worldRanks) + " cfdDemFoam -parallel` (after"
+                " decomposePar), or serially without mpirun"
+            );
+        }
+    }
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
 
     // LIGGGHTS starts its log afresh: the log of an earlier run in this folder (a run

@@ -16,6 +16,7 @@
 #define cfdDem_demEngine_h
 
 #include <mpi.h>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ namespace LAMMPS_NS { class LAMMPS; class Fix; }
 
 namespace cfdDemLiggghts
 {
+
+// the job was started wrongly (not a fault of the DEM script)
+struct launchError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
 
 class demEngine
 {

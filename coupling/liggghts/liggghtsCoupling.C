@@ -206,6 +206,10 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
             )
         );
     }
+    catch (const ::cfdDemLiggghts::launchError& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
     catch (const std::exception& e)
     {
         FatalIOErrorInFunction(dict)

@@ -62,3 +62,8 @@ cfddem_add_test(reliability_emptied_serial LABEL reliability TIMEOUT 240
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/emptied.py serial)
 cfddem_add_test(reliability_emptied_np2 LABEL reliability TIMEOUT 240 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/emptied.py np2)
+# a decomposed case run the wrong way (mpirun without -parallel, continued serially, in
+# parallel after a serial run went on, processor*/ of an older mesh): refused at start,
+# exit 1, what the case holds kept
+cfddem_add_test(reliability_parallel_misuse LABEL reliability TIMEOUT 300 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/parallel_misuse.py)

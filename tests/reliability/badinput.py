@@ -347,6 +347,9 @@ def np2():
         # processor1's copy of a field is broken: only rank 1 reads it
         ("processor1/0/U unreadable (rank 1 only)", sub("processor1/0/U", "internalField", "internalField nonuniform List<vector> 3(", 1),
          r"\[1\].*(FATAL|ERROR).*processor1/0/U|processor1/0/U.*FATAL"),
+        # ... and out of range: the message names the rank's own file, not processor0's
+        ("processor1/0/voidfraction above 1 (rank 1 only)", sub("processor1/0/voidfraction", "internalField   uniform 1;", "internalField   uniform 1.5;"),
+         r"FATAL ERROR.*processor1/0/voidfraction: cell 0 has 1.5 \(values outside \(0, 1\]\)"),
         ("processor1/0/Ksl with wrong dimensions (rank 1 only)", sub("processor1/0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"),
          r"expected \[1 -3 -1 0 0 0 0\]"),
         # one particle (on rank 1: z > 10 mm) at 500 m/s: particle CFL 10, the guard stops all ranks
@@ -367,9 +370,11 @@ def np2():
     for name, mutate, rx in rows:
         case = os.path.join(work, re.sub(r"\W+", "-", name))
         shutil.copytree(base, case, ignore=shutil.ignore_patterns("log.*"))
-        for d in ("processor0", "processor1"):
+        # a fresh start: the base run's time folders go (the gas ones in processor*/, the
+        # particles' checkpoint in the case's own)
+        for d in ("processor0", "processor1", ""):
             for t in os.listdir(f"{case}/{d}"):
-                if t not in ("0", "constant"):
+                if re.fullmatch(r"[0-9.e+-]+", t) and t != "0":
                     shutil.rmtree(f"{case}/{d}/{t}")
         mutate(case)
         rc, out, sec = run_solver(case, np=2, timeout=limit + 30)
