@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Continuing a killed run of a shipped case: cases/quickstart (its dry bed, --short settling,
-0.04 s of gas, a checkpoint every 0.004 s at writePrecision 17) is killed with SIGKILL - the
+0.04 s of gas, a checkpoint every 0.004 s at its own writePrecision 17) is killed with SIGKILL - the
 whole job: Allrun, monitor and solver - at random moments after checkpoints, three times or
 more, one of them while a checkpoint is being written, and continued each time with
 `./Allrun --continue`.  The end state must be the uninterrupted run's bit for bit: the gas
@@ -44,19 +44,21 @@ random.seed(int(os.environ.get("CFDDEM_TEST_SEED", "20261215")))
 
 
 def make(name):
-    """a copy of the shipped quickstart case, checkpoints every 0.004 s with every digit"""
+    """a copy of the shipped quickstart case, checkpoints every 0.004 s"""
     c = os.path.join(work, name)
     shutil.rmtree(c, ignore_errors=True)
     shutil.copytree(f"{ROOT}/cases/quickstart", c, ignore=shutil.ignore_patterns("run", "results"))
     # the checkpoint interval is a study parameter (caseParameters: Allrun writes controlDict's)
     cp = open(f"{c}/caseParameters").read()
     cp, n1 = re.subn(r"(?m)^writeInterval\s+[^;]+;", f"writeInterval   {WRITE};", cp)
-    cd = open(f"{c}/system/controlDict").read()
-    cd, n2 = re.subn(r"(?m)^writePrecision\s+\d+;", "writePrecision  17;", cd)
-    if n1 != 1 or n2 != 1:
-        raise SystemExit(f"{c}: no writeInterval (caseParameters) / writePrecision (system/controlDict) entry to set")
+    if n1 != 1:
+        raise SystemExit(f"{c}: no writeInterval entry (caseParameters) to set")
     open(f"{c}/caseParameters", "w").write(cp)
-    open(f"{c}/system/controlDict", "w").write(cd)
+    # the shipped case's own precision (every digit): what a user's continued run gets
+    cd = open(f"{c}/system/controlDict").read()
+    if not re.search(r"(?m)^writePrecision\s+17;", cd):
+        raise SystemExit(f"{c}/system/controlDict: writePrecision is not 17: a continued run would start from "
+                         f"rounded gas fields and could not equal the uninterrupted one")
     return c
 
 
