@@ -89,6 +89,38 @@ if len(rows) == 2:
     h = np.percentile(xyz[:, 2], 99) + 0.0005
     check("bed height (99th percentile + R = %.5f m)" % h,
           abs(float(rows[0]["bed_height"]) - h) < 1e-6, rows[0]["bed_height"])
+# a continued run's monitor (--resume-step) keeps the rows up to the checkpoint: read back
+# from particles.csv at 6 digits, their times must still join the same pressure samples as
+# the uninterrupted run's (settling 0.1 s, DEM dt 2e-6 s: the dump at 0.1 + 2500 dt and the
+# sample at gas time 0.005 are both 0.10500000000000001, the CSV holds 0.105)
+cont = os.path.join(work, "monitor_continued")
+cpost = os.path.join(cont, "DEM", "post")
+os.makedirs(cpost, exist_ok=True)
+for f in os.listdir(cpost):
+    os.remove(os.path.join(cpost, f))
+for step in (0, 2500, 5000):
+    write_dump(step, mix, os.path.join(cpost, "dump%d.liggghts" % step))
+cdir = os.path.join(cont, "postProcessing", "inletPressure", "0")
+os.makedirs(cdir, exist_ok=True)
+with open(os.path.join(cdir, "surfaceFieldValue.dat"), "w") as f:
+    f.write("# Time  areaAverage(p)\n")
+    for k in range(1, 101):
+        f.write("%g %g\n" % (k * 1e-4, 400.0 if k < 50 else 900.0 if k == 50 else 520.0))
+ccmd = [sys.executable, os.path.join(root, "tools", "cfddem", "post", "monitor.py"), cont,
+        "--t-start", "0.1", "--dt", "2e-6", "--t-end", "0.11", "--block", "0.008", "0.008", "0.008",
+        "--box", "0", str(Lx), "0", str(Ly), "0", "0.04", "--t-gas", "0.1", "--rho-gas", "1.2", "--gas-column", "0.1"]
+q1 = subprocess.run(ccmd, capture_output=True, text=True)
+straight = open(os.path.join(cont, "postProcessing", "particles.csv")).read()
+q2 = subprocess.run(ccmd + ["--resume-step", "2500"], capture_output=True, text=True)
+continued = open(os.path.join(cont, "postProcessing", "particles.csv")).read()
+dp = [row.split(",")[7] for row in straight.splitlines()[1:]]
+check("continued monitor: particles.csv byte for byte the uninterrupted one's (dP %s)" % dp,
+      q1.returncode == 0 and q2.returncode == 0 and continued == straight and len(dp) == 3,
+      "same" if continued == straight else "\n" + straight + "against\n" + continued)
+# (0.1, 0.105]: samples 1..50, 49 at 400 and the one at 0.005 at 900
+dp_ref = 1.2 * (49 * 400.0 + 900.0) / 50 - 1.2 * 9.81 * 0.1
+check("... its dP at 0.105 holds the sample at 0.005 (hand value %.3f Pa)" % dp_ref,
+      len(dp) == 3 and abs(float(dp[1]) - dp_ref) < 1e-3, dp[1] if len(dp) == 3 else dp)
 # the report: mixing time rule (hand values), PNGs and summary written
 sys.path.insert(0, os.path.join(root, "tools"))
 from cfddem.post.report import mixing_time  # noqa: E402
