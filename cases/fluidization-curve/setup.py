@@ -16,7 +16,7 @@ import os
 import shutil
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT") or os.path.join(here, "..", ".."), "tools"))
 from cfddem.case import casekit as ck
 
 BED = dict(N=1000, Lx=0.008, Ly=0.008, H=0.1)

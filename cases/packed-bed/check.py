@@ -3,7 +3,7 @@
 import os
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT") or os.path.join(here, "..", ".."), "tools"))
 from cfddem.case import casekit as ck
 
 case = os.path.join(here, "bed")

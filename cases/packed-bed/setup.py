@@ -5,7 +5,7 @@ enters at superficial velocities 0.1, 0.2, 0.3 m/s.   usage: setup.py [--short]"
 import os
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT") or os.path.join(here, "..", ".."), "tools"))
 from cfddem.case import casekit as ck
 
 short = "--short" in sys.argv

@@ -12,7 +12,7 @@ usage: setup.py [--short]      (--short: the test's shorter runs)
 import math
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "tools"))
 from cfddem.case import casekit as ck
 
 short = "--short" in sys.argv
