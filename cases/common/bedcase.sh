@@ -440,6 +440,14 @@ bed_continue_check() {
     local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs rc=0 skip='^$'
     [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
     [ -f "$run/DEM/run-parameters.liggghts" ] || bed_die "--continue: $run has no DEM/run-parameters.liggghts: not a run folder made by Allrun"
+    # a new end must lie after the checkpoint: before it the run would do nothing and record
+    # the new end as its gas time
+    if [ -n "${6:-}" ]; then
+        local tcp
+        read -r tcp _ <<<"$(bed_checkpoint "$run")"
+        "$BED_PY" -c "import sys; sys.exit(0 if float(sys.argv[1]) > float(sys.argv[2]) * (1 + 1e-9) else 1)" "$6" "${tcp:-0}" \
+            || bed_die "--continue to $6 s of gas: $run is at its checkpoint of $tcp s already; a continued run must end later (a longer time, or none: it ends where it was to end)"
+    fi
     ci=${BED_CI:-$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$case/constant/couplingProperties")}
     # a dry contact reads no bridge keywords: those lines do not make the run
     [ "$contact" != contact.liggghts ] || skip='^variable *(mikami|liquidByWeight)'

@@ -192,6 +192,10 @@ def run_safety(case, env, run):
     with open(cp) as f:
         original = f.read()
     before = sorted(os.listdir(run))
+    # a continue to a time before the run's checkpoint (0.02 s, its end)
+    p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "wet", "--continue")
+    check(p.returncode == 1 and "is at its checkpoint of 0.02 s already" in p.stderr and sorted(os.listdir(run)) == before,
+          "--continue --gas-time 0.01 of a run at 0.02 s: refused, naming the checkpoint; the run folder as it was")
     set_entry(cp, "gasVelocity", "1.4")
     p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
     out = p.stdout + p.stderr
@@ -341,6 +345,26 @@ def test_mismatch(work):
         p = allrun(case, env, opt, timeout=60)
         check(p.returncode == 0 and "--gas-time T" in p.stdout and "[case]" not in p.stdout,
               "./Allrun %s: the usage, exit 0, nothing read or written" % opt)
+    # the validation cases, copied out of the repository: --help and a misspelt option
+    # before their Allclean, an earlier run's output kept
+    for name, out_dir, opts in (("packed-bed", "bed", "--short"), ("single-sphere", "hover", "--short"),
+                                ("fluidization-curve", "A", "--np2")):
+        vc = os.path.join(work, "validation", name)
+        shutil.copytree(os.path.join(root, "cases", name), vc, ignore=shutil.ignore_patterns("results"))
+        os.makedirs(os.path.join(vc, out_dir))
+        marker = os.path.join(vc, out_dir, "earlier-run")
+        open(marker, "w").close()
+        h = allrun(vc, env, "--help", timeout=60)
+        b = allrun(vc, env, "--shrot", timeout=60)
+        check(h.returncode == 0 and "./Allrun [" in h.stdout and opts in h.stdout
+              and b.returncode == 1 and "unknown argument '--shrot'" in b.stderr and os.path.exists(marker),
+              "%s/Allrun --help: its usage (%s); --shrot: refused, exit %d; the earlier %s/ kept"
+              % (name, opts, b.returncode, out_dir))
+    wet = os.path.join(work, "wet-case")
+    shutil.copytree(os.path.join(root, "cases", "fluidized-bed-wet"), wet, ignore=shutil.ignore_patterns("run", "results"))
+    p = allrun(wet, env, "--phi", "1e-3 0.001", "--end", "0.0002", timeout=120)
+    check(p.returncode == 1 and "a liquid content given twice" in p.stderr and "[settle]" not in p.stdout,
+          "fluidized-bed-wet --phi '1e-3 0.001': refused before settling (two runs in one folder)")
     p = subprocess.run([os.path.join(root, "cfddem"), "run", "no-such-case"], env=env, capture_output=True,
                        text=True, timeout=60)
     check(p.returncode == 2 and "'no-such-case' is not a case" in p.stderr and "quickstart" in p.stderr
