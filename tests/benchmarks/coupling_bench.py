@@ -31,9 +31,15 @@ sys.path.insert(0, os.path.join(root, "tools"))
 from cfddem.case import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
-steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
-repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-nps = [int(p) for p in (sys.argv[3] if len(sys.argv) > 3 else "1,2").split(",")]
+if any(a in ("-h", "--help") for a in sys.argv[1:]):
+    print(__doc__)
+    sys.exit(0)
+try:
+    steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
+    repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
+    nps = [int(p) for p in (sys.argv[3] if len(sys.argv) > 3 else "1,2").split(",")]
+except ValueError as e:
+    sys.exit("%s: %s (%s)" % (os.path.basename(__file__), e, next(l for l in __doc__.splitlines() if l.startswith("usage:"))))
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
 shutil.rmtree(work, ignore_errors=True)

@@ -33,8 +33,14 @@ sys.path.insert(0, os.path.join(root, "tools"))
 from cfddem.case import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
-plot_only = len(sys.argv) > 1 and sys.argv[1] == "--plot"
-nps = [] if plot_only else [int(p) for p in (sys.argv[1] if len(sys.argv) > 1 else "1,2,4,8").split(",")]
+if any(a in ("-h", "--help") for a in sys.argv[1:]):
+    print(__doc__)
+    sys.exit(0)
+try:
+    plot_only = len(sys.argv) > 1 and sys.argv[1] == "--plot"
+    nps = [] if plot_only else [int(p) for p in (sys.argv[1] if len(sys.argv) > 1 else "1,2,4,8").split(",")]
+except ValueError as e:
+    sys.exit("%s: %s (%s)" % (os.path.basename(__file__), e, next(l for l in __doc__.splitlines() if l.startswith("usage:"))))
 work = os.path.join(build, "bench-scaling")
 if not plot_only:
     shutil.rmtree(work, ignore_errors=True)

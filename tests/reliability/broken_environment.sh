@@ -29,5 +29,23 @@ expect "unknown driver command" "unknown command 'frobnicate'" "$repo/cfddem" fr
 expect "missing case" "'no-such-case' is not a case: no executable Allrun.*the shipped cases: .*quickstart" \
     "$repo/cfddem" run no-such-case
 expect "missing benchmark" "no benchmark 'no-such' \(plugin, solver" "$repo/cfddem" bench no-such
+expect "benchmark named by a path" "no benchmark '\.\./benchmarks/plugin'" "$repo/cfddem" bench ../benchmarks/plugin
+expect "benchmark argument not a number" "coupling_bench.py: invalid literal.*'abc' \(usage: coupling_bench.py" \
+    /usr/bin/python3 "$repo/tests/benchmarks/coupling_bench.py" abc
+# a usage is printed with exit 0, before (and without) the set-up
+expect_usage() { # name, expected-regex, command...
+    local name=$1 rx=$2; shift 2
+    local out rc
+    out=$("$@" 2>&1); rc=$?
+    if [ $rc -eq 0 ] && grep -qE "$rx" <<<"$out" && ! grep -q "\[setup\]" <<<"$out"; then
+        echo "ok   $name"; passed=$((passed+1))
+    else
+        echo "FAIL $name: exit $rc, expected exit 0, /$rx/ and no set-up; got:"; echo "${out: -600}"
+        fails=$((fails+1))
+    fi
+}
+expect_usage "benchmark --help" "usage: coupling_bench.py" "$repo/cfddem" bench coupling --help
+expect_usage "scaling benchmark --help" "usage: scaling_bench.py" "$repo/cfddem" bench scaling --help
+expect_usage "validation case --help" "\./Allrun \[--short\] \[--help\]" "$repo/cfddem" run packed-bed --help
 echo "$passed passed, $fails failed"
 [ $fails -eq 0 ]
