@@ -43,6 +43,13 @@ bed_help() {
     esac
 }
 
+# bed_check_modes: --report only post-processes the runs there are: it runs, prepares and
+# continues nothing (--prepare --continue makes the run folders ready to go on by hand)
+bed_check_modes() {
+    [ "${BED_REPORT:-0}" != 1 ] || [ "${BED_PREPARE:-0}${BED_CONTINUE:-0}" = 00 ] \
+        || bed_die "--report with $([ "${BED_PREPARE:-0}" = 1 ] && echo --prepare || echo --continue): --report only post-processes the dumps of run/, it neither prepares nor runs: give it alone (with --only)"
+}
+
 # bed_check_time <option> <value>: stop unless <value> is a time > 0 [s]
 bed_check_time() {
     "$BED_PY" -c "import math, sys; t = float(sys.argv[1]); sys.exit(0 if math.isfinite(t) and t > 0 else 1)" "$2" 2>/dev/null \

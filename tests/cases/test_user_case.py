@@ -336,7 +336,9 @@ def test_mismatch(work):
                          (["--gas-time", "-1"], "--gas-time -1: must be a time > 0"),
                          (["--gas-time", "0.02505"], "--gas-time 0.02505: not a whole number of CFD steps of 0.0001 s"),
                          (["--phi", "1.5"], "--phi 1.5: must be a liquid content in [0, 1)"),
-                         (["--only", "dry", "--convention", "nosuch"], "unknown bridge convention 'nosuch'")):
+                         (["--only", "dry", "--convention", "nosuch"], "unknown bridge convention 'nosuch'"),
+                         (["--report", "--prepare"], "--report with --prepare"),
+                         (["--report", "--continue"], "--report with --continue")):
         p = allrun(case, env, "--short", *args, timeout=120)
         out = p.stdout + p.stderr
         check(p.returncode != 0 and needle in out and "[settle]" not in out,
