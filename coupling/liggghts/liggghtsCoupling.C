@@ -387,7 +387,8 @@ bool Foam::cfdDem::liggghtsCoupling::checkStartTime
             << " without particles). Starting there would restart the particles from the DEM script's"
             << " initial state under the gas of time " << t << ". Continue from the last complete"
             << " checkpoint (" << (complete.size() ? word(complete.last().name()) : word("none: start from 0"))
-            << ") after moving " << t << "/ aside, or start from 0"
+            << ") after moving " << (Pstream::parRun() ? "processor*/" + t + "/ (and " + t + "/)" : t + "/")
+            << " aside, or start from 0"
             << " (the cases' Allrun --continue does this)"
             << exit(FatalIOError);
     }
