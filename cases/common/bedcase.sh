@@ -517,8 +517,8 @@ bed_run() {
     else
         (cd "$run" && exec "${solver[@]}" > log.cfdDemFoam 2>&1) &
     fi
-    local pid=$!
-    bed_monitor "$run" "$label" "$tend" "$pid" "$resume" || true
+    local pid=$! mon=0
+    bed_monitor "$run" "$label" "$tend" "$pid" "$resume" || mon=$?
     local rc=0
     wait "$pid" || rc=$?
     local prev
@@ -532,6 +532,11 @@ bed_run() {
         # completed with a checkpoint of its own: the earlier run is no longer needed
         rm -rf "$prev"; rmdir "$(dirname "$prev")" 2>/dev/null || true
         echo "[$label] completed: the earlier run kept in $prev is removed"
+    fi
+    if [ $rc -eq 0 ] && [ $mon -ne 0 ]; then
+        # the run is whole, its time series is not: not a success
+        echo "[$label] the run completed, but its monitor stopped with exit $mon (see above): $run/postProcessing/particles.csv may lack rows; the dumps in $run/DEM/post/ are whole (the quickstart's ./Allrun --report makes the file again from them)" >&2
+        rc=1
     fi
     return $rc
 }

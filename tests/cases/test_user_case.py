@@ -347,6 +347,19 @@ def test_mismatch(work):
         p = allrun(case, env, opt, timeout=60)
         check(p.returncode == 0 and "--gas-time T" in p.stdout and "[case]" not in p.stdout,
               "./Allrun %s: the usage, exit 0, nothing read or written" % opt)
+    # a run that completes while its monitor fails (a truncated dump, say): Allrun's run
+    # step must not report success (the monitor's status was dropped)
+    fake = os.path.join(work, "fake-bin")
+    os.makedirs(fake)
+    with open(os.path.join(fake, "cfdDemFoam"), "w") as f:
+        f.write("#!/bin/sh\nexit 0\n")
+    os.chmod(os.path.join(fake, "cfdDemFoam"), 0o755)
+    os.makedirs(os.path.join(work, "fake-run"))
+    q = subprocess.run(["bash", "-c", '. "$CFDDEM_ROOT/cases/common/bedcase.sh"; bed_monitor() { return 3; }; '
+                        'PATH="$0:$PATH" bed_run "$1" dry 1.0; echo "status $?"', fake, os.path.join(work, "fake-run")],
+                       capture_output=True, text=True, env=dict(os.environ, CFDDEM_ROOT=root))
+    check("status 1" in q.stdout and "its monitor stopped with exit 3" in q.stderr,
+          "a completed run whose monitor failed: bed_run returns 1, naming the monitor (%s)" % q.stdout.strip())
     # the validation cases, copied out of the repository: --help and a misspelt option
     # before their Allclean, an earlier run's output kept
     for name, out_dir, opts in (("packed-bed", "bed", "--short"), ("single-sphere", "hover", "--short"),
