@@ -27,3 +27,7 @@ cfddem_add_test(cases_layering LABEL cases TIMEOUT 60
 # time-averaged particle density at the cell period above 0.03 (measured 0.012; cell values 0.098)
 cfddem_add_test(cases_face_layering LABEL coupling cases TIMEOUT 1500
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_face_layering.py)
+# cfddem sample along a line on meshes whose cells are known by index: the mid-depth row,
+# the mean of the two rows on an even depth, and a line inside one cell refused
+cfddem_add_test(cases_sample_lines LABEL cases TIMEOUT 120
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_sample_lines.py)

@@ -5,6 +5,7 @@ usage: sample_lines.py <case> [--time T|latest] [--height Z ...] [--line NAME X0
                        [--fields F ...] [--plot PNG]        (also: cfddem sample ...)
 
   --height Z   a horizontal line across the bed's width (x) at height Z [m], at mid-depth
+               (on a face between two rows of cells: the mean of those two rows)
   --line       any straight line, named NAME
   --fields     default: solidFractionMean particleVelocityMean particleFractionMean
                (the coupling's time averages); any volScalarField/volVectorField of the time
@@ -58,7 +59,22 @@ def mesh_bounds(case):
         die(f"{path}: cannot read the points (binary? set writeFormat ascii and run blockMesh again)")
     lo = tuple(min(p[d] for p in pts) for d in range(3))
     hi = tuple(max(p[d] for p in pts) for d in range(3))
-    return lo, hi
+    tol = 1e-9 * max(h - l for h, l in zip(hi, lo))
+    ys = sorted({round(p[1] / tol) * tol for p in pts})
+    return lo, hi, ys
+
+
+def mid_depth_rows(lo, hi, ys):
+    """y of the cell row(s) a --height line samples: mid-depth, or, when mid-depth is a
+    face between two rows of cells (an even number across the depth), the centres of those
+    two rows, whose values are averaged"""
+    ym = 0.5 * (lo[1] + hi[1])
+    tol = 1e-6 * (hi[1] - lo[1])
+    if not any(abs(y - ym) < tol for y in ys):
+        return [ym]
+    below = max(y for y in ys if y < ym - tol)
+    above = min(y for y in ys if y > ym + tol)
+    return [0.5 * (below + ym), 0.5 * (ym + above)]
 
 
 def main(argv=None):
@@ -109,24 +125,30 @@ def main(argv=None):
         else:
             die(f"{case}/{t}/{f}: class {cls}, not a volScalarField or volVectorField")
 
-    lo, hi = mesh_bounds(case)
-    lines = []
+    lo, hi, ys = mesh_bounds(case)
+    lines = []          # (name, [(set name, start, end), ...]: the parts averaged), y written
     for z in a.height:
         if not lo[2] <= z <= hi[2]:
             die(f"--height {z}: outside the mesh (z from {lo[2]:g} to {hi[2]:g} m)")
-        ym = 0.5 * (lo[1] + hi[1])
-        lines.append((f"z{z * 1000:g}mm", (lo[0], ym, z), (hi[0], ym, z)))
+        name = f"z{z * 1000:g}mm"
+        rows_y = mid_depth_rows(lo, hi, ys)
+        parts = [(name if len(rows_y) == 1 else f"{name}_row{k}", (lo[0], y, z), (hi[0], y, z))
+                 for k, y in enumerate(rows_y)]
+        lines.append((name, parts, 0.5 * (lo[1] + hi[1])))
+        if len(rows_y) == 2:
+            print(f"sample: {name}: mid-depth is a face between two rows of cells: the mean of the rows "
+                  f"at y = {rows_y[0]:g} and {rows_y[1]:g} m")
     for name, *c in a.line:
         if not re.fullmatch(r"[A-Za-z][\w.-]*", name):
             die(f"--line {name}: a name of letters, digits, '_', '.', '-'")
-        lines.append((name, tuple(map(float, c[:3])), tuple(map(float, c[3:]))))
+        lines.append((name, [(name, tuple(map(float, c[:3])), tuple(map(float, c[3:])))], None))
     if not lines:
         die("no line: give --height Z or --line NAME X0 Y0 Z0 X1 Y1 Z1")
 
     # the function object: one point per cell crossed (midPoint), the cell's value
     eps = 1e-9 * max(h - l for h, l in zip(hi, lo))
     sets = []
-    for name, p0, p1 in lines:
+    for name, p0, p1 in [part for _, parts, _ in lines for part in parts]:
         # a line on the mesh's boundary is moved inside by a round-off length
         q0 = tuple(min(max(v, l + eps), h - eps) for v, l, h in zip(p0, lo, hi))
         q1 = tuple(min(max(v, l + eps), h - eps) for v, l, h in zip(p1, lo, hi))
@@ -162,8 +184,9 @@ functions
     out_dir = os.path.join(case, "postProcessing", "lines", t)
     os.makedirs(out_dir, exist_ok=True)
     raw = os.path.join(case, "postProcessing", "sampleLines", t)
-    written = []
-    for name, _, _ in lines:
+
+    def read_part(name):
+        """(columns, rows) OpenFOAM wrote along the set `name`"""
         # OpenFOAM writes <line>_<scalar fields>.csv and <line>_<vector fields>.csv (names sorted)
         cols, rows, seen = ["x", "y", "z"], None, set()
         for path in sorted(glob.glob(os.path.join(raw, f"{glob.escape(name)}_*.csv"))):
@@ -184,6 +207,22 @@ functions
                 seen.add(base)
         if rows is None or seen != set(a.fields):
             die(f"postProcess wrote no {', '.join(sorted(set(a.fields) - seen))} along {name} in {raw} (the line misses the mesh?), see {log}")
+        if not rows:
+            die(f"{name}: the line crosses no cell face, so OpenFOAM's midPoint sampling has no point on it "
+                f"(a line inside one cell: the mesh has one cell across it?); sample along another direction "
+                f"with --line")
+        return cols, rows
+
+    written = []
+    for name, parts, y_mid in lines:
+        cols, rows = read_part(parts[0][0])
+        if len(parts) == 2:
+            cols2, rows2 = read_part(parts[1][0])
+            if cols2 != cols or len(rows2) != len(rows) or any(abs(float(r[d]) - float(q[d])) > eps
+                                                               for r, q in zip(rows, rows2) for d in (0, 2)):
+                die(f"{name}: the two cell rows either side of mid-depth were sampled at different points, see {log}")
+            rows = [[r[0], repr(y_mid), r[2]] + [repr(0.5 * (float(u) + float(v))) for u, v in zip(r[3:], q[3:])]
+                    for r, q in zip(rows, rows2)]
         dst = os.path.join(out_dir, f"{name}.csv")
         with open(dst, "w", newline="") as f:
             w = csv.writer(f)
