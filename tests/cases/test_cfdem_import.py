@@ -193,4 +193,17 @@ for tag, edits, where, what in variants:
     chk.true(f"{tag}: non-zero exit", rc != 0, f"(exit {rc})")
     chk.true(f"{tag}: the error names the file and the entry", any(where in l and "error" in l for l in lines))
     chk.true(f"{tag}: nothing written", open(cp).read() == before and not os.path.exists(cp + ".cfdem"))
+# the command line: --help (exit 0, --dry-run explained); an option it does not know is
+# refused as an option, not read as a case folder; nothing written
+case = fresh("import-cli")
+cp = os.path.join(case, "CFD", "constant", "couplingProperties") if os.path.isdir(os.path.join(case, "CFD")) \
+    else os.path.join(case, "constant", "couplingProperties")
+before = open(cp).read()
+h = subprocess.run([cfddem, "import-cfdem", "--help"], capture_output=True, text=True)
+b = subprocess.run([cfddem, "import-cfdem", "--bogus", case], capture_output=True, text=True)
+chk.true("import-cfdem --help: exit 0, the usage and --dry-run explained",
+         h.returncode == 0 and "usage: cfddem import-cfdem" in h.stdout and "--dry-run   print" in h.stdout)
+chk.true("import-cfdem --bogus <case>: exit 2, 'unknown option', nothing written",
+         b.returncode == 2 and "unknown option '--bogus'" in b.stderr and open(cp).read() == before
+         and not os.path.exists(cp + ".cfdem"), b.stderr[-300:])
 chk.done()

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Convert a CFDEMcoupling-style constant/couplingProperties into this project's.
 
-usage: import_cfdem.py [--dry-run] <case>       (also: cfddem import-cfdem <case>)
+usage: cfddem import-cfdem [--dry-run] <case>       (also: import_cfdem.py ...)
+  --dry-run   print the new couplingProperties, write nothing
 
 <case> is the OpenFOAM case folder (or a CFDEM tutorial folder holding CFD/).  The
 original is kept as constant/couplingProperties.cfdem and the new file (couplingModel
@@ -594,12 +595,16 @@ def find_case(arg):
 
 
 def main(argv):
+    if any(a in ("-h", "--help") for a in argv):
+        print(__doc__.strip())
+        return 0
     args = [a for a in argv if a != "--dry-run"]
     dry = len(args) != len(argv)
-    if len(args) != 1 or args[0] in ("-h", "--help"):
-        print(__doc__.strip().split("\n\n")[1] if args and args[0] in ("-h", "--help") else
-              "usage: cfddem import-cfdem [--dry-run] <case>", file=sys.stderr)
-        return 0 if args and args[0] in ("-h", "--help") else 2
+    unknown = [a for a in args if a.startswith("-")]
+    if unknown or len(args) != 1:
+        print(f"import-cfdem: error: {'unknown option ' + repr(unknown[0]) if unknown else 'give one case folder'}"
+              " (usage: cfddem import-cfdem [--dry-run] <case>; --help for more)", file=sys.stderr)
+        return 2
     case = find_case(args[0])
     if case is None:
         print(f"import-cfdem: error: {args[0]}: no constant/couplingProperties (nor CFD/constant/"

@@ -78,13 +78,17 @@ def mid_depth_rows(lo, hi, ys):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="cfddem sample", description=__doc__.split("\n")[0])
-    ap.add_argument("case")
-    ap.add_argument("--time", default="latest")
-    ap.add_argument("--height", type=float, action="append", default=[], metavar="Z")
-    ap.add_argument("--line", nargs=7, action="append", default=[], metavar=("NAME", "X0", "Y0", "Z0", "X1", "Y1", "Z1"))
-    ap.add_argument("--fields", nargs="+", default=DEFAULT_FIELDS)
-    ap.add_argument("--plot")
+    ap = argparse.ArgumentParser(prog="cfddem sample", description=__doc__.split("\n")[0],
+                                 epilog="Output: <case>/postProcessing/lines/<time>/<line>.csv (x, y, z, then the fields).")
+    ap.add_argument("case", help="the OpenFOAM case (a run folder: run/<variant>)")
+    ap.add_argument("--time", default="latest", help="the time folder [s] (default: the latest holding the fields)")
+    ap.add_argument("--height", type=float, action="append", default=[], metavar="Z",
+                    help="a line across the width at height Z [m], at mid-depth (repeatable)")
+    ap.add_argument("--line", nargs=7, action="append", default=[], metavar=("NAME", "X0", "Y0", "Z0", "X1", "Y1", "Z1"),
+                    help="a straight line from (X0 Y0 Z0) to (X1 Y1 Z1) [m], named NAME (repeatable)")
+    ap.add_argument("--fields", nargs="+", default=DEFAULT_FIELDS,
+                    help="cell fields to sample (default: %(default)s)")
+    ap.add_argument("--plot", metavar="PNG", help="a figure of every field along every line")
     a = ap.parse_args(argv)
 
     if a.time != "latest":
