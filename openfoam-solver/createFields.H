@@ -89,6 +89,19 @@ volVectorField U
     mesh
 );
 checkUnits(U.objectPath(), U.dimensions(), dimVelocity, "m/s");
+// an incompressible gas: far below the speed of sound (343 m/s in air at 20 C); a value
+// above it is another unit or a typing error, and overflows the pressure solver
+{
+    // each component first: the magnitude of 1e300 would overflow (a floating-point trap)
+    auto bad = [](const vector& u){ return !(cmptMax(cmptMag(u)) <= 343 && mag(u) <= 343); };
+    const string first = cfdDem::firstOutside(U, bad);
+    if (!first.empty())
+    {
+        FatalErrorInFunction
+            << first.c_str() << ": a gas velocity above the speed of sound (343 m/s), outside this"
+            << " incompressible solver's range (a velocity in another unit?)" << exit(FatalError);
+    }
+}
 
 Info<< "Reading fields voidfraction, Ksl, Us\n" << endl;
 volScalarField voidfraction
@@ -101,27 +114,7 @@ checkUnits(voidfraction.objectPath(), voidfraction.dimensions(), dimless, "a vol
 // eps in (0, 1] in every cell and on every patch: the fluxes divide by it, and a fixed
 // inlet value sets the gas let in (eps_b U_b S)
 {
-    auto outside = [](scalar e){ return !(e > 0 && e <= 1); };
-    label bad = -1;
-    forAll(voidfraction, i) { if (outside(voidfraction[i])) { bad = i; break; } }
-    word where = bad >= 0 ? word("cell " + Foam::name(bad)) : word::null;
-    scalar value = bad >= 0 ? voidfraction[bad] : 0;
-    forAll(voidfraction.boundaryField(), patchi)
-    {
-        const fvPatchScalarField& pf = voidfraction.boundaryField()[patchi];
-        forAll(pf, i)
-        {
-            if (where.empty() && outside(pf[i]))
-            {
-                where = "patch " + pf.patch().name() + ", face " + Foam::name(i);
-                value = pf[i];
-            }
-        }
-    }
-    const string first = cfdDem::firstOverRanks
-    (
-        where.empty() ? string::null : string(voidfraction.objectPath() + ": " + where + " has " + Foam::name(value))
-    );
+    const string first = cfdDem::firstOutside(voidfraction, [](scalar e){ return !(e > 0 && e <= 1); });
     if (!first.empty())
     {
         FatalErrorInFunction

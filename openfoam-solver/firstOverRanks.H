@@ -7,6 +7,7 @@
 
 #include "Pstream.H"
 #include "string.H"
+#include "OStringStream.H"
 
 namespace Foam
 {
@@ -25,6 +26,36 @@ inline string firstOverRanks(const string& mine)
         if (!s.empty()) return s;
     }
     return string::null;
+}
+
+// The first cell or patch face of a field read from a file whose value is outside what the
+// solver takes (bad(value) true), "<file>: cell 12 has (0 0 1e300)", told by all ranks;
+// empty if none has one
+template<class FieldType, class Bad>
+inline string firstOutside(const FieldType& f, Bad bad)
+{
+    OStringStream where;
+    forAll(f, i)
+    {
+        if (bad(f[i]))
+        {
+            where << f.objectPath().c_str() << ": cell " << i << " has " << f[i];
+            break;
+        }
+    }
+    forAll(f.boundaryField(), patchi)
+    {
+        const auto& pf = f.boundaryField()[patchi];
+        forAll(pf, i)
+        {
+            if (where.str().empty() && bad(pf[i]))
+            {
+                where << f.objectPath().c_str() << ": patch " << pf.patch().name().c_str()
+                    << ", face " << i << " has " << pf[i];
+            }
+        }
+    }
+    return firstOverRanks(where.str());
 }
 
 } // namespace cfdDem

@@ -206,6 +206,8 @@ TABLE = [
      r"0/p has dimensions \[1 -1 -2 0 0 0 0\]; expected \[0 2 -2 0 0 0 0\] \(kinematic pressure"),
     ("U with wrong dimensions", False, sub("0/U", "[0 1 -1 0 0 0 0]", "[0 1 -2 0 0 0 0]"), "0/U", r"0/U has dimensions \[0 1 -2 0 0 0 0\]; expected \[0 1 -1 0 0 0 0\]"),
     ("g with wrong dimensions", False, sub("constant/g", "[0 1 -2 0 0 0 0]", "[0 1 -1 0 0 0 0]"), "constant/g", r"constant/g has dimensions \[0 1 -1 0 0 0 0\]; expected \[0 1 -2 0 0 0 0\]"),
+    ("U 1e300 in the cells", False, sub("0/U", "internalField uniform (0 0 0.2);", "internalField uniform (0 0 1e300);"), "0/U",
+     r"0/U: cell 0 has \(0 0 1e\+300\): a gas velocity above the speed of sound"),
     ("voidfraction 0 in the cells", False, sub("0/voidfraction", "internalField uniform 1;", "internalField uniform 0;"), "0/voidfraction",
      r"cell 0 has 0 .*values outside \(0, 1\]"),
     ("voidfraction 0 at the inlet", False, sub("0/voidfraction", "inlet  { type fixedValue; value uniform 1; }", "inlet  { type fixedValue; value uniform 0; }"),
