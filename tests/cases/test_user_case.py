@@ -180,9 +180,16 @@ def test_run(work):
             t = g.read()
         with open(f, "w") as g:
             g.write(re.sub(r"(?m)^\s*processorAgglomerator\s+\w+;\n", "", t))
+    # ... and the case's output digits changed since (a run made before writePrecision 17)
+    cd = os.path.join(case, "system", "controlDict")
+    with open(cd) as g:
+        t = g.read()
+    with open(cd, "w") as g:
+        g.write(re.sub(r"(?m)^writePrecision\s+\d+;", "writePrecision  12;", t))
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", "--continue")
     check(p.returncode == 0 and "continued on 2 ranks" in p.stdout and os.path.isdir(os.path.join(run, "processor1", "0.02")),
-          "... without processorAgglomerator, ./Allrun --continue goes on with mpirun -np 2 to its new end (0.02 s)")
+          "... without processorAgglomerator, ./Allrun --continue goes on with mpirun -np 2 to its new end (0.02 s),"
+          " though the case's writePrecision changed since (output digits are no input)")
 
 
 def run_safety(case, env, run):

@@ -605,7 +605,8 @@ CONTINUE_MAY_CHANGE = {"gasTime"}
 # compared through DEM/run-parameters.liggghts and caseParameters instead), and what a
 # continued run may change, the decomposition of the gas and of the particles (a
 # checkpoint reads on any)
-_RUN_SET = {os.path.join("system", "controlDict"): re.compile(r"^(endTime|startFrom|deltaT)\b"),
+# (and the digits of the output: a run made at writePrecision 10 continues as it was)
+_RUN_SET = {os.path.join("system", "controlDict"): re.compile(r"^(endTime|startFrom|deltaT|writePrecision)\b"),
             os.path.join("constant", "couplingProperties"): re.compile(r"^couplingInterval\b"),
             "in.fluidize": re.compile(r"^\s*processors\b")}
 _NOT_COMPARED = {os.path.join("system", "decomposeParDict")}
