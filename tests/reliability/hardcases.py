@@ -208,18 +208,23 @@ elif which == "angle40":
              re.search(r"WARNING: .*contactAngle > 0 \(up to 40 deg\)", log) is not None)
 
 elif which == "nangas":
-    # a corrupt gas state (U = 1e300 m/s in 0/U) must be stopped before a NaN travels
+    # a corrupt gas state must be stopped before a NaN travels: U = 300 m/s in 0/U (below
+    # the speed of sound, so read; CFL 300 x 1e-4 / 0.004 = 7.5) by the guard at the first
+    # coupling; U = 1e300 m/s (which overflowed the pressure solver) when 0/U is read
     column(case, 0.008, 0.008, 0.016, 0.004, 1e-6, 100, 2e-3, 0.0,
            lattice(0.002, (0.0005, 0.0005, 0.0005), (0.0075, 0.0075, 0.006)))
-    s = re.sub(r"internalField uniform \([^)]*\);", "internalField uniform (0 0 1e300);", open(f"{case}/0/U").read())
-    open(f"{case}/0/U", "w").write(s)
-    rc, out, sec = solve(case)
-    flat = re.sub(r"\s+", " ", out)
-    chk.true("stopped (non-zero exit) within the time limit", rc not in (0, "timeout"), f"(exit {rc}, {sec:.1f} s)")
-    chk.true("no crash by signal", rc in (1,), f"(exit {rc})")
-    m = re.search(r"(non-finite drag for particle \d+[^:]*|cfdDem guard: [^:]*NaN/Inf[^:]*|cfdDem guard: fluid CFL = [0-9.e+]+ above the limit 1[^:]*)", flat)
-    chk.true("message names the particle or cell and the quantity", m is not None, f"('{m.group(0)[:160] if m else flat[-600:]}')")
-    chk.true("no NaN written to a time folder", all(not fields_finite(case, t) for t in time_dirs(case)))
+    u0 = open(f"{case}/0/U").read()
+    for speed, rx in (("300", r"cfdDem guard: fluid CFL = (7\.5|7\.4999\d*) above the limit 1 at DEM step 0 \(t = 0 s\): cell \d+"),
+                      ("1e300", r"0/U: cell 0 has \(0 0 1e\+300\): a gas velocity above the speed of sound")):
+        open(f"{case}/0/U", "w").write(re.sub(r"internalField uniform \([^)]*\);", f"internalField uniform (0 0 {speed});", u0))
+        rc, out, sec = solve(case)
+        flat = re.sub(r"\s+", " ", out)
+        chk.true(f"U = {speed} m/s: stopped (non-zero exit) within the time limit", rc not in (0, "timeout"), f"(exit {rc}, {sec:.1f} s)")
+        chk.true(f"U = {speed} m/s: no crash by signal", rc in (1,), f"(exit {rc})")
+        m = re.search(rx, flat)
+        chk.true(f"U = {speed} m/s: the message names the cell and the quantity", m is not None,
+                 f"('{m.group(0)[:160] if m else flat[-600:]}')")
+        chk.true(f"U = {speed} m/s: no NaN written to a time folder", all(not fields_finite(case, t) for t in time_dirs(case)))
 else:
     raise SystemExit(f"unknown hard case {which}")
 chk.done()
