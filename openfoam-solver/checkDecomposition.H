@@ -5,41 +5,57 @@
 {
     const fileName root(runTime.globalPath());
     const scalar t0 = runTime.value();
-    auto processorFolders = [&root]()
+    if (!Pstream::parRun())
     {
-        label n = 0;
-        for (const fileName& d : readDir(root, fileName::DIRECTORY))
+        // a serial solver under mpirun (-parallel forgotten): each rank a whole solver in
+        // this folder (Open MPI's and MPICH's launchers say how many they started; the
+        // liggghts coupling also asks MPI itself)
+        for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
         {
-            if (d.starts_with("processor") && d.size() > 9 && isdigit(d[9])) ++n;
+            const char* n = std::getenv(var);
+            if (n && std::atoi(n) > 1)
+            {
+                FatalErrorInFunction
+                    << "the solver runs serially on each of " << n << " MPI ranks (mpirun without"
+                    << " -parallel): each would solve the whole gas in the same case folder and write"
+                    << " over the others' time folders. Run in parallel with `mpirun -np " << n
+                    << " cfdDemFoam -parallel` (after decomposePar), or serially without mpirun"
+                    << exit(FatalError);
+            }
         }
-        return n;
-    };
+    }
     if (!Pstream::parRun() && t0 > 0 && !isFile(root/runTime.timeName()/"p")
      && !isFile(root/runTime.timeName()/"p.gz") && isDir(root/"processor0"/runTime.timeName()))
     {
         // a decomposed run continued serially: its gas of this time is in processor*/
+        label ranks = 0;
+        for (const fileName& d : readDir(root, fileName::DIRECTORY))
+        {
+            if (d.starts_with("processor") && d.size() > 9 && isdigit(d[9])) ++ranks;
+        }
         FatalErrorInFunction
             << "start time " << runTime.timeName() << ": the gas fields of this time are in "
             << root/"processor*"/runTime.timeName() << ", not in " << root/runTime.timeName()
-            << " (a run on " << processorFolders() << " ranks). Continue it in parallel"
-            << " (mpirun -np " << processorFolders() << " cfdDemFoam -parallel), or run"
-            << " reconstructPar first to go on serially" << exit(FatalError);
+            << " (a run on " << ranks << " ranks). Continue it in parallel (mpirun -np " << ranks
+            << " cfdDemFoam -parallel), or run reconstructPar first to go on serially" << exit(FatalError);
     }
     if (Pstream::parRun())
     {
-        // a later checkpoint in the case folder that processor*/ does not have: the run
-        // went on serially (after reconstructPar) or this folder held another run. From
-        // here the particles would be written over that checkpoint's, under its old gas
+        // a later coupled checkpoint (its cfdDemState, with or without particles) in the
+        // case folder that processor*/ does not have: the run went on serially (after
+        // reconstructPar) or this folder held another run. From here the particles would
+        // be written over that checkpoint's, under its old gas
         string later;
         for (const instant& i : Time::findTimes(root))
         {
-            if (i.value() > t0 + 1e-9*max(scalar(1), t0) && isFile(root/i.name()/"liggghts.restart")
+            if (i.value() > t0 + 1e-9*max(scalar(1), t0) && isFile(root/i.name()/"cfdDemState")
              && !isDir(runTime.path()/i.name()))
             {
                 later += (later.empty() ? "" : ", ") + i.name();
             }
         }
-        if (returnReduce(!later.empty(), orOp<bool>()))
+        later = cfdDem::firstOverRanks(later);
+        if (!later.empty())
         {
             FatalErrorInFunction
                 << "the case folder " << root << " holds checkpoints (" << later.c_str()
@@ -51,17 +67,23 @@
                 << " reconstructPar what they hold first); to redo them: move them aside"
                 << exit(FatalError);
         }
-        // processor*/ decomposed from another mesh than constant/polyMesh (the mesh
-        // changed, decomposePar not run again): its cells are not the case's
+        // processor*/ decomposed from another mesh than constant/polyMesh, which changed
+        // after (decomposePar not run again): its cells are not the case's. A mesh made or
+        // refined in parallel (snappyHexMesh -parallel) is newer than the case's: not this
         label caseCells = -1;
         if (Pstream::master())
         {
-            std::ifstream owner(root/"constant"/"polyMesh"/"owner");
-            std::string head(4096, '\0');
-            owner.read(&head[0], head.size());
-            head.resize(owner.gcount());
-            const std::size_t at = head.find("nCells:");
-            if (at != std::string::npos) caseCells = std::atol(head.c_str() + at + 7);
+            const fileName caseOwner(root/"constant"/"polyMesh"/"owner");
+            const fileName ownOwner(runTime.path()/"constant"/"polyMesh"/"owner");
+            if (isFile(ownOwner) && highResLastModified(caseOwner) > highResLastModified(ownOwner))
+            {
+                std::ifstream owner(caseOwner);
+                std::string head(4096, '\0');
+                owner.read(&head[0], head.size());
+                head.resize(owner.gcount());
+                const std::size_t at = head.find("nCells:");
+                if (at != std::string::npos) caseCells = std::atol(head.c_str() + at + 7);
+            }
         }
         Pstream::scatter(caseCells);
         const label cells = returnReduce(mesh.nCells(), sumOp<label>());
@@ -69,9 +91,9 @@
         {
             FatalErrorInFunction
                 << "processor*/ hold a mesh of " << cells << " cells, " << root/"constant/polyMesh"
-                << " one of " << caseCells << ": the case was decomposed before its mesh changed."
-                << " Run decomposePar -force again (it removes processor*/: reconstructPar what"
-                << " they hold first)" << exit(FatalError);
+                << " one of " << caseCells << ", made after the case was decomposed. Move processor*/"
+                << " aside (reconstructPar would map their fields onto the new mesh) and run"
+                << " decomposePar again" << exit(FatalError);
         }
     }
 }

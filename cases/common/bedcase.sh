@@ -36,12 +36,8 @@ bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 
 # bed_help <Allrun> <its arguments>: with --help or -h among them, print the Allrun's first
 # comment (its usage) and exit 0
-bed_help() {
-    local script=$1; shift
-    case " $* " in
-        *" --help "*|*" -h "*) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$script"; exit 0 ;;
-    esac
-}
+. "$CFDDEM_ROOT/cases/common/usage.sh"
+bed_help() { case_usage "$@"; }
 
 # bed_check_modes: --report only post-processes the runs there are: it runs, prepares and
 # continues nothing (--prepare --continue makes the run folders ready to go on by hand)
@@ -447,13 +443,13 @@ bed_continue_check() {
     local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs rc=0 skip='^$'
     [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
     [ -f "$run/DEM/run-parameters.liggghts" ] || bed_die "--continue: $run has no DEM/run-parameters.liggghts: not a run folder made by Allrun"
-    # a new end must lie after the checkpoint: before it the run would do nothing and record
-    # the new end as its gas time
+    # a new end must not lie before the checkpoint: the run would do nothing and record the
+    # new end as its gas time (at the checkpoint itself: a finished run's options given again)
     if [ -n "${6:-}" ]; then
         local tcp
         read -r tcp _ <<<"$(bed_checkpoint "$run")"
-        "$BED_PY" -c "import sys; sys.exit(0 if float(sys.argv[1]) > float(sys.argv[2]) * (1 + 1e-9) else 1)" "$6" "${tcp:-0}" \
-            || bed_die "--continue to $6 s of gas: $run is at its checkpoint of $tcp s already; a continued run must end later (a longer time, or none: it ends where it was to end)"
+        "$BED_PY" -c "import sys; sys.exit(0 if float(sys.argv[1]) >= float(sys.argv[2]) * (1 - 1e-9) else 1)" "$6" "${tcp:-0}" \
+            || bed_die "--continue to $6 s of gas: $run is at its checkpoint of $tcp s already; a continued run cannot end before it (a longer time, or none: it ends where it was to end)"
     fi
     ci=${BED_CI:-$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$case/constant/couplingProperties")}
     # a dry contact reads no bridge keywords: those lines do not make the run
@@ -535,7 +531,7 @@ bed_run() {
     fi
     if [ $rc -eq 0 ] && [ $mon -ne 0 ]; then
         # the run is whole, its time series is not: not a success
-        echo "[$label] the run completed, but its monitor stopped with exit $mon (see above): $run/postProcessing/particles.csv may lack rows; the dumps in $run/DEM/post/ are whole (the quickstart's ./Allrun --report makes the file again from them)" >&2
+        echo "[$label] the run completed, but its monitor stopped with exit $mon (see above): $run/postProcessing/particles.csv may lack rows; the dumps in $run/DEM/post/ are whole (./Allrun --report of the quickstart and of cases copied from it, or tools/cfddem/post/monitor.py, makes the file again from them)" >&2
         rc=1
     fi
     return $rc

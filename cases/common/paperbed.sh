@@ -45,7 +45,6 @@ paper_options() {
     fi
     [[ "$BED_CI" =~ ^[1-9][0-9]*$ ]] || bed_die "--ci $BED_CI: the couplingInterval must be a positive integer"
     [ -z "$PAPER_END" ] || bed_check_cfd_steps --end "$PAPER_END"
-    bed_check_modes
 }
 
 # paper_report <out> <label case>...: plots, snapshots like Figs. 1-2, mixing times

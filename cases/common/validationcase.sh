@@ -1,5 +1,6 @@
 # Shared by the validation cases' Allrun (packed-bed, single-sphere, fluidization-curve):
 # their options are read before anything of an earlier run is removed.
+. "$CFDDEM_ROOT/cases/common/usage.sh"
 
 # vc_options <Allrun> <option>... -- <the Allrun's arguments>: --help or -h prints the
 # Allrun's first comment (its usage) and exits 0; an argument not among the options stops
@@ -9,11 +10,7 @@ vc_options() {
     local known=()
     while [ $# -gt 0 ] && [ "$1" != "--" ]; do known+=("$1"); shift; done
     shift
-    for a in "$@"; do
-        case $a in
-            --help|-h) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$script"; exit 0 ;;
-        esac
-    done
+    case_usage "$script" "$@"
     local list
     list=$(printf '%s, ' "${known[@]}")
     for a in "$@"; do

@@ -387,7 +387,7 @@ bool Foam::cfdDem::liggghtsCoupling::checkStartTime
             << " without particles). Starting there would restart the particles from the DEM script's"
             << " initial state under the gas of time " << t << ". Continue from the last complete"
             << " checkpoint (" << (complete.size() ? word(complete.last().name()) : word("none: start from 0"))
-            << ") after moving " << (Pstream::parRun() ? "processor*/" + t + "/ (and " + t + "/)" : t + "/")
+            << ") after moving " << (Pstream::parRun() ? "processor*/" + t + "/ (and " + t + "/)" : t + "/").c_str()
             << " aside, or start from 0"
             << " (the cases' Allrun --continue does this)"
             << exit(FatalIOError);

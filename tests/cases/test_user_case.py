@@ -203,6 +203,10 @@ def run_safety(case, env, run):
     p = allrun(case, env, "--short", "--gas-time", "0.01", "--only", "wet", "--continue")
     check(p.returncode == 1 and "is at its checkpoint of 0.02 s already" in p.stderr and sorted(os.listdir(run)) == before,
           "--continue --gas-time 0.01 of a run at 0.02 s: refused, naming the checkpoint; the run folder as it was")
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
+    check(p.returncode == 0 and "is at its checkpoint" not in p.stderr,
+          "--continue with the finished run's own options (--gas-time 0.02): accepted (exit %d)" % p.returncode)
+    before = sorted(os.listdir(run))            # (its log kept as log.liggghts.<n>)
     set_entry(cp, "gasVelocity", "1.4")
     p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
     out = p.stdout + p.stderr
@@ -384,9 +388,10 @@ def test_mismatch(work):
               % (name, opts, b.returncode, out_dir))
     wet = os.path.join(work, "wet-case")
     shutil.copytree(os.path.join(root, "cases", "fluidized-bed-wet"), wet, ignore=shutil.ignore_patterns("run", "results"))
-    p = allrun(wet, env, "--phi", "1e-3 0.001", "--end", "0.0002", timeout=120)
-    check(p.returncode == 1 and "a liquid content given twice" in p.stderr and "[settle]" not in p.stdout,
-          "fluidized-bed-wet --phi '1e-3 0.001': refused before settling (two runs in one folder)")
+    for phis in ("1e-3 1e-3", "1e-3 0.001"):
+        p = allrun(wet, env, "--phi", phis, "--end", "0.0002", timeout=120)
+        check(p.returncode == 1 and "a liquid content given twice" in p.stderr and "[settle]" not in p.stdout,
+              "fluidized-bed-wet --phi '%s': refused before settling (one run twice)" % phis)
     p = subprocess.run([os.path.join(root, "cfddem"), "run", "no-such-case"], env=env, capture_output=True,
                        text=True, timeout=60)
     check(p.returncode == 2 and "'no-such-case' is not a case" in p.stderr and "quickstart" in p.stderr

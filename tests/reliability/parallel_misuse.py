@@ -15,7 +15,8 @@ lost one before it was refused:
      run's particle checkpoint, whose gas stayed; refused, the checkpoint byte for byte
      as it was, and the remedy the message gives (decomposePar -latestTime -force) goes on;
   4. processor*/ decomposed from a mesh that was changed since: refused, naming both
-     cell counts (it ran on the old mesh before).
+     cell counts (it ran on the old mesh before); a mesh made in parallel after
+     decomposePar (processor*/ newer than constant/polyMesh) runs.
 """
 import os
 import re
@@ -108,6 +109,17 @@ rc, out = solver(c, parallel=True)
 chk.true("the decomposed column runs on 2 ranks to 0.004 s", rc == 0 and time_dirs(f"{c}/processor0") == ["0.002", "0.004"]
          and os.path.isfile(f"{c}/0.004/liggghts.restart"), f"(exit {rc}, processor0: {time_dirs(c + '/processor0')})")
 
+# ... its latest time made no checkpoint (the particles' restart lost): the message names
+# what to move aside, processor*/0.004/ (the gas) and 0.004/
+nc = os.path.join(work, "no-checkpoint")
+shutil.rmtree(nc, ignore_errors=True)
+shutil.copytree(c, nc)
+os.remove(f"{nc}/0.004/liggghts.restart")
+rc, out = solver(nc, parallel=True)
+chk.true("a parallel start time without its liggghts.restart: exit 1, naming the last checkpoint 0.002 and"
+         " processor*/0.004/ to move aside", rc == 1 and "last complete checkpoint (0.002)" in out
+         and "after moving processor*/0.004/ (and 0.004/) aside" in out, why(rc, out))
+
 # 2. ... continued serially
 set_end(c, 0.006)
 rc, out = solver(c, parallel=False)
@@ -149,8 +161,17 @@ if n != 1:
 open(f"{c}/system/blockMeshDict", "w").write(bm)
 ck.run(["blockMesh"], c, "log.blockMesh2")
 rc, out = solver(c, parallel=True)
-chk.true("processor*/ of the 64-cell mesh under a 128-cell constant/polyMesh: exit 1, naming both and decomposePar",
-         rc == 1 and "processor*/ hold a mesh of 64 cells" in out and "one of 128" in out and "decomposePar -force" in out,
+chk.true("processor*/ of the 64-cell mesh under a 128-cell constant/polyMesh: exit 1, naming both, to move processor*/ aside",
+         rc == 1 and "processor*/ hold a mesh of 64 cells" in out and "one of 128" in out and "Move processor*/ aside" in out
+         and "decomposePar again" in out,
          why(rc, out))
 chk.true("... and writes nothing", time_dirs(f"{c}/processor0") == [] and not os.path.exists(f"{c}/0.002"))
+# ... but a mesh made in parallel after decomposePar (snappyHexMesh -parallel, refineMesh
+# -parallel: processor*/ newer than constant/polyMesh) is the run's own: it runs
+for d in ("processor0", "processor1"):
+    for f in os.listdir(f"{c}/{d}/constant/polyMesh"):
+        os.utime(f"{c}/{d}/constant/polyMesh/{f}")
+rc, out = solver(c, parallel=True)
+chk.true("processor*/ meshes newer than constant/polyMesh (made in parallel): the run goes on, exit 0",
+         rc == 0 and time_dirs(f"{c}/processor0") == ["0.002", "0.004"], why(rc, out, 0))
 chk.done()
