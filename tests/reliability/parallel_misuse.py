@@ -51,10 +51,13 @@ def copy(name):
     return c
 
 
-def solver(c, parallel, mpi=None):
+def solver(c, parallel, mpi=None, hide_size=False):
     """cfdDemFoam in c: serial, under mpirun -np 2 with -parallel, or (mpi, not parallel)
-    under mpirun -np 2 without it"""
+    under mpirun -np 2 without it; hide_size: without the launcher's rank count in the
+    environment (another MPI's launcher), so that the coupling asks MPI itself"""
     cmd = [ck.build_bin("cfdDemFoam")]
+    if hide_size:
+        cmd = ["env", "-u", "OMPI_COMM_WORLD_SIZE", "-u", "PMI_SIZE"] + cmd
     if parallel or mpi:
         cmd = ["mpirun", "-np", "2", "--oversubscribe"] + cmd + (["-parallel"] if parallel else [])
     try:
@@ -96,12 +99,17 @@ def listing(c):
 c = copy("no-parallel")
 before = listing(c)
 rc, out = solver(c, parallel=False, mpi=True)
-chk.true("mpirun -np 2 cfdDemFoam (no -parallel): exit 1, naming -parallel and the command to use",
-         rc == 1 and "mpirun without -parallel" in out and "mpirun -np 2 cfdDemFoam -parallel" in out,
+chk.true("mpirun -np 2 cfdDemFoam (no -parallel): exit 1 at start (the solver's check), naming -parallel and the command to use",
+         rc == 1 and "mpirun without -parallel" in out and "mpirun -np 2 cfdDemFoam -parallel" in out
+         and "checkDecomposition" in out,
          why(rc, out))
 after = [f for f in listing(c) if f != "log.cfdDemFoam"]
 chk.true("... and nothing written in the case (no time folder, no LIGGGHTS log)", after == before,
          f"(new: {sorted(set(after) - set(before))})")
+rc, out = solver(c, parallel=False, mpi=True, hide_size=True)
+after = [f for f in listing(c) if f != "log.cfdDemFoam"]
+chk.true("... and with the launcher's rank count hidden: the coupling's own MPI check, exit 1, nothing written",
+         rc == 1 and "mpirun without -parallel" in out and "liggghtsCoupling" in out and after == before, why(rc, out))
 
 # the parallel run to 0.004 (checkpoints 0.002, 0.004)
 c = copy("switched")
