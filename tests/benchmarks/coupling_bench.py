@@ -17,6 +17,7 @@ each against the same LIGGGHTS-alone runs.
 usage: coupling_bench.py [steps [repeats [nps]]]   (default 5000 DEM steps, 3, nps 1,2;
     with nps 2 alone the np 1 entry of the existing results/coupling.json is kept)
     (env CFDDEM_BUILD)"""
+import argparse
 import json
 import os
 import re
@@ -31,15 +32,13 @@ sys.path.insert(0, os.path.join(root, "tools"))
 from cfddem.case import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
-if any(a in ("-h", "--help") for a in sys.argv[1:]):
-    print(__doc__)
-    sys.exit(0)
-try:
-    steps = int(sys.argv[1]) if len(sys.argv) > 1 else 5000
-    repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-    nps = [int(p) for p in (sys.argv[3] if len(sys.argv) > 3 else "1,2").split(",")]
-except ValueError as e:
-    sys.exit("%s: %s (%s)" % (os.path.basename(__file__), e, next(l for l in __doc__.splitlines() if l.startswith("usage:"))))
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("steps", nargs="?", type=int, default=5000, help="DEM steps coupled (default 5000)")
+ap.add_argument("repeats", nargs="?", type=int, default=3, help="repeats, the best kept (default 3)")
+ap.add_argument("nps", nargs="?", type=lambda v: [int(p) for p in v.split(",")], default=[1, 2],
+                help="ranks, comma-separated (default 1,2)")
+args = ap.parse_args()
+steps, repeats, nps = args.steps, args.repeats, args.nps
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
 shutil.rmtree(work, ignore_errors=True)

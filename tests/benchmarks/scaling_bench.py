@@ -16,12 +16,13 @@ Layouts (the DEM always `processors P 1 1`, slabs across the 128 mm width):
            sub-domain(s), the pitfall docs/scaling.md warns about
 Per rank and coupling (postProcessing/exchange.json of each run): particles received,
 located (owned), weighed, bytes sent and received, the exchange's memory, the times of
-exchange, locate, voidage and force.  On this machine's 2 cores np 4 and np 8 are
+exchange, locate, voidage and force.  On a machine of 2 cores np 4 and np 8 are
 oversubscribed: counts and bytes are exact, times only indicative.
 
 Writes tests/benchmarks/results/scaling.json and scaling.png.
 usage: scaling_bench.py [nps (default 1,2,4,8) | --plot (only redraw from scaling.json)]
     (env CFDDEM_BUILD)"""
+import argparse
 import json
 import os
 import shutil
@@ -33,14 +34,13 @@ sys.path.insert(0, os.path.join(root, "tools"))
 from cfddem.case import casekit as ck
 
 build = os.environ.get("CFDDEM_BUILD", os.path.join(root, "build"))
-if any(a in ("-h", "--help") for a in sys.argv[1:]):
-    print(__doc__)
-    sys.exit(0)
-try:
-    plot_only = len(sys.argv) > 1 and sys.argv[1] == "--plot"
-    nps = [] if plot_only else [int(p) for p in (sys.argv[1] if len(sys.argv) > 1 else "1,2,4,8").split(",")]
-except ValueError as e:
-    sys.exit("%s: %s (%s)" % (os.path.basename(__file__), e, next(l for l in __doc__.splitlines() if l.startswith("usage:"))))
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("nps", nargs="?", type=lambda v: [int(p) for p in v.split(",")], default=[1, 2, 4, 8],
+                help="ranks, comma-separated (default 1,2,4,8)")
+ap.add_argument("--plot", action="store_true", help="only redraw the figure from results/scaling.json")
+args = ap.parse_args()
+plot_only = args.plot
+nps = [] if plot_only else args.nps
 work = os.path.join(build, "bench-scaling")
 if not plot_only:
     shutil.rmtree(work, ignore_errors=True)

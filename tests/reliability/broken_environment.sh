@@ -30,7 +30,7 @@ expect "missing case" "'no-such-case' is not a case: no executable Allrun.*the s
     "$repo/cfddem" run no-such-case
 expect "missing benchmark" "no benchmark 'no-such' \(plugin, solver" "$repo/cfddem" bench no-such
 expect "benchmark named by a path" "no benchmark '\.\./benchmarks/plugin'" "$repo/cfddem" bench ../benchmarks/plugin
-expect "benchmark argument not a number" "coupling_bench.py: invalid literal.*'abc' \(usage: coupling_bench.py" \
+expect "benchmark argument not a number" "usage: coupling_bench.py.*argument steps: invalid int value: 'abc'" \
     /usr/bin/python3 "$repo/tests/benchmarks/coupling_bench.py" abc
 # a usage is printed with exit 0, before (and without) the set-up
 expect_usage() { # name, expected-regex, command...
@@ -44,8 +44,8 @@ expect_usage() { # name, expected-regex, command...
         fails=$((fails+1))
     fi
 }
-expect_usage "benchmark --help" "usage: coupling_bench.py" "$repo/cfddem" bench coupling --help
-expect_usage "scaling benchmark --help" "usage: scaling_bench.py" "$repo/cfddem" bench scaling --help
+expect_usage "benchmark --help" "steps +DEM steps coupled" "$repo/cfddem" bench coupling --help
+expect_usage "scaling benchmark --help" "[-]-plot +only redraw" "$repo/cfddem" bench scaling --help
 expect_usage "validation case --help" "\./Allrun \[--short\] \[--help\]" "$repo/cfddem" run packed-bed --help
 echo "$passed passed, $fails failed"
 [ $fails -eq 0 ]

@@ -196,9 +196,12 @@ def main(argv=None):
         t_resume = a.t_start + (a.resume_step - a.step0) * a.dt
         rows = [r for r in read_rows(out_path) if r[0] <= t_resume + 0.5 * a.dt]
         # each kept row's time as the run computed it from its dump's step (the CSV holds 6
-        # digits): the pressure samples are joined to the same intervals as in the run
+        # digits): the pressure samples are joined to the same intervals as in the run. A
+        # time 6 digits cannot place within a quarter step (long runs at a small dt) is kept
         for r in rows:
-            r[0] = a.t_start + round((r[0] - a.t_start) / a.dt) * a.dt
+            t = a.t_start + round((r[0] - a.t_start) / a.dt) * a.dt
+            if abs(t - r[0]) < 0.25 * a.dt:
+                r[0] = t
         # the dumps up to the checkpoint that made a kept row (a killed monitor may not
         # have read the newest ones: they are read now, in order)
         kept = {round(r[0] / a.dt) for r in rows}
