@@ -294,7 +294,7 @@ HOLD = None     # --hold CMD: run "CMD STOP" before the timed runs and "CMD CONT
 
 
 def hold(on):
-    """other work on this machine paused while the timed runs go (--hold)"""
+    """other work on the machine paused while the timed runs go (--hold)"""
     if HOLD:
         subprocess.run([HOLD, "STOP" if on else "CONT"], stdout=subprocess.DEVNULL)
 
