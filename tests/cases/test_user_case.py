@@ -274,6 +274,15 @@ def run_safety(case, env, run):
         f.write(props)
 
 
+def shell_with(work, key, value):
+    """the quickstart copied into work with one caseParameters entry changed, read as Allrun
+    reads it (parameters.py shell): exit status and the warnings on stderr"""
+    case = copy_case(work)
+    set_entry(os.path.join(case, "caseParameters"), key, value)
+    return subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
+                          capture_output=True, text=True)
+
+
 def expect_error(case, env, what, *needles):
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "dry", timeout=600)
     err = p.stdout + p.stderr
@@ -458,26 +467,17 @@ def test_mismatch(work):
     from cfddem.case import casekit as ck
     mg = 2500 * math.pi * 1e-3 ** 3 / 6 * 9.81 * (1 - ck.RHO_F / 2500)
     ut = ck.bisect(lambda v: ck.difelice_force(1.0, v, 5e-4) - mg, 1e-3, 50)
-    case = copy_case(os.path.join(work, "fast"))
-    set_entry(os.path.join(case, "caseParameters"), "gasVelocity", "160")
-    q = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
-                       capture_output=True, text=True)
+    q = shell_with(os.path.join(work, "fast"), "gasVelocity", "160")
     m = re.search(r"terminal velocity \(([0-9.]+) m/s", q.stderr)
     check(q.returncode == 0 and "'gasVelocity'" in q.stderr and m is not None and abs(float(m.group(1)) - ut) < 0.01,
           "gasVelocity 160 (cm/s meant): a warning naming it, terminal velocity %s m/s (by hand %.3f)"
           % (m.group(1) if m else "?", ut))
     # gasTime in ms: runs (a long run may be meant), with a warning naming it and its steps
-    case = copy_case(os.path.join(work, "long"))
-    set_entry(os.path.join(case, "caseParameters"), "gasTime", "600")
-    q = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
-                       capture_output=True, text=True)
+    q = shell_with(os.path.join(work, "long"), "gasTime", "600")
     check(q.returncode == 0 and "'gasTime'" in q.stderr and "3e+08 DEM steps" in q.stderr,
           "gasTime 600 (ms meant): a warning naming it, 600 / 2e-6 = 3e+08 DEM steps")
     # the bed made taller without more cells: 16 mm cells in height run, with a warning
-    case = copy_case(os.path.join(work, "tall"))
-    set_entry(os.path.join(case, "caseParameters"), "bedSize", "(0.032 0.008 0.8)")
-    q = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case],
-                       capture_output=True, text=True)
+    q = shell_with(os.path.join(work, "tall"), "bedSize", "(0.032 0.008 0.8)")
     check(q.returncode == 0 and "'cells'" in q.stderr and "16 particle diameters" in q.stderr,
           "bedSize 0.8 m high with the 50 cells of 0.2 m: runs, with a warning naming cells")
     # 6. the solver's own check: a DEM box narrower than the mesh (a run folder edited by
