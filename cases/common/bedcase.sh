@@ -39,6 +39,17 @@ bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
 . "$CFDDEM_ROOT/cases/common/usage.sh"
 bed_help() { case_usage "$@"; }
 
+# bed_check_repeats <the Allrun's arguments>: an option given twice stops (the last one
+# would win in silence: --only dry --only wet runs the wet one alone)
+bed_check_repeats() {
+    local a seen=" "
+    for a in "$@"; do
+        [[ "$a" == --* ]] || continue
+        [[ "$seen" != *" $a "* ]] || bed_die "$a given twice: give each option once"
+        seen+="$a "
+    done
+}
+
 # bed_check_modes: --report only post-processes the runs there are: it runs, prepares and
 # continues nothing (--prepare --continue makes the run folders ready to go on by hand)
 bed_check_modes() {

@@ -26,6 +26,7 @@ paper_set_dt() {
 paper_options() {
     PAPER_END="" PAPER_REST=()
     local dt="" ci=""
+    bed_check_repeats "$@"
     while [ $# -gt 0 ]; do
         case $1 in
             --end) [ $# -ge 2 ] || bed_die "--end needs a time [s]"; bed_check_time --end "$2"; PAPER_END=$2; shift 2 ;;

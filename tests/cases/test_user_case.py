@@ -358,7 +358,8 @@ def test_mismatch(work):
                          (["--phi", "1.5"], "--phi 1.5: must be a liquid content in [0, 1)"),
                          (["--only", "dry", "--convention", "nosuch"], "unknown bridge convention 'nosuch'"),
                          (["--report", "--prepare"], "--report with --prepare"),
-                         (["--report", "--continue"], "--report with --continue")):
+                         (["--report", "--continue"], "--report with --continue"),
+                         (["--only", "dry", "--only", "wet"], "--only given twice")):
         p = allrun(case, env, "--short", *args, timeout=120)
         out = p.stdout + p.stderr
         check(p.returncode != 0 and needle in out and "[settle]" not in out,
