@@ -57,8 +57,10 @@ print(p.stdout, p.stderr)
 failures = []
 if p.returncode == 0:
     failures.append("a half-written dump must be an error when the run has ended")
-# now without the truncated file
+# now without the truncated file; with the particle VTK files LIGGGHTS writes beside the dumps
 os.remove(os.path.join(post, "dump100000.liggghts"))
+for step in (0, 50000):
+    open(os.path.join(post, "particles_%d.vtk" % step), "w").write("# vtk DataFile Version 2.0\n")
 p = subprocess.run(cmd, capture_output=True, text=True)
 print(p.stdout, p.stderr)
 rows = list(csv.DictReader(open(os.path.join(case, "postProcessing", "particles.csv"))))
@@ -89,6 +91,23 @@ if len(rows) == 2:
     h = np.percentile(xyz[:, 2], 99) + 0.0005
     check("bed height (99th percentile + R = %.5f m)" % h,
           abs(float(rows[0]["bed_height"]) - h) < 1e-6, rows[0]["bed_height"])
+# a dump at 0.15 + 25000 x 2e-6 = 0.19999999999999998 s and the pressure sample of the same
+# instant (gas time 0.05 + 0.15 = 0.2): the sample is the dump's interval's, not the next one's
+sys.path.insert(0, os.path.join(root, "tools"))
+from cfddem.post.monitor import interval_mean  # noqa: E402
+t_dump = 0.15 + 25000 * 2e-6
+samples = [(0.195, 3.0), (0.05 + 0.15, 1.0), (0.205, 5.0)]
+got = (interval_mean(samples, 0.19, t_dump), interval_mean(samples, t_dump, 0.21))
+check("a sample at a dump's instant joins that dump's interval: (3 + 1) / 2 and 5 (by hand)", got == (2.0, 5.0), got)
+# the VTK files as one ParaView time series on the gas time (t - 0.5 s): ParaView's
+# file-series JSON (a .pvd names XML datasets only)
+import json  # noqa: E402
+series_path = os.path.join(post, "particles.vtk.series")
+series = json.load(open(series_path)) if os.path.exists(series_path) else {}
+check("particles.vtk.series: the VTK files at gas times 0 and 0.05 s",
+      series.get("file-series-version") == "1.0"
+      and [(f["name"], f["time"]) for f in series.get("files", [])] == [("particles_0.vtk", 0.0), ("particles_50000.vtk", 0.05)],
+      series)
 # a continued run's monitor (--resume-step) keeps the rows up to the checkpoint: read back
 # from particles.csv at 6 digits, their times must still join the same pressure samples as
 # the uninterrupted run's (settling 0.1 s, DEM dt 2e-6 s: the dump at 0.1 + 2500 dt and the
@@ -133,11 +152,12 @@ p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post"
                     "--run", "dry", case, "--out", out, "--t-start", "0.5", "--snapshots", "0.5", "0.55"],
                    capture_output=True, text=True)
 print(p.stdout, p.stderr)
-import json  # noqa: E402
 summ = json.load(open(os.path.join(out, "summary.json"))) if p.returncode == 0 else {}
 check("report exit", p.returncode == 0, p.returncode)
 check("report PNGs", all(os.path.getsize(os.path.join(out, f)) > 10000
                          for f in ("time-series.png", "snapshots-dry.png")), os.listdir(out))
+check("a dry run's report has no bridges figure (its bridges are undefined)", "bridges.png" not in os.listdir(out),
+      os.listdir(out))
 check("mixing time of the synthetic run (0.05 s after the start)",
       abs(summ.get("dry", {}).get("mixing_time_s", -1) - 0.05) < 1e-9, summ.get("dry"))
 print("%d failed" % len(failures))

@@ -10,6 +10,7 @@ dump is processed; without --pid it processes what is there and exits.
 import argparse
 import csv
 import glob
+import json
 import math
 import os
 import re
@@ -85,10 +86,13 @@ def read_pressure_drop(case, rho_gas, gas_column, t_offset=0.0):
 
 
 def interval_mean(series, t0, t1):
-    """Mean of the samples in (t0, t1]; the nearest sample when there are none."""
+    """Mean of the samples in (t0, t1]; the nearest sample when there are none.  A dump's
+    time (t_start + steps x dt) and a sample's (gas time + t_start) at the same instant can
+    differ in the last bit (0.19999999999999998 and 0.2): the bounds hold that round-off"""
     if not series:
         return float("nan")
-    vals = [v for (t, v) in series if t0 < t <= t1]
+    tol = 1e-9 * max(1.0, abs(t1))
+    vals = [v for (t, v) in series if t0 + tol < t <= t1 + tol]
     if vals:
         return sum(vals) / len(vals)
     t_near, v_near = min(series, key=lambda p: abs(p[0] - t1))
@@ -131,21 +135,22 @@ def write_rows(path, rows):
             w.writerow(cells(row))
 
 
-def write_pvd(case, t_start, step0, dt, t_gas):
-    """DEM/post/particles.pvd: the VTK particle files as one ParaView time series, on the
-    gas (OpenFOAM) time base, so that they play together with the case's <case>.foam"""
+def write_series(case, t_start, step0, dt, t_gas):
+    """DEM/post/particles.vtk.series: the legacy VTK particle files as one ParaView time
+    series (ParaView's file-series format: a .pvd holds XML datasets only, which LIGGGHTS'
+    particles_*.vtk are not), on the gas (OpenFOAM) time base, so that they play together
+    with the case's <case>.foam. Rewritten after each dump, so a running or killed run has it"""
     files = sorted((p for p in glob.glob(os.path.join(case, "DEM", "post", "particles_*.vtk"))
                     if re.fullmatch(r"particles_\d+\.vtk", os.path.basename(p))), key=dump_step)
     if not files:
         return None
-    path = os.path.join(case, "DEM", "post", "particles.pvd")
+    path = os.path.join(case, "DEM", "post", "particles.vtk.series")
+    series = {"file-series-version": "1.0",
+              "files": [{"name": os.path.basename(p),
+                         "time": float("%.10g" % (t_start + (dump_step(p) - step0) * dt - t_gas))} for p in files]}
     with open(path + ".tmp", "w") as f:
-        f.write('<?xml version="1.0"?>\n<!-- LIGGGHTS particles; timestep = gas time [s] (OpenFOAM time of the case) -->\n'
-                '<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
-        for p in files:
-            t = t_start + (dump_step(p) - step0) * dt - t_gas
-            f.write('    <DataSet timestep="%.10g" file="%s"/>\n' % (t, os.path.basename(p)))
-        f.write("  </Collection>\n</VTKFile>\n")
+        json.dump(series, f, indent=1)
+        f.write("\n")
     os.replace(path + ".tmp", path)
     return path
 
@@ -279,6 +284,8 @@ def main(argv=None):
                              "  agglomerates %d (largest %.0f %%)" % (agg["agglomerates"], 100 * agg["largest_agglomerate_share"])),
                           flush=True)
             done.add(path)
+        if files:
+            write_series(a.case, a.t_start, a.step0, a.dt, a.t_gas)
         if not running:
             # the solver's pressure output is complete now: join it again, as the mean over
             # each interval between dumps
@@ -286,7 +293,7 @@ def main(argv=None):
             for k, row in enumerate(rows):
                 row[7] = interval_mean(dp, rows[k - 1][0] if k else row[0], row[0])
             write_rows(out_path, rows)
-            write_pvd(a.case, a.t_start, a.step0, a.dt, a.t_gas)
+            write_series(a.case, a.t_start, a.step0, a.dt, a.t_gas)
             break
         time.sleep(a.poll)
     return status

@@ -135,8 +135,10 @@ def main(argv=None):
                       ylabels={"lacey": "Lacey index M", "dp_bed": "bed dP [Pa]",
                                "bed_height": "bed height [m]", "mean_ke": "mean KE [J]"},
                       hlines=hl, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
-    if "bridges" in runs[0][1]:
-        plots.time_series(runs, ["bridges"], os.path.join(a.out, "bridges.png"),
+    # the runs with bridges (a dry run's column is undefined throughout: no curve, no figure)
+    bridged = [(label, d) for label, d in runs if np.isfinite(np.asarray(d.get("bridges", [np.nan]), float)).any()]
+    if bridged:
+        plots.time_series(bridged, ["bridges"], os.path.join(a.out, "bridges.png"),
                           ylabels={"bridges": "live liquid bridges"}, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
     wet = [(label, d) for label, d in runs if np.isfinite(d.get("agglomerates", [np.nan])).any()]
     if wet:
