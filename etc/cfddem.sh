@@ -1,6 +1,6 @@
 # Source this file:  . etc/cfddem.sh
 # OpenFOAM (Debian's v1912) finds its etc files through WM_PROJECT_DIR; the project's
-# binaries (cfdDemFoam, liggghts-mikami) are put on PATH.
+# binaries (cfdDemFoam, liggghts-mikami) and the cfddem command are put on PATH.
 _cfddem_repo=$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")/.." && pwd)
 export WM_PROJECT=OpenFOAM
 export WM_PROJECT_VERSION=v1912
@@ -9,6 +9,8 @@ export FOAM_SIGFPE=1            # floating-point exceptions abort: no NaN travel
 export CFDDEM_ROOT=$_cfddem_repo
 export CFDDEM_BUILD=${CFDDEM_BUILD:-$_cfddem_repo/build}
 case ":$PATH:" in *":$CFDDEM_BUILD/bin:"*) ;; *) export PATH=$CFDDEM_BUILD/bin:$PATH ;; esac
+# the package's own command (cfddem sample, cfddem run, ...) after the binaries
+case ":$PATH:" in *":$CFDDEM_ROOT:"*) ;; *) export PATH=$PATH:$CFDDEM_ROOT ;; esac
 export CFDDEM_PLUGIN=$CFDDEM_BUILD/lib/libliggghts_mikami.so
 # Open MPI's shared-memory transport without single-copy (CMA is often not permitted in
 # containers; harmless elsewhere). Run-as-root and oversubscription are not set here: the

@@ -310,7 +310,7 @@ bed_prepare() {
     [ ! -f "$(dirname "$restart")/settled.key" ] || cp "$(dirname "$restart")/settled.key" "$run/DEM/settled.key"
     [ -z "$endTime" ] || sed -i "s/^endTime .*/endTime         $endTime;/" "$run/system/controlDict"
     (cd "$run" && blockMesh > log.blockMesh 2>&1) || bed_die "blockMesh failed, see $run/log.blockMesh"
-    # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.pvd (particles, written
+    # ParaView: open <run>/<name>.foam (gas) and DEM/post/particles.vtk.series (particles, written
     # by the monitor), both on the gas time
     : > "$run/$(basename "$run").foam"
 }
