@@ -24,6 +24,7 @@ Description
 #include "couplingModel.H"
 #include "checkedEntry.H"
 #include "firstOverRanks.H"
+#include "stopSignal.H"
 #include "OStringStream.H"
 #include <fstream>
 #include "profiling.H"
@@ -53,6 +54,7 @@ int main(int argc, char *argv[])
     // a coupled checkpoint (<time>/liggghts.restart) carries eps of its time: no reset
     bool firstStep = !isFile(runTime.globalPath()/runTime.timeName()/"liggghts.restart");
 
+    cfdDem::stopSignal::install(Pstream::master(), runTime.timeName().c_str(), !firstStep);
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -129,6 +131,7 @@ int main(int argc, char *argv[])
         if (runTime.writeTime())
         {
             coupling->write();
+            cfdDem::stopSignal::checkpointWritten(runTime.timeName().c_str());
         }
 
         runTime.printExecutionTime(Info);

@@ -67,3 +67,7 @@ cfddem_add_test(reliability_emptied_np2 LABEL reliability TIMEOUT 240 PROCESSORS
 # exit 1, what the case holds kept
 cfddem_add_test(reliability_parallel_misuse LABEL reliability TIMEOUT 300 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/parallel_misuse.py)
+# SIGTERM (a cluster's time limit): the run ends as before, its log naming the checkpoint to
+# continue from; serially and under mpirun -np 2
+cfddem_add_test(reliability_stop_signal LABEL reliability TIMEOUT 300 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal.py)
