@@ -191,9 +191,9 @@ def read_csv(path):
             for k in (rows[0].keys() if rows else [])}
 
 
-def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=None, t_gas=None):
+def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=None, t_gas=None, title=None):
     """runs: list of (label, dict of arrays with key 't'); one panel per column; t_gas: the
-    time the gas is switched on, marked on every panel"""
+    time the gas is switched on, marked on every panel; title above the first panel"""
     fig, axes = plt.subplots(len(columns), 1, figsize=(7, 2.2 * len(columns)), dpi=120,
                              sharex=True, squeeze=False)
     for ax, col in zip(axes[:, 0], columns):
@@ -209,6 +209,8 @@ def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=Non
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="best")
     axes[-1, 0].set_xlabel(xlabel)
+    if title:
+        axes[0, 0].set_title(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

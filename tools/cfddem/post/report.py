@@ -134,18 +134,21 @@ def main(argv=None):
                       os.path.join(a.out, "time-series.png"),
                       ylabels={"lacey": "Lacey index M", "dp_bed": "bed dP [Pa]",
                                "bed_height": "bed height [m]", "mean_ke": "mean KE [J]"},
-                      hlines=hl, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
+                      hlines=hl, xlabel=TIME_LABEL, t_gas=a.t_fluidize,
+                      title="%s: the bed over time (particles.csv)" % ", ".join(l for l, _ in runs))
     # the runs with bridges (a dry run's column is undefined throughout: no curve, no figure)
     bridged = [(label, d) for label, d in runs if np.isfinite(np.asarray(d.get("bridges", [np.nan]), float)).any()]
     if bridged:
         plots.time_series(bridged, ["bridges"], os.path.join(a.out, "bridges.png"),
-                          ylabels={"bridges": "live liquid bridges"}, xlabel=TIME_LABEL, t_gas=a.t_fluidize)
+                          ylabels={"bridges": "live liquid bridges"}, xlabel=TIME_LABEL, t_gas=a.t_fluidize,
+                          title="%s: live liquid bridges" % ", ".join(l for l, _ in bridged))
     wet = [(label, d) for label, d in runs if np.isfinite(d.get("agglomerates", [np.nan])).any()]
     if wet:
         plots.time_series(wet, list(agg.CONTRACT_KEYS), os.path.join(a.out, "agglomerates.png"),
                           ylabels={"agglomerates": "agglomerates (>= 2)", "agglomerates_10": "agglomerates (>= 10)",
                                    "largest_agglomerate_share": "largest / bed", "mean_agglomerate_size": "mean size (by particle)"},
-                          xlabel=TIME_LABEL, t_gas=a.t_fluidize)
+                          xlabel=TIME_LABEL, t_gas=a.t_fluidize,
+                          title="%s: liquid-bridge agglomerates" % ", ".join(l for l, _ in wet))
 
     for label, case in a.run:
         files = dump_files(os.path.join(case, a.dumps))
