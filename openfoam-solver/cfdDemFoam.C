@@ -25,7 +25,7 @@ Description
 #include "checkedEntry.H"
 #include "firstOverRanks.H"
 #include "stopSignal.H"
-#include "OStringStream.H"
+#include "demEngine.h"
 #include <fstream>
 #include "profiling.H"
 

@@ -16,11 +16,7 @@
             if (n && std::atoi(n) > 1)
             {
                 FatalErrorInFunction
-                    << "the solver runs serially on each of " << n << " MPI ranks (mpirun without"
-                    << " -parallel): each would solve the whole gas in the same case folder and write"
-                    << " over the others' time folders. Run in parallel with `mpirun -np " << n
-                    << " cfdDemFoam -parallel` (after decomposePar), or serially without mpirun"
-                    << exit(FatalError);
+                    << cfdDemLiggghts::serialUnderMpirun(std::atoi(n)).c_str() << exit(FatalError);
             }
         }
     }

@@ -299,14 +299,7 @@ demEngine::demEngine(const std::string& script, const std::string& logFile, bool
         {
             MPI_Finalize();
             ownsMpi_ = false;
-            throw launchError
-            (
-                "the solver runs serially on each of " + std::to_string(worldRanks) + " MPI ranks"
-                " (mpirun without -parallel): each would solve the whole gas in the same case"
-                " folder and write over the others' time folders. Run in parallel with"
-                " `mpirun -np " + std::to_string(worldRanks) + " cfdDemFoam -parallel` (after"
-                " decomposePar), or serially without mpirun"
-            );
+            throw launchError(serialUnderMpirun(worldRanks));
         }
     }
     MPI_Comm_dup(MPI_COMM_WORLD, &comm_);

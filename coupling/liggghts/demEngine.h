@@ -31,6 +31,17 @@ struct launchError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
+// the refusal of a serial solver started by mpirun on `ranks` ranks (-parallel forgotten);
+// the solver says it from the launcher's rank count, demEngine from MPI's
+inline std::string serialUnderMpirun(int ranks)
+{
+    const std::string n = std::to_string(ranks);
+    return "the solver runs serially on each of " + n + " MPI ranks (mpirun without -parallel):"
+        " each would solve the whole gas in the same case folder and write over the others'"
+        " time folders. Run in parallel with `mpirun -np " + n + " cfdDemFoam -parallel`"
+        " (after decomposePar), or serially without mpirun";
+}
+
 class demEngine
 {
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;

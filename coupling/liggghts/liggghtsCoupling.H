@@ -113,8 +113,8 @@ private:
     bool restarted_ = false;               // from a checkpoint with its coupling forces
     label nCouplings_ = 0;
     label nLost_ = 0;
-    bool allowDemOutsideMesh_ = false;
-    bool fromCheckpoint_ = false;          // continued from a coupled checkpoint     // particles outside the mesh at the start: a warning, not a stop
+    bool allowDemOutsideMesh_ = false;     // particles outside the mesh at their first coupling: a warning, not a stop
+    bool fromCheckpoint_ = false;          // continued from a coupled checkpoint
     scalar thirdLawError_ = 0;             // |sum f_i + int F dV| / sum|f_i|
     vector particleForce_ = Zero;          // sum of drag over the particles [N]
     vector gasSource_ = Zero;              // int Ksl (U - Us) dV [N]
