@@ -57,5 +57,18 @@ with tempfile.TemporaryDirectory() as d:
             check(amp < 4 * noise and amp < 0.02, f"uniform heights: no layering (amplitude {amp:.4f}, noise {noise:.4f})")
         else:
             check(amp > 5 * noise and amp > 0.1, f"particles piled at the faces: layering {amp:.4f} >> noise {noise:.4f}")
+    # the profiles' CSV, with a label holding a comma (as "smoothingLength 3 mm, cellPoint"):
+    # a CSV reader must read it back as five columns and the whole label
+    import csv
+    import subprocess
+    out = os.path.join(d, "profiles.csv")
+    r = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "layering.py"),
+                        "faces, piled=" + os.path.join(d, "faces"), "--cell", str(P), "--csv", out],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, f"layering.py --csv exits 0 ({r.returncode}: {r.stderr.strip()[-200:]})")
+    rows = list(csv.reader(open(out))) if os.path.exists(out) else []
+    check(len(rows) > 1 and all(len(x) == 5 for x in rows) and rows[1][0] == "faces, piled",
+          f"the CSV reads back as 5 columns with the label 'faces, piled' ({len(rows)} rows, "
+          f"widths {sorted(set(len(x) for x in rows))}, first label {rows[1][0] if len(rows) > 1 else None!r})")
 print(f"{fails} failure(s)")
 sys.exit(1 if fails else 0)

@@ -87,11 +87,13 @@ def main(argv=None):
         print(f"{label}: layering amplitude {amp:.4f} at the cell period {a.cell:g} m, noise {noise:.4f}, "
               f"ratio {amp / noise if noise > 0 else float('inf'):.2f} ({nd} dumps)")
     if a.csv:
-        with open(a.csv, "w") as f:
-            f.write("run,z_m,n_over_mean,layering_amplitude,noise\n")
+        import csv
+        with open(a.csv, "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")   # quotes a label holding a comma
+            w.writerow(["run", "z_m", "n_over_mean", "layering_amplitude", "noise"])
             for label, amp, noise, z, n in out:
                 for zz, nn in zip(z, n):
-                    f.write(f"{label},{zz:.6g},{nn:.5g},{amp:.5g},{noise:.5g}\n")
+                    w.writerow([label, f"{zz:.6g}", f"{nn:.5g}", f"{amp:.5g}", f"{noise:.5g}"])
     if a.plot:
         import matplotlib
         matplotlib.use("Agg")
