@@ -1,16 +1,16 @@
 # The seed paper's bed cases, fluidized-bed-dry and fluidized-bed-wet: their parameters are
-# in each case's caseParameters (Table I plus the documented choices: 4 mm cells = 4 d, the
-# paper gives none, cell/particle volume 122; 2 x 2 x 2 cells = 8 mm Lacey blocks as the
-# paper's group used; settled 0.5 s with no gas, then gas at 1.6 m/s; DEM dt 1e-6 s,
-# couplingInterval 100). The settling (LIGGGHTS alone, mostly a packed bed: 4.2e6
-# particle-steps/s on one core) runs at settleTimeStep 5e-6 s, 18 steps per collision: at
-# 1e-6 s it would take about 50 min of one core (measured: 601 s for 1e5 steps at 5e-6 s)
-# for an initial condition. Every coupled run, at whatever dt, starts from this one settled bed.
+# in each case's caseParameters (Table I plus the documented choices the paper does not
+# state: 4 mm cells = 4 d, cell/particle volume 122; 2 x 2 x 2 cells = 8 mm Lacey blocks;
+# k_n 640 N/m; settled 0.5 s with no gas, then gas at 1.6 m/s; DEM dt 1e-5 s,
+# couplingInterval 20, a CFD step of 2e-4 s, where the paper's DEM step is 1e-6 s). The
+# settling (LIGGGHTS alone, mostly a packed bed) runs at settleTimeStep, 10 steps per
+# collision: an initial condition. Every coupled run, at whatever dt, starts from this one
+# settled bed.
 #
 # paper_set_dt <dt> [ci]: another DEM dt of the coupled run than caseParameters'; the
 # couplingInterval (default: the CFD step of caseParameters stays); the particle dumps and
 # VTK files keep their intervals in simulated time (dumpInterval, vtkInterval).
-# The speed-versus-error study (docs/validation.md) chose dt 5e-6 s (couplingInterval 20).
+# The whole-run speed-versus-error study (docs/performance.md) chose dt 1e-5 s, CFD step 2e-4 s.
 paper_set_dt() {
     local cfd
     cfd=$("$BED_PY" -c "print($BED_DT*$BED_CI)")
@@ -39,7 +39,7 @@ paper_options() {
     done
     if [ -n "$dt" ]; then
         "$BED_PY" -c "import sys; d=float('$dt'); sys.exit(0 if 0 < d <= 2e-5 else 1)" 2>/dev/null \
-            || bed_die "--dt $dt: the DEM time step must be a number in (0, 2e-5] s (collision time 9e-5 s)"
+            || bed_die "--dt $dt: the DEM time step must be a number in (0, 2e-5] s (a collision lasts 1.0e-4 s at the cases' k_n of 640 N/m)"
         paper_set_dt "$dt" "$ci"
     elif [ -n "$ci" ]; then
         paper_set_dt "$BED_DT" "$ci"
