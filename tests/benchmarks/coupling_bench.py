@@ -15,7 +15,9 @@ At np 2 the coupled run is measured with both exchanges (couplingProperties `exc
 manyToMany`, the default, and `exchange allreduce`, the old one) in the same invocation,
 each against the same LIGGGHTS-alone runs.
 usage: coupling_bench.py [steps [repeats [nps]]]   (default 5000 DEM steps, 3, nps 1,2;
-    with nps 2 alone the np 1 entry of the existing results/coupling.json is kept)
+    nps is 1, 2 or 1,2: the np 2 run's DEM grid is 2 1 1 (more ranks: ./cfddem bench
+    scaling); with one of them alone the other's entries of the existing
+    results/coupling.json are kept)
     (env CFDDEM_BUILD)"""
 import argparse
 import json
@@ -36,9 +38,24 @@ ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDe
 ap.add_argument("steps", nargs="?", type=int, default=5000, help="DEM steps coupled (default 5000)")
 ap.add_argument("repeats", nargs="?", type=int, default=3, help="repeats, the best kept (default 3)")
 ap.add_argument("nps", nargs="?", type=lambda v: [int(p) for p in v.split(",")], default=[1, 2],
-                help="ranks, comma-separated (default 1,2)")
+                help="ranks: 1, 2 or 1,2 (default 1,2)")
 args = ap.parse_args()
 steps, repeats, nps = args.steps, args.repeats, args.nps
+if not nps or not set(nps) <= {1, 2} or len(set(nps)) != len(nps):
+    ap.error(f"nps {','.join(map(str, nps))}: 1, 2 or 1,2 (the np 2 run splits the DEM 2 1 1; "
+             "more ranks: ./cfddem bench scaling)")
+out = os.path.join(root, "tests/benchmarks/results/coupling.json")
+kept = [k for k, n in (("np1", 1), ("np2", 2), ("np2_allreduce", 2)) if n not in nps]
+if kept:
+    # the runs not made now are kept from the last full run: it must have them
+    try:
+        earlier = json.load(open(out))["runs"]
+        results = {k: earlier[k] for k in kept}
+    except (OSError, ValueError, KeyError) as e:
+        ap.error(f"nps {','.join(map(str, nps))} keeps {', '.join(kept)} of {out}, which cannot be read "
+                 f"({e.__class__.__name__}: {e}): run with nps 1,2")
+else:
+    results = {}
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
 shutil.rmtree(work, ignore_errors=True)
@@ -96,10 +113,6 @@ thermo 1000
     return s
 
 
-results = {}
-out = os.path.join(root, "tests/benchmarks/results/coupling.json")
-if 1 not in nps:
-    results["np1"] = json.load(open(out))["runs"]["np1"]     # kept from the last full run
 timer = re.compile(r"cfdDem timing \[s\]: total (\S+) dem (\S+) exchange (\S+) locate (\S+) voidage (\S+) "
                    r"force (\S+) cfd (\S+) couplings (\d+) particles (\d+) demSteps (\d+)")
 for np_ in nps:

@@ -21,6 +21,8 @@ oversubscribed: counts and bytes are exact, times only indicative.
 
 Writes tests/benchmarks/results/scaling.json and scaling.png.
 usage: scaling_bench.py [nps (default 1,2,4,8) | --plot (only redraw from scaling.json)]
+    (a subset of ranks replaces only those ranks' runs of the existing scaling.json; the
+    others are kept, with their date)
     (env CFDDEM_BUILD)"""
 import argparse
 import json
@@ -141,9 +143,18 @@ for P in nps:
                   f"wall {r['wall_seconds']:.1f} s", flush=True)
 
 out = os.path.join(root, "tests/benchmarks/results/scaling.json")
+kept_from = None
 if plot_only:
     summary = json.load(open(out))
     runs = summary["runs"]
+elif os.path.exists(out):
+    # a subset of ranks: the other ranks' runs of the last invocation stay (the figure needs them)
+    earlier = json.load(open(out))
+    kept = [r for r in earlier.get("runs", []) if r["np"] not in nps]
+    if kept:
+        kept_from = {"np": sorted(set(r["np"] for r in kept)), "date": earlier.get("date")}
+        print(f"kept the runs at np {', '.join(map(str, kept_from['np']))} of {out} ({kept_from['date']})")
+        runs = sorted(kept + runs, key=lambda r: r["np"])
 N = runs[0]["particles"]
 summary = summary if plot_only else {
     "benchmark": "scaling of the particle exchange: a 128 x 16 mm bed of 1 mm spheres (a wider, deeper paper bed), "
@@ -155,6 +166,7 @@ summary = summary if plot_only else {
                     "the payload each rank reduces), memory the largest over the run, times [s] per coupling",
     "particles": N,
     "date": time.strftime("%Y-%m-%d %H:%M"),
+    **({"kept_from_earlier": kept_from} if kept_from else {}),
     "runs": runs,
 }
 if not plot_only:
@@ -165,11 +177,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
-panels = [("received", "particles received per rank"), ("bytesSent", "bytes sent per rank and coupling"),
-          ("memoryBytes", "exchange memory per rank [bytes]"), ("couplingTime", "exchange+locate+voidage+force [s]")]
+panels = [("received", "particles received per rank", "particles"),
+          ("bytesSent", "bytes sent per rank and coupling", "bytes"),
+          ("memoryBytes", "exchange memory per rank", "bytes"),
+          ("couplingTime", "exchange+locate+voidage+force per coupling", "time [s]")]
 style = {"manyToMany": "-", "allreduce": "--"}
 colour = {"serial": "k", "aligned": "C0", "crossed": "C1", "tall": "C2"}
-for ax, (key, title) in zip(axes.flat, panels):
+for ax, (key, title, unit) in zip(axes.flat, panels):
     for exchange in ("manyToMany", "allreduce"):
         for layout in ("aligned", "crossed", "tall"):
             pts = sorted((r["np"], r["summary"][key]["max"], r["summary"][key]["mean"]) for r in runs
@@ -190,6 +204,7 @@ for ax, (key, title) in zip(axes.flat, panels):
     ax.set_xscale("log", base=2)
     ax.set_yscale("log")
     ax.set_xlabel("ranks P")
+    ax.set_ylabel(unit)
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
 axes.flat[0].legend(fontsize=6)

@@ -251,6 +251,11 @@ def read_previous(path):
 
 def main(a):
     tgas = a.tgas or 1.2
+    unknown = [n for n in (a.only.split(",") if a.only else ()) if n and n not in SETTINGS]
+    if unknown:
+        # before anything is made: a misspelt name would otherwise settle the bed first
+        raise SystemExit(f"speed_vs_error.py --whole --only: unknown setting(s) {', '.join(unknown)}; "
+                         f"the settings: {', '.join(SETTINGS)}")
     work = a.work or os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "speed-vs-error-whole")
     os.makedirs(work, exist_ok=True)
     settled = os.path.join(work, "settled")

@@ -32,6 +32,18 @@ expect "missing benchmark" "no benchmark 'no-such' \(plugin, solver" "$repo/cfdd
 expect "benchmark named by a path" "no benchmark '\.\./benchmarks/plugin'" "$repo/cfddem" bench ../benchmarks/plugin
 expect "benchmark argument not a number" "usage: coupling_bench.py.*argument steps: invalid int value: 'abc'" \
     /usr/bin/python3 "$repo/tests/benchmarks/coupling_bench.py" abc
+# ranks the benchmark cannot run (its np 2 grid is 2 1 1): refused before its work folder is
+# touched, not run on 2 ranks and filed as np4
+mkdir -p "$work/bench-build/bench-coupling" && : > "$work/bench-build/bench-coupling/kept"
+expect "coupling benchmark at np 4" "nps 4: 1, 2 or 1,2.*bench scaling" \
+    env CFDDEM_BUILD="$work/bench-build" /usr/bin/python3 "$repo/tests/benchmarks/coupling_bench.py" 5000 3 4
+if [ -f "$work/bench-build/bench-coupling/kept" ]; then echo "ok   ... its work folder untouched"; passed=$((passed+1))
+else echo "FAIL ... the refused benchmark removed its work folder"; fails=$((fails+1)); fi
+# a misspelt setting of the whole-run study is refused before the bed is settled
+expect "speed-vs-error --whole, unknown setting" "[-]-only: unknown setting\(s\) bogus; the settings: ref," \
+    env CFDDEM_BUILD="$work/bench-build" /usr/bin/python3 "$repo/tests/benchmarks/speed_vs_error.py" --whole --only ref,bogus
+if [ ! -e "$work/bench-build/speed-vs-error-whole" ]; then echo "ok   ... nothing made"; passed=$((passed+1))
+else echo "FAIL ... the refused study made $work/bench-build/speed-vs-error-whole"; fails=$((fails+1)); fi
 # a usage is printed with exit 0, before (and without) the set-up
 expect_usage() { # name, expected-regex, command...
     local name=$1 rx=$2; shift 2
