@@ -217,9 +217,10 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
     }
     if (fromCheckpoint) checkRestartStep(dict, script, state);
     averages_.reset(new particleAverages(mesh, averageFrom_, fromCheckpoint ? state.getOrDefault<scalar>("averagingTime", 0) : 0));
-    Info<< "    time averages (solidFractionMean, particleVelocityMean) from t = " << averageFrom_ << " s"
-        << (averages_->averagingTime() > 0 ? ", continued after " + Foam::name(averages_->averagingTime()) + " s" : std::string())
-        << nl;
+    // (a Foam string would be written quoted: the parts one by one)
+    Info<< "    time averages (solidFractionMean, particleVelocityMean) from t = " << averageFrom_ << " s";
+    if (averages_->averagingTime() > 0) Info<< ", continued after " << averages_->averagingTime() << " s";
+    Info<< nl;
     // the forces of the last exchange came with the restart: the first DEM interval uses
     // them, as the uninterrupted run does
     restarted_ = fromCheckpoint && dem_->couplingForcesSet();

@@ -59,6 +59,8 @@ public:
         scalar located = 0;         // of them, owned here (centre in one of its cells)
         scalar weighed = 0;         // of them, placing volume in its cells
         scalar demLocal = 0;        // particles LIGGGHTS holds on this rank
+        scalar demOwnedHere = 0;    // of them, owned by this rank's cells (manyToMany):
+                                    // their forces need not travel
         scalar bytesSent = 0, bytesReceived = 0;
         scalar memory = 0;          // the largest, over the couplings [bytes]
         timing time;                // exchange, locate, voidage, force of the couplings
@@ -135,6 +137,9 @@ private:
     void particleChecks(const volVectorField& U);
     //- start-up: each rank's particle and cell counts (min / mean / max), to see the balance
     void balanceReport() const;
+    //- manyToMany: of this rank's DEM particles, those whose centre is in its own cells
+    //  (the rest go to another rank and back every coupling); -1 for allreduce
+    label demOwnedHere() const;
     void exchange
     (
         const volVectorField& U,

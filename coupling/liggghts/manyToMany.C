@@ -157,6 +157,18 @@ void Foam::cfdDem::liggghtsCoupling::locateReceived()
     }
 }
 
+Foam::label Foam::cfdDem::liggghtsCoupling::demOwnedHere() const
+{
+    if (!router_) return -1;
+    label here = 0;
+    forAll(ownerEntry_, i)
+    {
+        const int e = ownerEntry_[i];
+        here += e >= 0 && router_->entryRank(e) == Pstream::myProcNo();
+    }
+    return here;
+}
+
 void Foam::cfdDem::liggghtsCoupling::sumFound(scalarField& found)
 {
     // each rank's fraction back to the particle's DEM rank, the sum to every rank holding it
@@ -250,6 +262,7 @@ void Foam::cfdDem::liggghtsCoupling::record(label weighed)
     stats_.located += located;
     stats_.weighed += weighed;
     stats_.demLocal += dem_->nLocal();
+    stats_.demOwnedHere += max(demOwnedHere(), label(0));
     if (router_)
     {
         stats_.bytesSent += router_->bytesSent();
@@ -278,13 +291,13 @@ void Foam::cfdDem::liggghtsCoupling::reportExchange() const
     const scalarList mine
     ({
         stats_.received/nc, stats_.located/nc, stats_.weighed/nc, stats_.demLocal/nc,
-        stats_.bytesSent/nc, stats_.bytesReceived/nc, stats_.memory,
+        stats_.demOwnedHere/nc, stats_.bytesSent/nc, stats_.bytesReceived/nc, stats_.memory,
         stats_.time.exchange/nc, stats_.time.locate/nc, stats_.time.voidage/nc, stats_.time.force/nc,
         stats_.time.dem/nc, stats_.time.cfd/nc, scalar(mesh_.nCells())
     });
     const wordList names
     ({
-        "received", "located", "weighed", "demLocal", "bytesSent", "bytesReceived",
+        "received", "located", "weighed", "demLocal", "demOwnedHere", "bytesSent", "bytesReceived",
         "memoryBytes", "exchangeTime", "locateTime", "voidageTime", "forceTime", "demTime", "cfdTime", "cells"
     });
     List<scalarList> all(Pstream::nProcs());

@@ -163,4 +163,30 @@ void Foam::cfdDem::liggghtsCoupling::balanceReport() const
         Info<< (k ? "," : "") << ' ' << what[k] << ' ' << lo << " / " << mean << " / " << hi;
     }
     Info<< nl;
+
+    // manyToMany: a particle whose centre is in its own DEM rank's cells does not travel.
+    // The same grid in LIGGGHTS' processors line and in decomposeParDict's simple n ( )
+    // cuts at the same planes, but numbers the ranks alike only when one direction is cut:
+    // LIGGGHTS numbers a grid's ranks z fastest (MPI's Cartesian order), OpenFOAM's simple
+    // x fastest, unless the processors line says 'map xyz'
+    const label here = demOwnedHere();
+    if (here < 0 || !Pstream::parRun()) return;
+    label owned = 0;
+    for (const int e : ownerEntry_) owned += e >= 0;
+    const scalar total = returnReduce(scalar(owned), sumOp<scalar>());
+    if (total <= 0) return;
+    const scalar share = returnReduce(scalar(here), sumOp<scalar>())/total;
+    const scalar percent = std::round(1000*share)/10;     // one decimal
+    Info<< "cfdDem check: " << percent << " % of the particles have their centre in their"
+        << " own DEM rank's cells (the rest go to another rank and back every coupling)" << nl;
+    if (share < 0.8)
+    {
+        WarningInFunction
+            << "only " << percent << " % of the particles are in the cells of their own DEM"
+            << " rank: the DEM's processors grid and system/decomposeParDict do not match."
+            << " Give both the same grid (processors Px Py Pz map xyz in the DEM script, method"
+            << " simple with n (Px Py Pz)): without 'map xyz' LIGGGHTS numbers the ranks z"
+            << " fastest and OpenFOAM x fastest, so with two or three directions cut the same"
+            << " grid puts a particle's two halves on different ranks" << endl;
+    }
 }

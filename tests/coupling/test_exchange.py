@@ -37,17 +37,21 @@ lo, hi, n = (0, 0, 0), (0.02, 0.02, 0.04), (8, 8, 16)
 dt, N, K = 1e-5, 10, 4
 D = 0.0015
 
-# (np, DEM processors, CFD decomposition, exchange)
+# (np, DEM processors, CFD decomposition, exchange, lined up: a particle's DEM rank is the
+# rank of its cells, True / False / None: not asked).  The same grid cuts at the same planes
+# in both, but LIGGGHTS numbers the ranks z fastest (MPI's Cartesian order) and OpenFOAM's
+# simple x fastest: with two directions cut they agree only with 'map xyz'
 runs = {
-    "np2": [(2, "2 1 1", ("simple", "(1 1 2)"), "manyToMany"),     # not lined up
-            (2, "2 1 1", ("simple", "(1 1 2)"), "allreduce"),
-            (2, "1 1 2", ("simple", "(1 1 2)"), "manyToMany")],    # lined up
-    "np4": [(4, "2 2 1", ("simple", "(2 2 1)"), "manyToMany"),     # lined up
-            (4, "1 1 4", ("manual", None), "manyToMany"),          # irregular
-            (4, "1 2 2", ("simple", "(2 1 2)"), "allreduce")],
-    "np8": [(8, "2 2 2", ("simple", "(2 2 2)"), "manyToMany"),     # lined up
-            (8, "1 2 4", ("manual", None), "manyToMany"),
-            (8, "4 2 1", ("simple", "(1 2 4)"), "manyToMany")],    # not lined up
+    "np2": [(2, "2 1 1", ("simple", "(1 1 2)"), "manyToMany", False),
+            (2, "2 1 1", ("simple", "(1 1 2)"), "allreduce", None),
+            (2, "1 1 2", ("simple", "(1 1 2)"), "manyToMany", True)],
+    "np4": [(4, "2 2 1 map xyz", ("simple", "(2 2 1)"), "manyToMany", True),
+            (4, "2 2 1", ("simple", "(2 2 1)"), "manyToMany", False),   # the same planes, ranks 1 and 2 swapped
+            (4, "1 1 4", ("manual", None), "manyToMany", None),          # irregular
+            (4, "1 2 2", ("simple", "(2 1 2)"), "allreduce", None)],
+    "np8": [(8, "2 2 2 map xyz", ("simple", "(2 2 2)"), "manyToMany", True),
+            (8, "1 2 4", ("manual", None), "manyToMany", None),
+            (8, "4 2 1", ("simple", "(1 2 4)"), "manyToMany", False)],
 }[which]
 
 
@@ -176,7 +180,7 @@ if which == "np2":
     chk.true("serial manyToMany = serial allreduce bit for bit (coupling.dat, every interval)", rows == ref_rows)
     chk.true("serial manyToMany = serial allreduce bit for bit (each particle's drag)", drag == ref_drag)
 
-for nprocs, dem_grid, cfd, exchange in runs:
+for nprocs, dem_grid, cfd, exchange, lined_up in runs:
     name = f"np{nprocs}-dem{dem_grid.replace(' ', '')}-{cfd[0]}{(cfd[1] or '').replace(' ', '').strip('()')}-{exchange}"
     tag = f"np {nprocs}, DEM {dem_grid}, CFD {cfd[0]} {cfd[1] or ''}, {exchange}"
     case, log = make_case(name, nprocs, dem_grid, cfd, exchange)
@@ -195,4 +199,19 @@ for nprocs, dem_grid, cfd, exchange in runs:
     m = re.search(r"cfdDem check: balance over .*", log)
     if m:
         print(f"[{tag}] {m.group(0)}")
+    if lined_up is not None:
+        # the particles whose forces stay on their DEM rank: exchange.json's demOwnedHere
+        # over the particles located (each owned once), and the start-up line and warning
+        r = json.load(open(f"{case}/postProcessing/exchange.json"))["perRank"]
+        share = sum(r["demOwnedHere"]) / max(sum(r["located"]), 1)
+        said = re.search(r"cfdDem check: (\S+) % of the particles have their centre in their own DEM rank's cells", log)
+        warned = "are in the cells of their own DEM rank" in log and "map xyz" in log
+        if lined_up:
+            chk.true(f"{tag}: lined up: >= 90 % of the particles in their own DEM rank's cells, no warning",
+                     share >= 0.9 and not warned, f"({100 * share:.1f} %, warned {warned})")
+        else:
+            chk.true(f"{tag}: not lined up: < 80 % of the particles in their own DEM rank's cells, a warning naming 'map xyz'",
+                     share < 0.8 and warned, f"({100 * share:.1f} %, warned {warned})")
+        chk.true(f"{tag}: the start-up line gives the share", said is not None and
+                 abs(float(said.group(1)) / 100 - share) < 0.05, f"({said.group(0) if said else 'no line'})")
 chk.done()
