@@ -139,23 +139,6 @@ inline double wallVolumeFromWeight(double m_i, double w_i, double rho_l)
     return m_i*w_i/rho_l;
 }
 
-// Dimensional bridge: F(h) = Fb exp(k h) + Fc  [N], live for 0 <= h < hc [m]
-struct DimensionalBridge
-{
-    double Fb, Fc, k, hc;
-};
-
-inline DimensionalBridge dimensional(const Bridge& b, double R, double gamma)
-{
-    const double piRgamma = M_PI*R*gamma;
-    DimensionalBridge d;
-    d.Fb = piRgamma*std::exp(b.B);
-    d.Fc = piRgamma*b.C;
-    d.k  = b.A/R;
-    d.hc = b.hc*R;
-    return d;
-}
-
 } // namespace Mikami
 
 #endif

@@ -51,15 +51,12 @@ int main()
         char s[100];
         std::snprintf(s, sizeof(s), "pp original V/R^3=%g D/R=%g: F/(pi R gamma)", VR3[k], DR[k]);
         check(s, b.force(DR[k]), F[k], 5e-4);
-        // dimensional form used by the LIGGGHTS model
-        const DimensionalBridge d = dimensional(b, R, gamma);
-        std::snprintf(s, sizeof(s), "  same, dimensional F [N]");
-        check(s, d.Fb*std::exp(d.k*DR[k]*R) + d.Fc, F[k]*M_PI*R*gamma, 5e-4);
     }
     check("pp original V/R^3=1e-3: h^_c", bridge(particleParticle, 1e-3, 0.0).hc, 0.0945443, 1e-5);
     check("pp original V/R^3=1e-2: h^_c", bridge(particleParticle, 1e-2, 0.0).hc, 0.20684, 1e-5);
 
-    // particle-wall, eqs. (19)-(22) (mikami_reference.py)
+    // particle-wall, eqs. (19)-(22) (mikami_reference.py; the same values evaluated by hand
+    // from the printed equations agree to 6 digits)
     const double pwV[] = { 1e-3, 1e-3, 1e-3, 1e-2, 1e-2 };
     const double pwH[] = { 0.0, 0.02, 0.08, 0.0, 0.1 };
     const double pwF[] = { 7.69615, 2.18891, 0.13429, 5.88983, 0.909184 };
@@ -88,20 +85,22 @@ int main()
     check("pair volume wet-dry = phi Vp / 2", pairVolume(1e-2, R, 0.0, R), 0.5e-2*Vp, 1e-14);
     check("wall volume = phi Vp", wallVolume(1e-2, R), 1e-2*Vp, 1e-14);
 
-    // mikami_wall bounded: eq. (21) with -0.012 ln V^; hand values exp(-0.012 ln V^ + 1.2) + C
-    const double boundedV[] = { 1e-6, 1e-3, 1e-2, 0.1 };
+    // mikami_wall bounded: eq. (21) with -0.012 ln V^, eqs. (19), (20), (22) as printed; the
+    // values evaluated by hand from the printed equations (exp(-0.012 ln V^ + 1.2) + C at
+    // contact, h^_c = 0.95 V^0.32), not from the code
+    const double boundedV[]  = { 1e-6, 1e-3, 1e-2, 0.1 };
+    const double boundedF0[] = { 3.91920088, 3.69725928, 3.62889048, 3.5632007 };
+    const double boundedHc[] = { 0.0114215121, 0.104165429, 0.217632427, 0.454698588 };
     for (int kv = 0; kv < 4; ++kv)
     {
         const double Vh = boundedV[kv];
-        const double lnV = std::log(Vh);
         char s[100];
-        std::snprintf(s, sizeof(s), "pw bounded V^=%g: f^(0) = exp(-0.012 lnV + 1.2) + C", Vh);
-        check(s, bridge(particleWallBounded, Vh, 0.0).force(0.0), std::exp(-0.012*lnV + 1.2) + 0.013*lnV + 0.18, 1e-14);
-        std::snprintf(s, sizeof(s), "pw bounded V^=%g: h^_c of eq. (19), 0.95 V^0.32", Vh);
-        check(s, bridge(particleWallBounded, Vh, 0.0).hc, 0.95*std::pow(Vh, 0.32), 1e-14);
+        std::snprintf(s, sizeof(s), "pw bounded V^=%g: f^(0) (by hand)", Vh);
+        check(s, bridge(particleWallBounded, Vh, 0.0).force(0.0), boundedF0[kv], 1e-8);
+        std::snprintf(s, sizeof(s), "pw bounded V^=%g: h^_c of eq. (19) (by hand)", Vh);
+        check(s, bridge(particleWallBounded, Vh, 0.0).hc, boundedHc[kv], 1e-8);
     }
-    check("pw bounded V^=1e-3 f^(0.02) (mikami_reference.py)", bridge(particleWallBounded, 1e-3, 0.0).force(0.02),
-          std::exp(-1.9*std::pow(1e-3, -0.51)*0.02 - 0.012*std::log(1e-3) + 1.2) + 0.013*std::log(1e-3) + 0.18, 1e-14);
+    check("pw bounded V^=1e-3 f^(0.02) (by hand)", bridge(particleWallBounded, 1e-3, 0.0).force(0.02), 1.08549555, 1e-8);
     // bounded stays below the sphere-plate limit 4 pi R gamma cos(theta) (f^ = 4) for V^ in 1e-6 ... 0.1, theta = 0
     {
         double worst = 0.0, worstV = 0.0;

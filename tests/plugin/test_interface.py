@@ -94,7 +94,9 @@ def main():
            "ERROR" in log and "liquidContent, atom type 1" in log)
     lines, _ = collision_script(gamma=-1.0)
     _, log = L.run(lines, "neggamma", expect_error=True)
-    c.true("surfaceTension -1: error names it", "ERROR" in log and "surfaceTension" in log)
+    # the plugin's own message (the log echoes every input line, so the word alone proves nothing)
+    c.true("surfaceTension -1: the plugin's error names the property, its value and the bound",
+           "ERROR" in log and "surfaceTension is -1, need >= 0" in log)
     lines, _ = collision_script(skin=1e-5)
     _, log = L.run(lines, "skin", expect_error=True)
     c.true("skin 1e-5 m < pw rupture distance: error asks for a larger skin",
