@@ -497,7 +497,7 @@ def paper_figures(paper, curves, out, lab, plt):
     pa[0, 2].legend(fontsize=6)
     pa[0, 3].set_xlim(0, 30)
     pa[0, 3].set_xlabel("frequency [Hz]")
-    pa[0, 3].set_ylabel("dP power spectrum")
+    pa[0, 3].set_ylabel("dP power spectrum |FFT|^2 [Pa^2, relative]")
     panels = (("layering_amplitude", "face-layering amplitude (dotted: noise)"), ("mixing_time_s", "mixing time [s] (M > 0.8)"),
               ("bed_height_mm", "bed height [mm] (bars: its std)"), ("circulation_20mm", "solids vz, centre - wall, at 20 mm [m/s]"))
     for sd in (0.0, 1.0):

@@ -1086,6 +1086,7 @@ def plot_contention(doc, path):
     ax.set_xticks([x + 0.27 for x in range(len(phases))])
     ax.set_xticklabels([label[k] for k in phases])
     ax.set_ylim(0.5, 1.4)
+    ax.set_ylabel("ratio of the phase's times (1: no loss)")
     ax.legend(fontsize=7, loc="upper center", ncol=2)
     ax.set_title("the paper's developed dry bed, chosen setting, best of %d: what a second busy core costs"
                  % doc["repeats"], fontsize=9)

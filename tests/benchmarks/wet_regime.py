@@ -220,6 +220,11 @@ def figure(rows, path):
     ax.set_ylabel("Lacey index M at the end")
     ax2.set_ylabel("dP / (W/A), second half")
     ax2.set_yscale("log")
+    # ticks at the regime rules' lines and between: a log axis over 0.3-3 has one decade tick
+    from matplotlib.ticker import FixedLocator, NullLocator, ScalarFormatter
+    ax2.yaxis.set_major_locator(FixedLocator([0.3, 0.5, 0.7, 1.0, 1.3, 2.0, 3.0]))
+    ax2.yaxis.set_minor_locator(NullLocator())
+    ax2.yaxis.set_major_formatter(ScalarFormatter())
     gt = rows[0].get("gas_time_s", "") if rows else ""
     ax.set_title(f"Wet-bed regime map: the quickstart bed (4,000 spheres), 1.6 m/s, {gt} s of gas")
     ax.legend(fontsize=6.5, ncol=2, loc="best")
@@ -261,9 +266,14 @@ def main(argv=None):
                     help="run nothing: evaluate every run of the table again from its folder in --work")
     ap.add_argument("--markdown", action="store_true",
                     help="run nothing: print the table as Markdown (docs/paper.md), one row per run")
+    ap.add_argument("--plot", action="store_true", help="run nothing: redraw wet-regime.png from wet-regime.csv")
     a = ap.parse_args(argv)
     if a.markdown:
         print_markdown(read_rows())
+        return 0
+    if a.plot:
+        figure(read_rows(), os.path.join(RESULTS, "wet-regime.png"))
+        print(f"[regime] {os.path.join(RESULTS, 'wet-regime.png')} redrawn from {CSV}")
         return 0
     os.makedirs(a.work, exist_ok=True)
     if a.reclassify:
