@@ -82,14 +82,29 @@ def make_case(name):
 def wall_time(case, exe, np_, steps):
     foam_set(case, 'system/controlDict', 'endTime', '%.6g' % (steps * DT))
     cmd = [exe] if np_ == 1 else ['mpirun', '-np', str(np_), '--oversubscribe', exe, '-parallel']
-    for d in os.listdir(case):
-        if d.startswith('processor'):
-            for t in os.listdir(os.path.join(case, d)):
-                if t not in ('0', 'constant'):
-                    shutil.rmtree(os.path.join(case, d, t))
+    # every run from time 0: the cases start from their latest time, so the time folders
+    # of the last run go, the case's own (serial) and processor*/'s (parallel)
+    for d in [''] + [p for p in os.listdir(case) if p.startswith('processor')]:
+        for t in os.listdir(os.path.join(case, d)):
+            if is_time(t) and float(t) > 0:
+                shutil.rmtree(os.path.join(case, d, t))
     t0 = time.perf_counter()
     sh(cmd, case, 'run')
-    return time.perf_counter() - t0
+    elapsed = time.perf_counter() - t0
+    # a run that did not step from 0 to the end would give a meaningless time
+    done = sum(1 for line in open(os.path.join(case, 'log.run')) if line.startswith('Time = '))
+    if done != steps:
+        sys.exit('solver_bench: %s in %s made %d time steps, not %d (see log.run): no result written'
+                 % (' '.join(cmd), case, done, steps))
+    return elapsed
+
+
+def is_time(name):
+    try:
+        float(name)
+        return True
+    except ValueError:
+        return False
 
 
 def p_iterations_per_step(case, steps):
@@ -120,6 +135,9 @@ def main():
                 ts = wall_time(cases[name], exe, np_, a.short)
                 tl = wall_time(cases[name], exe, np_, a.long)
                 best = min(best, (tl - ts) / (a.long - a.short))
+            if not best > 0:
+                sys.exit('solver_bench: %s np %d: %.3g s per step from the short and long runs: no result written'
+                         % (name, np_, best))
             step[(name, np_)] = best
             iters[(name, np_)] = p_iterations_per_step(cases[name], a.long)
             print('%-18s np %d: %.3f ms per step' % (name, np_, 1e3 * best))
