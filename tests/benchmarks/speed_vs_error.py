@@ -59,26 +59,31 @@ def sh(cmd, cwd=None, log=None):
 
 
 def case_params(case):
-    """BED_* of the case (the literal assignments at the top of its Allrun, and of
-    cases/common/paperbed.sh when the Allrun sources it)."""
-    text = open(os.path.join(case, "Allrun")).read()
-    if "paperbed.sh" in text:
-        text = open(os.path.join(ROOT, "cases/common/paperbed.sh")).read() + "\n" + text
+    """BED_* of the case: its caseParameters, read and checked by the case scripts' own
+    reader (tools/cfddem/case/parameters.py shell, what Allrun evaluates)"""
+    import shlex
+    r = subprocess.run([os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3"),
+                        os.path.join(ROOT, "tools/cfddem/case/parameters.py"), "shell", case],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"speed_vs_error: {case}/caseParameters: {r.stderr.strip() or r.stdout.strip()}")
     env = {}
-    for m in re.finditer(r"\b(BED_[A-Z_]+|TGAS)=(\"[^\"]*\"|[^\s$]\S*)", text):
-        env.setdefault(m.group(1), m.group(2).strip('"'))
-    env.setdefault("BED_DT", "1e-6")
-    env.setdefault("BED_SETTLE_DT", env["BED_DT"])
+    for line in r.stdout.splitlines():
+        key, eq, value = line.partition("=")
+        if eq and re.fullmatch(r"BED_[A-Z_0-9]+", key):
+            env[key] = " ".join(shlex.split(value))
+    missing = [k for k in ("BED_N", "BED_LX", "BED_LY", "BED_LZ", "BED_TSETTLE", "BED_SETTLE_DT", "BED_DT",
+                           "BED_BLOCK", "BED_TGAS") if not env.get(k)]
+    if missing:
+        raise SystemExit(f"speed_vs_error: {case}/caseParameters gives no {', '.join(missing)}")
     return env
 
 
 def dump_times(env):
     """Particle-dump and VTK intervals [s] of the case (the same simulated times at every dt;
     --dump-interval overrides the case's)."""
-    dt = float(env["BED_DT"])
-    dump = float(env["BED_DUMP"]) * dt if "BED_DUMP" in env else 0.02
-    dump = float(env.get("SVE_DUMP_INTERVAL", dump))
-    vtk = float(env["BED_VTK"]) * dt if "BED_VTK" in env else 0.1
+    dump = float(env.get("SVE_DUMP_INTERVAL") or env.get("BED_DUMP_S") or 0.02)
+    vtk = float(env.get("BED_VTK_S") or 0.1)
     return dump, vtk
 
 
@@ -249,7 +254,7 @@ def main():
     env = case_params(case)
     if a.dump_interval:
         env["SVE_DUMP_INTERVAL"] = str(a.dump_interval)
-    tgas = a.tgas or float(env.get("TGAS", 0.6))
+    tgas = a.tgas or float(env["BED_TGAS"])
     if "ref" not in names:
         names.insert(0, "ref")
     work = a.work or os.path.join(ROOT, "build", "speed-vs-error", os.path.basename(case))
@@ -265,7 +270,13 @@ def main():
 
     ts = float(env["BED_TSETTLE"])
     t_from = ts + 0.25 * tgas            # time averages after the start-up transient
+    if results["ref"][0] is None:
+        raise SystemExit(f"speed_vs_error: the reference run failed, see {runs['ref']}/log.cfdDemFoam")
     ref = read_csv(os.path.join(runs["ref"], "postProcessing/particles.csv"))
+    if len(ref.get("t", [])) < 2 or not (ref["t"] >= t_from).any():
+        raise SystemExit(f"speed_vs_error: the reference run's particles.csv has {len(ref.get('t', []))} rows, none "
+                         f"after {t_from:g} s: too short a --tgas for the case's dump interval "
+                         f"({dump_times(env)[0]:g} s); nothing written")
     dp0, h0 = metrics(ref, t_from)
     cpu0 = results["ref"][0]
     rows = []

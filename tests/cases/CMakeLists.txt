@@ -31,3 +31,7 @@ cfddem_add_test(cases_face_layering LABEL coupling cases TIMEOUT 1500
 # the mean of the two rows on an even depth, and a line inside one cell refused
 cfddem_add_test(cases_sample_lines LABEL cases TIMEOUT 120
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_sample_lines.py)
+# the speed-versus-error benchmark end to end on a short run (its pipeline, not its figures):
+# it reads the case's caseParameters, runs the reference and dt 5e-6 s, writes its CSV
+cfddem_add_test(cases_speed_vs_error_smoke LABEL cases TIMEOUT 900
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_vs_error_smoke.py)
