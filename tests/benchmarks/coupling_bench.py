@@ -41,6 +41,9 @@ ap.add_argument("nps", nargs="?", type=lambda v: [int(p) for p in v.split(",")],
                 help="ranks: 1, 2 or 1,2 (default 1,2)")
 args = ap.parse_args()
 steps, repeats, nps = args.steps, args.repeats, args.nps
+if steps % 100 or steps <= 100:
+    # the CPU time covers the steps after the first coupling interval (100 DEM steps)
+    ap.error(f"steps {steps}: a multiple of the coupling interval, 100, above it (default 5000)")
 if not nps or not set(nps) <= {1, 2} or len(set(nps)) != len(nps):
     ap.error(f"nps {','.join(map(str, nps))}: 1, 2 or 1,2 (the np 2 run splits the DEM 2 1 1; "
              "more ranks: ./cfddem bench scaling)")
@@ -49,13 +52,22 @@ kept = [k for k, n in (("np1", 1), ("np2", 2), ("np2_allreduce", 2)) if n not in
 if kept:
     # the runs not made now are kept from the last full run: it must have them
     try:
-        earlier = json.load(open(out))["runs"]
+        earlier_doc = json.load(open(out))
+        earlier = earlier_doc["runs"]
         results = {k: earlier[k] for k in kept}
     except (OSError, ValueError, KeyError) as e:
         ap.error(f"nps {','.join(map(str, nps))} keeps {', '.join(kept)} of {out}, which cannot be read "
                  f"({e.__class__.__name__}: {e}): run with nps 1,2")
+    # kept runs must be of the same steps and repeats as the new ones
+    for k in kept:
+        was = (results[k].get("dem_steps"), results[k].get("repeats"))
+        if was != (steps, repeats):
+            ap.error(f"nps {','.join(map(str, nps))} keeps {k} of {out}, measured with steps, repeats {was}, "
+                     f"not {steps}, {repeats}: give those, or run with nps 1,2")
+    kept_from = {"runs": kept, "date": earlier_doc.get("kept_from_earlier", {}).get("date") or earlier_doc.get("date")}
 else:
     results = {}
+    kept_from = None
 interval, dt, N = 100, 1e-6, 25000
 work = os.path.join(build, "bench-coupling")
 shutil.rmtree(work, ignore_errors=True)
@@ -208,6 +220,7 @@ summary = {
     "exchange": "np1 and np2: manyToMany (the default); np2_allreduce: the old exchange, same invocation",
     "target": 0.70,
     "date": time.strftime("%Y-%m-%d %H:%M"),
+    **({"kept_from_earlier": kept_from} if kept_from else {}),
     "runs": results,
 }
 json.dump(summary, open(out, "w"), indent=2)

@@ -983,6 +983,12 @@ def main():
     def write(doc, name, plotter):
         """doc as <out>/<name>.json, its figure as <name>.png"""
         doc["measured"] = measured_build()
+        # which developed bed every run started from (kept between invocations)
+        import hashlib
+        with open(restart, "rb") as f:
+            digest = hashlib.md5(f.read()).hexdigest()
+        doc["developed_bed"] = {"restart": os.path.relpath(restart, build), "md5": digest,
+                                "made": time.strftime("%Y-%m-%d %H:%M", time.localtime(os.path.getmtime(restart)))}
         path = os.path.join(a.out, name + ".json")
         json.dump(doc, open(path, "w"), indent=1)
         log("wrote " + path)

@@ -99,8 +99,6 @@ def run_liggghts(script, name):
 def settle():
     """loose simple-cubic packing, falls and settles under gravity (dt 5e-6 s, enough for k = 800 N/m)"""
     restart = os.path.join(WORK, "settled.restart")
-    if os.path.exists(restart):
-        return restart
     # 60 x 7 columns at 1.05 mm; 25,000 spheres take 60 layers
     script = COMMON + """region box block 0 0.064 0 0.008 0 0.1 units box
 create_box 1 box
@@ -121,9 +119,20 @@ thermo 2000
 run 30000
 write_restart {restart}
 """.format(restart=restart)
+    # a bed settled earlier is reused only if it was settled by this very script (the
+    # particles, properties and walls of this version)
+    import hashlib
+    key = hashlib.md5(script.encode()).hexdigest()
+    keyfile = restart + ".key"
+    if os.path.exists(restart) and os.path.exists(keyfile) and open(keyfile).read().strip() == key:
+        return restart
+    for f in (restart, keyfile):
+        if os.path.exists(f):
+            os.remove(f)
     text = run_liggghts(script, "settle")
     atoms = re.findall(r"Created (\d+) atoms", text)
     print("settled bed: created %s atoms, kept %d" % (atoms[-1] if atoms else "?", N_PARTICLES))
+    open(keyfile, "w").write(key + "\n")
     return restart
 
 
@@ -168,6 +177,10 @@ def benchmark(restart, steps, repeats):
     wall, cpu = {}, {}
     for name, (t, n, a) in zip(order, loops):
         wall.setdefault(name, []).append(a * n / t)
+    # the steps the log's runs made (--report-only re-reads a log of its own --steps)
+    if any(n != loops[0][1] for _, n, _ in loops):
+        sys.exit("plugin_bench: the runs in log.bench made different numbers of steps")
+    steps = loops[0][1]
     stamps = {}
     for line in open(os.path.join(WORK, "cpu_times.txt")):
         label, secs = line.split()

@@ -46,8 +46,11 @@ PHASES = [
 
 
 def summary(perf_data):
-    out = subprocess.run(["perf", "report", "-i", perf_data, "--no-children", "--sort", "dso,symbol", "--stdio", "-g", "none"],
-                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
+    r = subprocess.run(["perf", "report", "-i", perf_data, "--no-children", "--sort", "dso,symbol", "--stdio", "-g", "none"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if r.returncode != 0:
+        sys.exit(f"profile_summary: perf report -i {perf_data} failed (exit {r.returncode}): {r.stderr.strip()[-400:]}")
+    out = r.stdout
     shares, symbols = {p: 0.0 for p, _ in PHASES}, {p: [] for p, _ in PHASES}
     for line in out.splitlines():
         m = re.match(r"\s+([\d.]+)%\s+(\S+)\s+\[.\]\s+(.*?)\s*$", line)
@@ -60,6 +63,9 @@ def summary(perf_data):
                 shares[phase] += share
                 symbols[phase].append((share, sym[:90]))
                 break
+    if sum(shares.values()) <= 0:
+        # a report in another format, or of an empty recording: no share is known
+        sys.exit(f"profile_summary: perf report -i {perf_data} gave no samples the summary can read")
     return shares, symbols
 
 

@@ -151,6 +151,11 @@ elif os.path.exists(out):
     # a subset of ranks: the other ranks' runs of the last invocation stay (the figure needs them)
     earlier = json.load(open(out))
     kept = [r for r in earlier.get("runs", []) if r["np"] not in nps]
+    new = {(r["particles"], r["couplings"]) for r in runs}
+    other = {(r["particles"], r["couplings"]) for r in kept} - new
+    if kept and other:
+        sys.exit(f"scaling_bench: the runs kept from {out} are of another bed or length (particles, couplings "
+                 f"{sorted(other)} against {sorted(new)}): run every rank count (default 1,2,4,8); nothing written")
     if kept:
         kept_from = {"np": sorted(set(r["np"] for r in kept)), "date": earlier.get("date")}
         print(f"kept the runs at np {', '.join(map(str, kept_from['np']))} of {out} ({kept_from['date']})")

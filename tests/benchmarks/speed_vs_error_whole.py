@@ -270,9 +270,10 @@ def main(a):
     todo, earlier = [], {}
     for n in names:
         run = os.path.join(work, n, "run", "dry")
-        if n in previous and n not in (a.only.split(",") if a.only else ()):
+        if n in previous and n != "anchor" and n not in (a.only.split(",") if a.only else ()):
             # the earlier campaign's row, even where its run folder is still in --work: that
-            # folder is the run the row came from, not one of this campaign
+            # folder is the run the row came from, not one of this campaign (never the anchor:
+            # it is this campaign's own measure of the default, whatever --only says)
             earlier[n] = previous[n]
             print(f"  {n:16s} from {a.previous}", flush=True)
             continue
@@ -295,7 +296,9 @@ def main(a):
     if ref["campaign"] == "earlier" and any(r["campaign"] == "this" for r in rows):
         if not (anchor and anchor["status"] == "ok" and NOISE_OF in earlier):
             raise SystemExit("--previous: the anchor (the default run again) did not finish: cannot compare costs")
-        scale = earlier[NOISE_OF]["cpu_s_per_sim_s"] / anchor["cpu_s_per_sim_s"]
+        # the default's cost in the reference campaign's units (its own, if it ran there)
+        base = earlier[NOISE_OF].get("cpu_s_per_sim_s_ref_campaign", earlier[NOISE_OF]["cpu_s_per_sim_s"])
+        scale = base / anchor["cpu_s_per_sim_s"]
     number = 1 + max((r.get("campaign_number", 0) for r in rows), default=0)
     for r in rows:
         if r["campaign"] == "this":

@@ -27,6 +27,7 @@ and the dry bed as the reference.  For each run: the mixing time (M > 0.8 to the
 
     wet_regime.py [--jobs 2] [--only CONV ...] [--phi ...] [--settling dry wet]
                   [--work DIR] [--gas-time 0.4]
+    wet_regime.py --markdown | --plot     (run nothing: the table as Markdown; redraw the figure)
 Writes tests/benchmarks/results/wet-regime.csv (one row per run, rows of earlier calls
 with other selections kept) and wet-regime.png (final M against phi, one line per
 convention and settling, the dry bed as a reference line).
@@ -279,8 +280,18 @@ def main(argv=None):
     if a.reclassify:
         tasks = [(r["convention"], r["phi"], r["settling"]) for r in read_rows()]
         rows = []
-        done = [(t, (None, os.path.join(a.work, "dry" if t[0] == "dry" else f"{t[0]}_phi{t[1]}_settle-{t[2]}"), 0))
-                for t in tasks]
+        def finished(run):
+            """0 when the run's log ends as a finished cfdDemFoam does (its exit code is not
+            kept), 1 otherwise: a run stopped part way is not classified as complete"""
+            log = os.path.join(run, "log.cfdDemFoam")
+            if not os.path.exists(log):
+                return 1
+            text = open(log, errors="replace").read()
+            return 0 if "\nEnd\n" in text and "FOAM FATAL" not in text else 1
+        done = []
+        for t in tasks:
+            run = os.path.join(a.work, "dry" if t[0] == "dry" else f"{t[0]}_phi{t[1]}_settle-{t[2]}")
+            done.append((t, (None, run, finished(run))))
     else:
         tasks = [] if a.no_dry else [("dry", "", "dry")]
         tasks += [(c, p, s) for c in a.only for p in a.phi for s in a.settling]
