@@ -300,6 +300,8 @@ void Foam::cfdDem::liggghtsCoupling::reportExchange() const
         "received", "located", "weighed", "demLocal", "demOwnedHere", "bytesSent", "bytesReceived",
         "memoryBytes", "exchangeTime", "locateTime", "voidageTime", "forceTime", "demTime", "cfdTime", "cells"
     });
+    // demOwnedHere has no meaning for allreduce (every rank holds every particle): left out
+    const label skip = router_ ? -1 : names.find("demOwnedHere");
     List<scalarList> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = mine;
     Pstream::gatherList(all);
@@ -317,6 +319,7 @@ void Foam::cfdDem::liggghtsCoupling::reportExchange() const
     };
     forAll(names, k)
     {
+        if (k == skip) continue;
         scalar lo, mean, hi;
         mmm(k, lo, mean, hi);
         const bool time = names[k].endsWith("Time");
@@ -332,9 +335,12 @@ void Foam::cfdDem::liggghtsCoupling::reportExchange() const
         << ",\n  \"couplings\": " << stats_.couplings << ",\n  \"particles\": " << nLive_
         << ",\n  \"perCoupling\": \"counts, bytes and times [s] per coupling, memory the largest\""
         << ",\n  \"perRank\": {";
+    bool first = true;
     forAll(names, k)
     {
-        os  << (k ? "," : "") << "\n    \"" << names[k] << "\": [";
+        if (k == skip) continue;
+        os  << (first ? "" : ",") << "\n    \"" << names[k] << "\": [";
+        first = false;
         forAll(all, p) os << (p ? ", " : "") << all[p][k];
         os  << "]";
     }

@@ -187,6 +187,7 @@ void Foam::cfdDem::liggghtsCoupling::balanceReport() const
             << " Give both the same grid (processors Px Py Pz map xyz in the DEM script, method"
             << " simple with n (Px Py Pz)): without 'map xyz' LIGGGHTS numbers the ranks z"
             << " fastest and OpenFOAM x fastest, so with two or three directions cut the same"
-            << " grid puts a particle's two halves on different ranks" << endl;
+            << " grid gives many particles' cells to another rank. (A manual or irregular"
+            << " decomposition matches no grid: there the share is what it costs.)" << endl;
     }
 }
