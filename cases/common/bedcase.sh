@@ -465,6 +465,10 @@ bed_continue_check() {
     ci=${BED_CI:-$(sed -n 's/^ *couplingInterval *\([0-9][0-9]*\);.*/\1/p' "$case/constant/couplingProperties")}
     # a dry contact reads no bridge keywords: those lines do not make the run
     [ "$contact" != contact.liggghts ] || skip='^variable *(mikami|liquidByWeight)'
+    # the settled bed's path changes when the case folder is moved or copied: with the
+    # run's settled.key, compared below, the bed is compared by what settled it, not where
+    # it lies (the run's path is brought up to date at the end)
+    [ ! -f "$run/DEM/settled.key" ] || skip="$skip|^variable +restart "
     diffs=$( { diff <(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" | grep -Ev "$skip") \
                     <(grep -Ev "$skip" "$run/DEM/run-parameters.liggghts") || true; } \
             | sed -n 's/^< \(.*\)/        now:         \1/p; s/^> \(.*\)/        the run has: \1/p')
@@ -487,6 +491,15 @@ $diffs
     [ -z "$diffs" ] || bed_die "--continue: $run was started from other inputs than the case and the options give now:
 $diffs
     a continued run keeps the inputs it started with: undo the change (or give the first run's options), or start afresh without --continue (the earlier run is then kept in $(bed_previous "$run") until the new one completes)"
+    # the same settled bed (by its key) at another path: the case folder was moved
+    local now
+    now=$(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" | grep -E '^variable +restart ')
+    if ! grep -qxF "$now" "$run/DEM/run-parameters.liggghts"; then
+        local tmp="$run/DEM/run-parameters.liggghts.tmp"
+        awk -v line="$now" '/^variable +restart /{print line; next} {print}' "$run/DEM/run-parameters.liggghts" > "$tmp" \
+            && mv "$tmp" "$run/DEM/run-parameters.liggghts"
+        echo "[case] $run: its settled bed (the same, by its key) is now $restart: the case folder was moved; DEM/run-parameters.liggghts updated"
+    fi
 }
 
 # bed_monitor <rundir> <label> <t_end> [pid] [resume step]: the particle dumps of a run as

@@ -206,6 +206,21 @@ def run_safety(case, env, run):
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
     check(p.returncode == 0 and "is at its checkpoint" not in p.stderr,
           "--continue with the finished run's own options (--gas-time 0.02): accepted (exit %d)" % p.returncode)
+    # the settled bed at another path (a case folder moved or copied elsewhere; here its
+    # folder moved): the same bed by its key, so the run continues and its path is updated
+    old_root = env["BED_SETTLED_ROOT"]
+    moved = dict(env, BED_SETTLED_ROOT=old_root + "-moved")
+    os.rename(old_root, moved["BED_SETTLED_ROOT"])
+    p = allrun(case, moved, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
+    par = open(os.path.join(run, "DEM", "run-parameters.liggghts")).read()
+    check(p.returncode == 0 and "the case folder was moved; DEM/run-parameters.liggghts updated" in p.stdout
+          and moved["BED_SETTLED_ROOT"] + "/" in par,
+          "--continue with the settled bed moved (same key, another path): accepted, said, the run's path updated "
+          "(exit %d)" % p.returncode)
+    os.rename(moved["BED_SETTLED_ROOT"], old_root)
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
+    check(p.returncode == 0 and old_root + "/" in open(os.path.join(run, "DEM", "run-parameters.liggghts")).read(),
+          "... and back at its first path: accepted again (exit %d)" % p.returncode)
     before = sorted(os.listdir(run))            # (its log kept as log.liggghts.<n>)
     set_entry(cp, "gasVelocity", "1.4")
     p = allrun(case, env, "--short", "--gas-time", "0.04", "--only", "wet", "--continue")
@@ -218,9 +233,11 @@ def run_safety(case, env, run):
     # ... and after a DEM-side option differs (the run was --short: another settled bed)
     p = allrun(case, env, "--gas-time", "0.04", "--only", "wet", "--continue")
     out = p.stdout + p.stderr
-    check(p.returncode != 0 and "run-parameters.liggghts" in out and "variable restart" in out
+    # (the settled bed is compared by what settled it, its key, not by its path)
+    check(p.returncode != 0 and "settled.key" in out and "tsettle=0.15" in out and "tsettle=0.25" in out
           and "[settle]" not in out and sorted(os.listdir(run)) == before,
-          "--continue without the first run's --short: refused before settling, naming the DEM parameter that differs")
+          "--continue without the first run's --short: refused before settling, naming the settling that differs "
+          "(tsettle 0.15 the run's, 0.25 now)")
     # ... and after the settling changed: the case's own DEM/ scripts (a copy of the shipped
     # ones), in.settle's insertion velocity edited; an added comment is no difference
     dem = os.path.join(case, "DEM")
