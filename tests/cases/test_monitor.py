@@ -147,6 +147,15 @@ check("mixing time: last crossing above 0.8", mixing_time([0, 1, 2, 3, 4], [0.1,
       mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, 0.7, 0.85, 0.9]))
 check("mixing time: not reached when the end is below 0.8",
       mixing_time([0, 1, 2], [0.1, 0.9, 0.7]) is None, "None")
+nan = float("nan")
+check("mixing time: an undefined M counts as not mixed (from the sample after it)",
+      mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, nan, 0.85, 0.9]) == 3.0,
+      mixing_time([0, 1, 2, 3, 4], [0.1, 0.9, nan, 0.85, 0.9]))
+from cfddem.post.report import time_average  # noqa: E402
+t_from = 0.25 + 0.1 * (0.65 - 0.25)          # 0.29000000000000004: the window of a 0.25 s settling, 0.4 s of gas
+check("time average: the row at the window's start is in (t_from %r; mean of 2 and 3 = 2.5)" % t_from,
+      abs(time_average([0.28, 0.29, 0.30], [1.0, 2.0, 3.0], t_from) - 2.5) < 1e-12,
+      time_average([0.28, 0.29, 0.30], [1.0, 2.0, 3.0], t_from))
 out = os.path.join(work, "report")
 p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
                     "--run", "dry", case, "--out", out, "--t-start", "0.5", "--snapshots", "0.5", "0.55"],
@@ -160,5 +169,13 @@ check("a dry run's report has no bridges figure (its bridges are undefined)", "b
       os.listdir(out))
 check("mixing time of the synthetic run (0.05 s after the start)",
       abs(summ.get("dry", {}).get("mixing_time_s", -1) - 0.05) < 1e-9, summ.get("dry"))
+# a NaN input: refused, no summary.json half written
+bad = os.path.join(work, "report-nan")
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
+                    "--run", "dry", case, "--out", bad, "--t-start", "0.5", "--weight-per-area", "nan"],
+                   capture_output=True, text=True)
+check("report --weight-per-area nan: refused (exit 2), naming the option, no summary.json",
+      p.returncode == 2 and "--weight-per-area nan" in p.stderr and not os.path.exists(os.path.join(bad, "summary.json")),
+      (p.returncode, p.stderr[-200:]))
 print("%d failed" % len(failures))
 sys.exit(1 if failures else 0)

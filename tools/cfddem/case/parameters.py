@@ -333,7 +333,7 @@ def _consistency(p):
             f"needs at least 20 blocks of more than 40 particles: {fix}")
     if per_block < 60:
         WARNINGS.append(f"{E['laceyBlock'].where()}: ({b[0]:g} {b[1]:g} {b[2]:g}) holds about "
-                        f"{per_block:.0f} particles in the settled bed: blocks of fewer than 40 are left out "
+                        f"{per_block:.0f} particles in the settled bed: only blocks of more than 40 count "
                         f"of the Lacey index, and when fewer than 20 blocks are left it is undefined; about "
                         f"60 or more on average keeps it defined in an expanded bed")
 

@@ -8,8 +8,8 @@
                             weighted by sample size; the plain variance for equal sizes)
 
 p is the overall fraction of layer-1 particles (counted over the particles in the
-accepted samples).  Samples are blocks of a regular grid (by default 2 x 2 x 2 CFD
-cells, as the seed paper's group did); only blocks holding more than `min_particles`
+accepted samples).  Samples are blocks of a regular grid (each case's `laceyBlock`:
+2 x 2 x 2 CFD cells of 4 mm in the paper's cases); only blocks holding more than `min_particles`
 particles count, and at least `min_samples` such blocks are needed.  M = 0 segregated,
 M = 1 random.
 """

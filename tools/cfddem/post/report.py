@@ -38,7 +38,9 @@ def clear_earlier_report(out):
 
 
 def mixing_time(t, M, threshold=0.8):
-    """First time from which M stays above `threshold` to the end (None: not reached)."""
+    """First time from which M stays above `threshold` to the end (None: not reached). A
+    dump whose M is undefined (too few particles per sample block) counts as not mixed:
+    the mixing time is the first from which M is known to stay above the threshold."""
     t, M = np.asarray(t), np.asarray(M)
     ok = np.isfinite(M) & (M > threshold)
     if not len(ok) or not ok[-1]:
@@ -55,7 +57,8 @@ def finite_or_none(v):
 
 def time_average(t, y, t_from):
     t, y = np.asarray(t), np.asarray(y)
-    sel = (t >= t_from) & np.isfinite(y)
+    # a row at t_from itself is in (its time, from the dump's step, may differ in the last bits)
+    sel = (t >= t_from - 1e-9 * max(1.0, abs(t_from))) & np.isfinite(y)
     return float(np.mean(y[sel])) if sel.any() else float("nan")
 
 
@@ -78,6 +81,10 @@ def main(argv=None):
     ap.add_argument("--zmax", type=float, default=None, help="height shown in snapshots [m]")
     ap.add_argument("--weight-per-area", type=float, default=None, help="W/A [Pa], drawn on the dP plot")
     a = ap.parse_args(argv)
+    for name in ("dt", "t_start", "t_fluidize", "weight_per_area", "zmax"):
+        v = getattr(a, name)
+        if v is not None and not np.isfinite(v):
+            ap.error(f"--{name.replace('_', '-')} {v}: not a finite number")
 
     data = []
     for label, case in a.run:
@@ -171,8 +178,17 @@ def main(argv=None):
             plots.size_distribution_plot([(title, agg.agglomerate_stats(s)["size_distribution"]) for s, title in chosen],
                                          os.path.join(a.out, "agglomerate-sizes-%s.png" % label),
                                          title="%s: agglomerate sizes" % label, log_bins=True)
-    with open(os.path.join(a.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2, allow_nan=False)
+    # written whole or not at all (a NaN from an input is refused before the file is touched)
+    path = os.path.join(a.out, "summary.json")
+    try:
+        text = json.dumps(summary, indent=2, allow_nan=False)
+    except ValueError as e:
+        print("report: summary.json not written: a value is not finite (%s); check the run's inputs.json" % e,
+              file=sys.stderr)
+        return 2
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
     fmt = lambda v, f, unit="": "n/a" if v is None else (f % v) + unit   # noqa: E731
     for label, s in summary.items():
         mt = s["mixing_time_s"]
