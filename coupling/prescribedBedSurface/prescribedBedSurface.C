@@ -74,9 +74,7 @@ Foam::cfdDem::prescribedBedSurface::prescribedBedSurface
     KslModel_(props_.get<word>("KslModel")),
     KslBed_(0),
     d_(0),
-    modelA_(dict.getOrDefault<word>("modelType", "B") == "A"),
-    rho_(0),
-    mu_(0)
+    modelA_(dict.getOrDefault<word>("modelType", "B") == "A")
 {
     if (!(epsBed_ > 0 && epsBed_ < 1))
     {
@@ -98,8 +96,9 @@ Foam::cfdDem::prescribedBedSurface::prescribedBedSurface
         d_ = positiveEntry(props_, "particleDiameter", false);
         const dictionary& transport =
             mesh.lookupObject<IOdictionary>("transportProperties");
-        rho_ = cfdDem::dimensionedEntry(transport, "rho", dimDensity).value();
-        mu_ = rho_*cfdDem::dimensionedEntry(transport, "nu", dimViscosity).value();
+        const scalar rho = cfdDem::dimensionedEntry(transport, "rho", dimDensity).value();
+        const scalar mu = rho*cfdDem::dimensionedEntry(transport, "nu", dimViscosity).value();
+        drag_.reset(new DiFeliceDrag(props_, rho, mu));
     }
     else
     {
@@ -141,26 +140,6 @@ Foam::scalar Foam::cfdDem::prescribedBedSurface::bedVoidfraction
 }
 
 
-Foam::scalar Foam::cfdDem::prescribedBedSurface::KslDiFelice
-(
-    const scalar eps,
-    const scalar magUr,
-    const scalar d,
-    const scalar rho,
-    const scalar mu
-)
-{
-    // Re_p = rho d eps |u - v| / mu                                     (13)
-    const scalar Rep = max(rho*d*eps*magUr/mu, 1e-12);
-    // cd0 |u - v| = (0.63 sqrt|u - v| + 4.8 sqrt(mu/(rho d eps)))^2: finite at rest (12)
-    const scalar cd0Ur = sqr(0.63*Foam::sqrt(magUr) + 4.8*Foam::sqrt(mu/(rho*d*eps)));
-    // chi                                                               (11)
-    const scalar chi = 3.7 - 0.65*Foam::exp(-0.5*sqr(1.5 - Foam::log10(Rep)));
-    // n f0 eps^-(chi+1) / |u - v|, n = (1 - eps)/(pi d^3/6)            (9), (10)
-    return 0.75*cd0Ur*rho*(1 - eps)*Foam::pow(eps, 1 - chi)/d;
-}
-
-
 void Foam::cfdDem::prescribedBedSurface::evolve
 (
     const volVectorField& U,
@@ -187,8 +166,11 @@ void Foam::cfdDem::prescribedBedSurface::evolve
         }
         else
         {
+            // n beta, n = (1 - eps)/V_p particles per volume: eq. (9) as Ksl_B
+            // (model A: eps x eq. (9), the rest is -V_p grad p)
+            const scalar n = (1 - eps[celli])/(constant::mathematical::pi*pow3(d_)/6);
             K[celli] =
-                KslDiFelice(eps[celli], mag(U[celli]), d_, rho_, mu_)
+                n*drag_->beta(eps[celli], mag(U[celli]), 0.5*d_)
                *(modelA_ ? eps[celli] : 1.0);
         }
     }

@@ -12,7 +12,9 @@
 
     Ksl:  KslModel constant:  Ksl = KslBed (1 - eps)/(1 - epsBed)
           KslModel DiFelice:  eqs. (9)-(13) summed over the (1 - eps)/V_p
-            particles per unit volume, with the cell's |U - Us|:
+            particles per unit volume, with the cell's |U - Us|: the coupled
+            runs' own drag (DiFeliceDrag::beta, coupling/drag/DiFelice) times
+            (1 - eps)/V_p, i.e.
               Ksl_B = 3/4 cd0 rho (1 - eps) eps^(1 - chi) |U - Us| / d
             (model B: F = Ksl_B (U - Us) is the total force, eq. (9));
               Ksl_A = eps Ksl_B
@@ -39,6 +41,8 @@
 #define cfdDem_prescribedBedSurface_H
 
 #include "couplingModel.H"
+#include "DiFeliceDrag.H"
+#include "autoPtr.H"
 
 namespace Foam
 {
@@ -60,8 +64,7 @@ class prescribedBedSurface
     scalar KslBed_;
     scalar d_;
     bool modelA_;
-    scalar rho_;
-    scalar mu_;
+    autoPtr<DiFeliceDrag> drag_;    // KslModel DiFelice: the particles' drag law
 
 public:
 
@@ -76,16 +79,6 @@ public:
 
     //- eps at height z and time t
     scalar bedVoidfraction(const scalar z, const scalar t) const;
-
-    //- Di Felice exchange coefficient of model B, eqs. (9)-(13) [kg/m3/s]
-    static scalar KslDiFelice
-    (
-        const scalar eps,
-        const scalar magUr,     // |u - v|, interstitial
-        const scalar d,
-        const scalar rho,
-        const scalar mu
-    );
 
     virtual void evolve
     (

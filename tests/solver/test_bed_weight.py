@@ -4,7 +4,7 @@
 2500 kg/m3) at eps = 0.4, 44 mm high (11 cells), held fixed
 (prescribedBedSurface, Di Felice Ksl) at the minimum fluidisation velocity
 U_mf = 0.581 m/s (fixed-bed Di Felice force balance), where the gas
-carries the bed's buoyant weight.  The pressure drop across the bed must be
+carries the bed's weight.  The pressure drop across the bed must be
 
     dP = W/A + gas weight = (1 - eps)(rho_p - rho) g H + rho [eps] g H
 
@@ -12,7 +12,10 @@ for model B (-grad p, Ksl from eq. (9) as the total force) and model A
 (-eps grad p, Ksl = eps x eq. (9)), to 0.5 %.  The literal pairing of the
 printed eqs. (8) and (9) (-eps grad p with eq. (9) as the drag) is run too:
 it gives W/(eps A): eq. (9) is the total fluid force, and pairing it with
--eps grad p counts the buoyancy twice (openfoam-solver/README.md)."""
+-eps grad p leaves the (1 - eps) share of the pressure gradient acting on neither
+phase (openfoam-solver/README.md).  The B and A references differ by the gas column's
+part eps against 1 (0.31 Pa), below the tolerance: what is tested is W/A against
+W/(eps A)."""
 import numpy as np
 import solvertest as st
 import foamio
