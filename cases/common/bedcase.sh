@@ -454,6 +454,14 @@ bed_continue_check() {
     local case=$1 run=$2 contact=$3 phi=$4 restart=$5 phi2=${7:-$4} ci diffs rc=0 skip='^$'
     [ -d "$run" ] || bed_die "--continue: there is no run to continue in $run (start it without --continue; options that name the run folder, such as --phi or --convention, must be those of the first run)"
     [ -f "$run/DEM/run-parameters.liggghts" ] || bed_die "--continue: $run has no DEM/run-parameters.liggghts: not a run folder made by Allrun"
+    # a new run that failed before its first checkpoint, with the earlier run kept aside:
+    # that earlier run is what a user means to go on with
+    local prev_run
+    prev_run=$(bed_previous "$run")
+    if [ -d "$prev_run" ] && [ "$(bed_checkpoint "$run" | cut -d' ' -f1)" = 0 ] \
+       && [ "$(bed_checkpoint "$prev_run" | cut -d' ' -f1)" != 0 ]; then
+        bed_die "--continue: $run is a new run that stopped before its first checkpoint (see its log.cfdDemFoam); the earlier run is kept in $prev_run (checkpoint $(bed_checkpoint "$prev_run" | cut -d' ' -f1) s). To go on with the earlier run: rm -rf $run && mv $prev_run $run, then --continue again; to start afresh, leave out --continue"
+    fi
     # a new end must not lie before the checkpoint: the run would do nothing and record the
     # new end as its gas time (at the checkpoint itself: a finished run's options given again)
     if [ -n "${6:-}" ]; then
@@ -539,6 +547,14 @@ bed_run() {
     fi
     local pid=$! mon=0
     bed_monitor "$run" "$label" "$tend" "$pid" "$resume" || mon=$?
+    if [ "$mon" = 130 ]; then
+        # Ctrl-C: it reaches the monitor, not the solver (a background job ignores it): the
+        # solver is stopped too
+        kill -TERM "$pid" 2>/dev/null || true
+        wait "$pid" 2>/dev/null || true
+        echo "[$label] interrupted: the solver is stopped; its last complete checkpoint is at $(bed_checkpoint "$run" | cut -d' ' -f1) s of gas: ./Allrun --continue with the same options goes on from it" >&2
+        return 130
+    fi
     local rc=0
     wait "$pid" || rc=$?
     local prev

@@ -289,6 +289,26 @@ def run_safety(case, env, run):
               "(its 0.02 checkpoint, particles.csv byte for byte)" % attempt)
     with open(cpl, "w") as f:
         f.write(props)
+    # the mistake mended, --continue: the failed new run is not what to go on with; the
+    # refusal names the earlier run and how to bring it back, which then continues
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
+    check(p.returncode != 0 and "stopped before its first checkpoint" in p.stderr and prev in p.stderr
+          and "mv " + prev in p.stderr and os.path.isdir(prev),
+          "--continue over the failed new run: refused, naming the earlier run in run/previous/wet and the mv that "
+          "brings it back (exit %d)" % p.returncode)
+    shutil.rmtree(run)
+    os.rename(prev, run)
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
+    check(p.returncode == 0 and open(csv, "rb").read() == rows,
+          "... brought back as it says, the earlier run continues (its particles.csv as it was; exit %d)" % p.returncode)
+    # the state the later checks start from: a new wet run failed at its start, the
+    # finished one in run/previous/wet
+    with open(cpl, "w") as f:
+        f.write(re.sub(r"(?m)^drag ", "dragg ", props))
+    p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet")
+    with open(cpl, "w") as f:
+        f.write(props)
+    check(p.returncode != 0 and os.path.isdir(prev), "... and a new run failed at its start again (the earlier kept)")
 
 
 def shell_with(work, key, value):
@@ -453,7 +473,7 @@ def test_mismatch(work):
     case = copy_case(os.path.join(work, "lacey"))
     set_entry(os.path.join(case, "caseParameters"), "laceyBlock", "(0.016 0.008 0.016)")
     err = expect_error(case, env, "Lacey blocks too large", "'laceyBlock'", "use laceyBlock")
-    # ... the block it proposes keeps the Lacey index defined: about 60 particles or more on
+    # ... the block it proposes keeps the Lacey index defined: about 80 particles or more on
     # average, so caseParameters accepts it without the warning of a marginal block
     # (2000 spheres in a 16 mm bed: the marginal 2.2 mm block holds 44 and warns)
     param = [sys.executable, os.path.join(root, "tools", "cfddem", "case", "parameters.py"), "shell", case]
@@ -468,6 +488,23 @@ def test_mismatch(work):
     q = subprocess.run(param, capture_output=True, text=True)
     check(q.returncode == 0 and "'laceyBlock'" in q.stderr and "holds about 44 particles" in q.stderr,
           "a marginal laceyBlock (44 particles a block): runs, with a warning naming it")
+    # a bed of fewer than 2.5 cell layers (2000 spheres on the quickstart's 32 x 8 mm base, 4 mm
+    # cells: 6.8 mm, 1.7 layers) runs, with a warning that it may not bubble
+    for key, value in (("bedSize", "(0.032 0.008 0.2)"), ("cells", "(8 2 50)"), ("laceyBlock", "(0.003 0.008 0.003)")):
+        set_entry(cp, key, value)
+    q = subprocess.run(param, capture_output=True, text=True)
+    check(q.returncode == 0 and "'nParticles'" in q.stderr and "1.7 cells of 4 mm" in q.stderr
+          and "fewer than 2.5 cell layers" in q.stderr,
+          "a bed of 1.7 cell layers: runs, with a warning naming nParticles and the layers (%s)" % q.stderr.strip()[-200:])
+    # a smoothing length in mm read as m: refused in caseParameters, before settling
+    with open(cp) as f:
+        text = f.read()
+    with open(cp, "w") as f:
+        f.write(re.sub(r"(?m)^// smoothingLength  0;", "smoothingLength  1;", text, count=1))
+    q = subprocess.run(param, capture_output=True, text=True)
+    check(q.returncode == 2 and "entry 'smoothingLength'" in q.stderr and "3.12e+05 diffusion sweeps" in q.stderr,
+          "smoothingLength 1 (m, meant mm): refused, naming the entry and the sweeps it would need (%s)"
+          % q.stderr.strip()[-160:])
     # values in another unit are named by their own entry (not by a consequence elsewhere)
     for key, value, needle in (("particleDiameter", "1", "more than half the bed's width"),
                                ("particleDensity", "2.5", "lighter than any solid particle")):

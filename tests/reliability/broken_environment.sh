@@ -26,6 +26,7 @@ expect "lnInclude folders missing" "headers not found under OPENFOAM_SRC=$work/h
     cmake -S "$repo" -B "$work/b2" -DOPENFOAM_SRC="$work/half"
 # 3. the driver rejects an unknown command and a missing case
 expect "unknown driver command" "unknown command 'frobnicate'" "$repo/cfddem" frobnicate
+expect "an option before the case" "the case comes first, then its options: \./cfddem run quickstart --short" "$repo/cfddem" run --short
 expect "missing case" "'no-such-case' is not a case: no executable Allrun.*the shipped cases: .*quickstart" \
     "$repo/cfddem" run no-such-case
 expect "missing benchmark" "no benchmark 'no-such' \(plugin, solver" "$repo/cfddem" bench no-such

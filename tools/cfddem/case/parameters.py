@@ -288,6 +288,24 @@ def _consistency(p):
         WARNINGS.append(f"{E['cells'].where()}: cells {dx[2] * 1e3:.3g} mm high, {dx[2] / d:.0f} particle "
                         f"diameters: the bed's expansion and its bubbles are not resolved in height (cells "
                         f"of 2-5 diameters are usual; bedSize changed without cells?)")
+    # the drag's smoothing: diffusion sweeps per coupling, l^2 sum(k_i/dx_i^2) with k_i the
+    # neighbours of a cell in direction i (2, or 1 for a mesh 2 cells across), as the solver
+    # counts them (it refuses more than 1e4, a length of about 40 cells): named here, in the
+    # file the user edits, before settling
+    sl = smoothing_length(p)
+    sweeps = sl * sl * sum(min(2, n - 1) / (x * x) for x, n in zip(dx, p["cells"]))
+    if sweeps > 1e4:
+        where = E["smoothingLength"].where() if "smoothingLength" in E else f"{E['particleDiameter'].where()} (the smoothing: {SMOOTHING_DIAMETERS:g} diameters)"
+        raise ParameterError(f"{where}: a smoothing length of {sl:g} m needs {sweeps:.3g} diffusion sweeps per "
+                             f"coupling on cells of {min(dx) * 1e3:.3g} mm (at most 1e4, about 40 cells): it "
+                             f"is in m, and a few particle diameters ({d:g} m here) are usual")
+    if dx[2] <= 5 * d and h_settled < 2.5 * dx[2]:
+        # a bed of a few cell layers: its eps is nearly one value per layer, and no bubble
+        # fits (a 2000-sphere quickstart copy, 2 layers, stayed fixed at 1.2 m/s, 2.2 U_mf)
+        WARNINGS.append(f"{E['nParticles'].where()}: the settled bed is about {h_settled * 1e3:.3g} mm high, "
+                        f"{h_settled / dx[2]:.1f} cells of {dx[2] * 1e3:.3g} mm: a bed of fewer than 2.5 cell "
+                        f"layers may stay fixed or expand evenly instead of bubbling; more particles or "
+                        f"finer cells in height")
     # time steps and intervals
     ci, dt = p["couplingInterval"], p["demTimeStep"]
     # a bed settles in a fraction of a second and mixes in seconds: a minute or more of
@@ -317,25 +335,27 @@ def _consistency(p):
                                  f"smaller step, or a softer normalStiffness")
     # Lacey samples: blocks holding > 40 particles, at least 20 of them in the settled bed.
     # A block of 40 on average leaves about half the blocks below 40 (and fewer once the bed
-    # expands): what is proposed holds 60 on average, and a block below that warns
+    # expands; the estimate's solid fraction 0.6 is above a settled bed's 0.55): what is
+    # proposed holds 80 by the estimate (about 73 in a settled bed), and a block below 70 warns
     b = p["laceyBlock"]
     nblocks = math.floor(lx / b[0] + 1e-9) * math.floor(ly / b[1] + 1e-9) * math.floor(h_settled / b[2] + 1e-9)
     per_block = 0.6 * b[0] * b[1] * b[2] / vp
     if nblocks < 20 or per_block <= 40:
         # a block (s Ly s) over the bed's depth that would do, if any
         ok = [sz for sz in (k * 1e-4 for k in range(1, 2000))
-              if 0.6 * sz * sz * ly / vp >= 60 and math.floor(lx / sz) * math.floor(h_settled / sz) >= 20]
+              if 0.6 * sz * sz * ly / vp >= 80 and math.floor(lx / sz) * math.floor(h_settled / sz) >= 20]
         fix = (f"use laceyBlock ({ok[0]:.3g} {ly:g} {ok[0]:.3g}) (blocks over the bed's depth)" if ok else
                "no block size does for this bed: use more particles or a wider bed")
         raise ParameterError(
             f"{E['laceyBlock'].where()}: ({b[0]:g} {b[1]:g} {b[2]:g}) gives about {nblocks} sample blocks of "
             f"{per_block:.0f} particles in the settled bed ({h_settled * 1e3:.1f} mm high); the Lacey index "
             f"needs at least 20 blocks of more than 40 particles: {fix}")
-    if per_block < 60:
+    if per_block < 70:
         WARNINGS.append(f"{E['laceyBlock'].where()}: ({b[0]:g} {b[1]:g} {b[2]:g}) holds about "
                         f"{per_block:.0f} particles in the settled bed: only blocks of more than 40 count "
-                        f"of the Lacey index, and when fewer than 20 blocks are left it is undefined; about "
-                        f"60 or more on average keeps it defined in an expanded bed")
+                        f"in the Lacey index, and when fewer than 20 blocks are left it is undefined; "
+                        f"small blocks also read a segregated bed as partly mixed; about 70 or more on "
+                        f"average keeps it defined in an expanded bed")
 
 
 # ---------------------------------------------------------------------- the case files

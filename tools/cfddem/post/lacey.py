@@ -80,5 +80,5 @@ def lacey_index(positions, layer1, lower, upper, block_size,
     if nsamp < min_samples:
         raise LaceyError(
             "only %d sample blocks hold more than %d particles (need %d): "
-            "use larger blocks or a lower min_particles" % (nsamp, min_particles, min_samples))
+            "larger blocks: a bed case's caseParameters entry laceyBlock" % (nsamp, min_particles, min_samples))
     return lacey_from_counts(total[keep], ones[keep]), nsamp, float(total[keep].mean())

@@ -300,4 +300,7 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:       # Ctrl-C on the Allrun: it says how to go on
+        sys.exit(130)
