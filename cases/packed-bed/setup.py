@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Fixed packed bed: 2000 of the paper's spheres settle (DEM alone, 0.25 s) in a
-16 x 8 mm column of 4 mm cells, then the DEM is frozen (no integration) and gas
+1-D column of 1 mm cell layers (one cell across), then the DEM is frozen (no integration) and gas
 enters at superficial velocities 0.1, 0.2, 0.3 m/s.   usage: setup.py [--short]"""
 import os
 import sys

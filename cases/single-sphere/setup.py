@@ -22,7 +22,7 @@ Vp = 4 / 3 * math.pi * R ** 3
 m = ck.RHO_P * Vp
 dt, N = 1e-5, 10                      # DEM step, couplingInterval -> CFD step 1e-4 s
 
-# --- hover: 1 x 1 x 10 column of 4 mm cells, sphere at the centre of cell 5
+# --- hover: 1 x 1 x 10 column of 8 mm cells, sphere at the centre of cell 5
 h = 0.008
 eps_c = 1 - Vp / h ** 3
 u_t = ck.bisect(lambda u: ck.difelice_force(eps_c, u, R) - m * ck.G, 0.5, 20.0)
