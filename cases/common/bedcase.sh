@@ -460,7 +460,7 @@ bed_continue_check() {
     prev_run=$(bed_previous "$run")
     if [ -d "$prev_run" ] && [ "$(bed_checkpoint "$run" | cut -d' ' -f1)" = 0 ] \
        && [ "$(bed_checkpoint "$prev_run" | cut -d' ' -f1)" != 0 ]; then
-        bed_die "--continue: $run is a new run that stopped before its first checkpoint (see its log.cfdDemFoam); the earlier run is kept in $prev_run (checkpoint $(bed_checkpoint "$prev_run" | cut -d' ' -f1) s). To go on with the earlier run: rm -rf $run && mv $prev_run $run, then --continue again; to start afresh, leave out --continue"
+        bed_die "--continue: $run is a new run that stopped before its first checkpoint (see its log.cfdDemFoam); the earlier run is kept in $prev_run (checkpoint $(bed_checkpoint "$prev_run" | cut -d' ' -f1) s). To go on with the earlier run: rm -rf '$run' && mv '$prev_run' '$run', then --continue again; to start afresh, leave out --continue"
     fi
     # a new end must not lie before the checkpoint: the run would do nothing and record the
     # new end as its gas time (at the checkpoint itself: a finished run's options given again)
@@ -504,9 +504,9 @@ $diffs
     now=$(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" | grep -E '^variable +restart ')
     if ! grep -qxF "$now" "$run/DEM/run-parameters.liggghts"; then
         local tmp="$run/DEM/run-parameters.liggghts.tmp"
-        awk -v line="$now" '/^variable +restart /{print line; next} {print}' "$run/DEM/run-parameters.liggghts" > "$tmp" \
+        LINE=$now awk '/^variable +restart /{print ENVIRON["LINE"]; next} {print}' "$run/DEM/run-parameters.liggghts" > "$tmp" \
             && mv "$tmp" "$run/DEM/run-parameters.liggghts"
-        echo "[case] $run: its settled bed (the same, by its key) is now $restart: the case folder was moved; DEM/run-parameters.liggghts updated"
+        echo "[case] $run: its settled bed (the same, by its key) is now $restart: the case folder (or BED_SETTLED_ROOT) was moved; DEM/run-parameters.liggghts updated"
     fi
 }
 
@@ -552,7 +552,13 @@ bed_run() {
         # solver is stopped too
         kill -TERM "$pid" 2>/dev/null || true
         wait "$pid" 2>/dev/null || true
-        echo "[$label] interrupted: the solver is stopped; its last complete checkpoint is at $(bed_checkpoint "$run" | cut -d' ' -f1) s of gas: ./Allrun --continue with the same options goes on from it" >&2
+        local cp
+        cp=$(bed_checkpoint "$run" | cut -d' ' -f1)
+        if [ "$cp" = 0 ]; then
+            echo "[$label] interrupted: the solver is stopped, before the run's first checkpoint: run ./Allrun again (without --continue)" >&2
+        else
+            echo "[$label] interrupted: the solver is stopped; its last complete checkpoint is at $cp s of gas: ./Allrun --continue with the same options goes on from it" >&2
+        fi
         return 130
     fi
     local rc=0

@@ -213,7 +213,7 @@ def run_safety(case, env, run):
     os.rename(old_root, moved["BED_SETTLED_ROOT"])
     p = allrun(case, moved, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
     par = open(os.path.join(run, "DEM", "run-parameters.liggghts")).read()
-    check(p.returncode == 0 and "the case folder was moved; DEM/run-parameters.liggghts updated" in p.stdout
+    check(p.returncode == 0 and "was moved; DEM/run-parameters.liggghts updated" in p.stdout
           and moved["BED_SETTLED_ROOT"] + "/" in par,
           "--continue with the settled bed moved (same key, another path): accepted, said, the run's path updated "
           "(exit %d)" % p.returncode)
@@ -293,14 +293,15 @@ def run_safety(case, env, run):
     # refusal names the earlier run and how to bring it back, which then continues
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
     check(p.returncode != 0 and "stopped before its first checkpoint" in p.stderr and prev in p.stderr
-          and "mv " + prev in p.stderr and os.path.isdir(prev),
+          and "mv '%s'" % prev in p.stderr and os.path.isdir(prev),
           "--continue over the failed new run: refused, naming the earlier run in run/previous/wet and the mv that "
           "brings it back (exit %d)" % p.returncode)
     shutil.rmtree(run)
     os.rename(prev, run)
     p = allrun(case, env, "--short", "--gas-time", "0.02", "--only", "wet", "--continue")
     check(p.returncode == 0 and open(csv, "rb").read() == rows,
-          "... brought back as it says, the earlier run continues (its particles.csv as it was; exit %d)" % p.returncode)
+          "... brought back as it says, --continue accepts the earlier run (finished at 0.02 s: its particles.csv "
+          "as it was; exit %d)" % p.returncode)
     # the state the later checks start from: a new wet run failed at its start, the
     # finished one in run/previous/wet
     with open(cpl, "w") as f:
