@@ -71,3 +71,7 @@ cfddem_add_test(reliability_parallel_misuse LABEL reliability TIMEOUT 300 PROCES
 # continue from; serially and under mpirun -np 2
 cfddem_add_test(reliability_stop_signal LABEL reliability TIMEOUT 300 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal.py)
+# Ctrl-C on a case's Allrun: the monitor and the solver stop, exit 130, the last checkpoint
+# named, --continue goes on from it (a copy of the quickstart's short dry run)
+cfddem_add_test(reliability_interrupt LABEL reliability TIMEOUT 600
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py)
