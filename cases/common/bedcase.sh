@@ -459,11 +459,11 @@ bed_continue_check() {
     [ -f "$run/DEM/run-parameters.liggghts" ] || bed_die "--continue: $run has no DEM/run-parameters.liggghts: not a run folder made by Allrun"
     # a new run that failed before its first checkpoint, with the earlier run kept aside:
     # that earlier run is what a user means to go on with
-    local prev_run
+    local prev_run prev_cp=0
     prev_run=$(bed_previous "$run")
-    if [ -d "$prev_run" ] && [ "$(bed_checkpoint "$run" | cut -d' ' -f1)" = 0 ] \
-       && [ "$(bed_checkpoint "$prev_run" | cut -d' ' -f1)" != 0 ]; then
-        bed_die "--continue: $run is a new run that stopped before its first checkpoint (see its log.cfdDemFoam); the earlier run is kept in $prev_run (checkpoint $(bed_checkpoint "$prev_run" | cut -d' ' -f1) s). To go on with the earlier run: rm -rf '$run' && mv '$prev_run' '$run', then --continue again; to start afresh, leave out --continue"
+    [ ! -d "$prev_run" ] || prev_cp=$(bed_checkpoint "$prev_run" | cut -d' ' -f1)
+    if [ "$prev_cp" != 0 ] && [ "$(bed_checkpoint "$run" | cut -d' ' -f1)" = 0 ]; then
+        bed_die "--continue: $run is a new run that stopped before its first checkpoint (see its log.cfdDemFoam); the earlier run is kept in $prev_run (checkpoint $prev_cp s). To go on with the earlier run: rm -rf '$run' && mv '$prev_run' '$run', then --continue again; to start afresh, leave out --continue"
     fi
     # a new end must not lie before the checkpoint: the run would do nothing and record the
     # new end as its gas time (at the checkpoint itself: a finished run's options given again)
@@ -480,7 +480,9 @@ bed_continue_check() {
     # run's settled.key, compared below, the bed is compared by what settled it, not where
     # it lies (the run's path is brought up to date at the end)
     [ ! -f "$run/DEM/settled.key" ] || skip="$skip|^variable +restart "
-    diffs=$( { diff <(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" | grep -Ev "$skip") \
+    local params
+    params=$(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci")
+    diffs=$( { diff <(grep -Ev "$skip" <<<"$params") \
                     <(grep -Ev "$skip" "$run/DEM/run-parameters.liggghts") || true; } \
             | sed -n 's/^< \(.*\)/        now:         \1/p; s/^> \(.*\)/        the run has: \1/p')
     [ -z "$diffs" ] || diffs="    $run/DEM/run-parameters.liggghts (the options and caseParameters of the DEM):
@@ -504,7 +506,7 @@ $diffs
     a continued run keeps the inputs it started with: undo the change (or give the first run's options), or start afresh without --continue (the earlier run is then kept in $(bed_previous "$run") until the new one completes)"
     # the same settled bed (by its key) at another path: the case folder was moved
     local now
-    now=$(bed_run_parameters "$restart" "$contact" "$phi" "$phi2" "$ci" | grep -E '^variable +restart ')
+    now=$(grep -E '^variable +restart ' <<<"$params")
     if ! grep -qxF "$now" "$run/DEM/run-parameters.liggghts"; then
         local tmp="$run/DEM/run-parameters.liggghts.tmp"
         LINE=$now awk '/^variable +restart /{print ENVIRON["LINE"]; next} {print}' "$run/DEM/run-parameters.liggghts" > "$tmp" \
@@ -551,8 +553,7 @@ bed_run() {
     local pid=$! mon=0
     bed_monitor "$run" "$label" "$tend" "$pid" "$resume" || mon=$?
     if [ "$mon" = 130 ]; then
-        # Ctrl-C: it reaches the monitor, not the solver (a background job ignores it): the
-        # solver is stopped too
+        # Ctrl-C ended the monitor: the solver is stopped too, if it runs on
         kill -TERM "$pid" 2>/dev/null || true
         wait "$pid" 2>/dev/null || true
         local cp
