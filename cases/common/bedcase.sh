@@ -33,9 +33,6 @@ BED_D=${BED_D:-0.001} BED_RHO=${BED_RHO:-2500}
 BED_DEM=${BED_DEM:-$BED_COMMON/DEM}    # the DEM scripts (bed_params: the case's own DEM/ when it has one)
 
 bed_die() { echo "Allrun: ERROR: $*" >&2; exit 1; }
-# Ctrl-C: the runs in the background (bed_run ... &) stop their solvers and say where each
-# can go on (bed_run); the Allrun waits for them before it exits, so nothing runs on after
-trap 'wait; exit 130' INT
 
 # bed_help <Allrun> <its arguments>: with --help or -h among them, print the Allrun's first
 # comment (its usage) and exit 0
@@ -101,7 +98,10 @@ bed_cleanup() {
     exit $rc
 }
 trap bed_cleanup EXIT
-trap 'exit 130' INT
+# Ctrl-C: the runs in the background (bed_run ... &) stop their solvers and say where each
+# can go on (bed_run); the Allrun waits for them before it exits (and bed_cleanup kills what
+# is left), so nothing runs on after and no run is killed before it has said where it stopped
+trap 'wait; exit 130' INT
 trap 'exit 143' TERM
 
 # bed_params <case>: read and check <case>/caseParameters (tools/cfddem/case/parameters.py),
