@@ -35,3 +35,8 @@ cfddem_add_test(cases_sample_lines LABEL cases TIMEOUT 120
 # it reads the case's caseParameters, runs the reference and dt 5e-6 s, writes its CSV
 cfddem_add_test(cases_speed_vs_error_smoke LABEL cases TIMEOUT 900
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_vs_error_smoke.py)
+# Newton's second law for the whole bed in a coupled run (small quickstart copy, dry and wet,
+# slip gas walls): <dP> A + wall forces - W = momentum change / time, to 0.3 % of W (measured
+# <= 0.16 %); the wall and inertia terms it checks are 8-29 % of W
+cfddem_add_test(cases_momentum_balance LABEL cases TIMEOUT 900 PROCESSORS 2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_momentum_balance.py)
