@@ -103,6 +103,25 @@ checkUnits(U.objectPath(), U.dimensions(), dimVelocity, "m/s");
     }
 }
 
+// p on a patch where it is not fixed (an inlet, a wall) must be fixedFluxPressure: the
+// pressure equation then gives that face the flux eps_b U_b.Sf its U says (pEqn.H). With
+// zeroGradient (CFDEMcoupling's usual choice) the face takes the cell's momentum balance
+// instead: the gas crosses a closed wall and its weight drives a flow through the domain
+forAll(p.boundaryField(), patchi)
+{
+    const fvPatchScalarField& pb = p.boundaryField()[patchi];
+    const polyPatch& pp = mesh.boundaryMesh()[patchi];
+    if (pb.coupled() || polyPatch::constraintType(pp.type()) || pb.fixesValue()) continue;
+    if (!isA<fixedFluxPressureFvPatchScalarField>(pb))
+    {
+        FatalErrorInFunction
+            << p.objectPath().c_str() << ": patch '" << pp.name() << "' has type " << pb.type()
+            << " (U there: " << U.boundaryField()[patchi].type() << "); this solver needs"
+            << " fixedFluxPressure wherever p is not fixed (inlets, walls), so that the gas flux"
+            << " through the patch is the one U gives it" << exit(FatalError);
+    }
+}
+
 Info<< "Reading fields voidfraction, Ksl, Us\n" << endl;
 volScalarField voidfraction
 (
