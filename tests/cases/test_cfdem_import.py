@@ -175,9 +175,24 @@ variants = [
     ("Archimedes and gradPForce with A", [("CFD/constant/couplingProperties", "//Archimedes", "Archimedes"),
                                           ("CFD/constant/couplingProperties", "/* gradPForce", "gradPForce /*"),
                                           ("CFD/constant/couplingProperties", "modelType B;", 'modelType "A";')],
-     None, "in model A the buoyancy"),
+     None, "in model A the buoyancy", {"modelType": "A"}),
+    # CFDEM's tutorials write their Props as OpenFOAM regular-expression keys
+    ("regex Props keys", [("CFD/constant/couplingProperties", "twoWayMPIProps\n", '"(twoWayMPIProps|M2MProps)"\n'),
+                          ("CFD/constant/couplingProperties", "engineProps\n", '"(engineProps|turboEngineM2MProps)"\n')],
+     None, "locateModel", {"demScript": "../DEM/in.liggghts_run", "drag": "DiFelice"}),
+    ("no force model", [("CFD/constant/couplingProperties", "    DiFeliceDrag\n", "")],
+     "couplingProperties: entry 'forceModels'", "no DiFeliceDrag"),
+    ("scaled drag", [("CFD/constant/couplingProperties", 'DiFeliceDragProps\n{\n', 'DiFeliceDragProps\n{\n    scaleDrag 0.5;\n')],
+     "couplingProperties: entry 'scaleDrag'", "scaleDrag 0.5 in DiFeliceDragProps not supported"),
+    ("drag on the particles only", [("CFD/constant/couplingProperties", 'DiFeliceDragProps\n{\n',
+                                     'DiFeliceDragProps\n{\n    treatForceDEM true;\n')],
+     "couplingProperties: entry 'treatForceDEM'", "treatForceDEM true in DiFeliceDragProps not supported"),
+    # CFDEM's usual zeroGradient p at the inlet: cfdDemFoam refuses it (the gas's weight would drive a flow)
+    ("p zeroGradient at the inlet", [("CFD/0/p", "inlet  { type fixedFluxPressure; value uniform 0; }",
+                                      "inlet  { type zeroGradient; }")],
+     "0/p: entry 'inlet'", "needs fixedFluxPressure"),
 ]
-for tag, edits, where, what in variants:
+for tag, edits, where, what, *expect in variants:
     case = fresh("variant-" + re.sub(r"\W+", "-", tag))
     for f, old, new in edits:
         edit(os.path.join(case, f), old, new)
@@ -188,7 +203,9 @@ for tag, edits, where, what in variants:
     print(f"[{tag}] exit {rc}: {lines[0] if lines else out[-300:]}")
     if where is None:
         chk.true(f"{tag}: imported, with a note", rc == 0 and lines and "note" in lines[0])
-        chk.true(f"{tag}: modelType A written", foam_entries(cp).get("modelType") == "A")
+        written = foam_entries(cp)
+        for k, v in expect[0].items():
+            chk.true(f"{tag}: {k} {v} written", written.get(k) == v, f"({written.get(k)})")
         continue
     chk.true(f"{tag}: non-zero exit", rc != 0, f"(exit {rc})")
     chk.true(f"{tag}: the error names the file and the entry", any(where in l and "error" in l for l in lines))

@@ -46,8 +46,17 @@ def tokenize(text, path):
 
 
 class Entry:
-    def __init__(self, key, value, line):
+    def __init__(self, key, value, line, pattern=False):
         self.key, self.value, self.line = key, value, line   # value: Dict or list of items
+        self.pattern = pattern     # a quoted key: an OpenFOAM regular expression, "(aProps|bProps)"
+
+    def matches(self, name):
+        if not self.pattern:
+            return self.key == name
+        try:
+            return re.fullmatch(self.key, name) is not None
+        except re.error:
+            return False
 
 
 class Dict:
@@ -58,8 +67,14 @@ class Dict:
         self.entries = entries
 
     def get(self, key):
+        """the entry of that key; else, as OpenFOAM reads a dictionary, the last quoted
+        regular-expression key that matches it (CFDEM's tutorials write
+        "(twoWayMPIProps|M2MProps)" { ... })"""
         for e in self.entries:
-            if e.key == key:
+            if e.key == key and not e.pattern:
+                return e
+        for e in reversed(self.entries):
+            if e.pattern and e.matches(key):
                 return e
         return None
 
@@ -98,9 +113,10 @@ def _parse_dict(toks, i, path, top):
             raise ParseError(f"{path}:{line}: directive '{key}' is not supported by the import;"
                              " write the included entries into the file")
         i += 1
+        pattern = kind == "string"
         if i < len(toks) and toks[i][:2] == ("punct", "{"):
             sub, i = _parse_dict(toks, i + 1, path, False)
-            entries.append(Entry(key, sub, line))
+            entries.append(Entry(key, sub, line, pattern))
             continue
         value = []
         while True:
@@ -118,7 +134,7 @@ def _parse_dict(toks, i, path, top):
                 raise ParseError(f"{path}:{ln}: entry '{key}' not ended by ';' (found '{v}')")
             value.append(toks[i])
             i += 1
-        entries.append(Entry(key, value, line))
+        entries.append(Entry(key, value, line, pattern))
     if not top:
         raise ParseError(f"{path}: sub-dictionary not closed with '}}'")
     return Dict(entries), i
@@ -372,15 +388,50 @@ def convert(case):
             else:
                 imp.error(cp, e, f"force model {f} not supported (forces here: Di Felice drag;"
                           " model A adds -V_p grad P)")
-        if names and drag is None:
-            imp.error(cp, e, "no DiFeliceDrag: the drag here is Di Felice's")
+        if drag is None:
+            imp.error(cp, e, "no DiFeliceDrag: the drag here is Di Felice's (forceModels ( DiFeliceDrag ))")
     interpolation = None
     if drag:
         used.add("DiFeliceDragProps")
         props = map_props(imp, cp, d, "DiFeliceDrag",
                           {"velFieldName", "voidfractionFieldName", "granVelFieldName", "interpolation",
-                           "verbose", "scalarViscosity", "nu", "implForceDEM", "implForceDEMaccumulated"})
+                           "verbose", "scalarViscosity", "nu", "implForceDEM", "implForceDEMaccumulated",
+                           "scale", "scaleDrag", "treatForceDEM", "treatForceExplicit", "voidageFunctionRong",
+                           "voidageFunctionTang", "forceSubModels"})
         if props is not None:
+            # options that change the force: refused, not dropped (the run would go on with another physics)
+            for k in ("scale", "scaleDrag"):
+                x = props.get(k)
+                if x is None:
+                    continue
+                v = one_word(imp, cp, x)
+                try:
+                    unity = abs(float(v) - 1) < 1e-12
+                except (TypeError, ValueError):
+                    unity = False
+                if not unity:
+                    imp.error(cp, x, f"{k} {v} in DiFeliceDragProps not supported: the drag is Di Felice's"
+                              " eq. (9) for the particles as they are (no coarse-graining or scaled drag;"
+                              " only 1 is accepted)")
+            refused = {"treatForceDEM": "the drag on the particles only, none on the gas; here the gas"
+                                        " always gets it back (gasFeedback false is not the same: it also"
+                                        " gives the gas eps = 1)",
+                       "voidageFunctionRong": "Rong's voidage function; here chi is Di Felice's (eq. 10)",
+                       "voidageFunctionTang": "Tang's voidage function; here chi is Di Felice's (eq. 10)"}
+            for k, why in refused.items():
+                x = props.get(k)
+                if x is not None and boolean(one_word(imp, cp, x) or "") is True:
+                    imp.error(cp, x, f"{k} true in DiFeliceDragProps not supported: {why}")
+            x = props.get("treatForceExplicit")
+            if x is not None:
+                imp.note(cp, x, "treatForceExplicit: the gas gets Ksl (U - Us) with Ksl U implicit either way;"
+                         " the particles' drag is explicit or implicit by the DEM script's fix")
+            x = props.get("forceSubModels")
+            if x is not None:
+                for m in word_list(imp, cp, x) or []:
+                    if m != "ImEx":
+                        imp.error(cp, x, f"forceSubModels {m} not supported (only ImEx, CFDEM's default,"
+                                  " whose switches are read above)")
             for k, want in (("velFieldName", "U"), ("voidfractionFieldName", "voidfraction"),
                             ("granVelFieldName", "Us")):
                 x = props.get(k)
@@ -481,14 +532,17 @@ def convert(case):
         if d.get(k) is not None:
             imp.note(cp, d.get(k), "dropped: " + why)
 
-    unused_props = [e for e in d.entries if e.key not in used and e.key.endswith("Props")
-                    and isinstance(e.value, Dict)]
+    def is_used(e):
+        return any(e.matches(u) for u in used)
+
+    unused_props = [e for e in d.entries if not is_used(e) and isinstance(e.value, Dict)
+                    and (e.key.endswith("Props") or (e.pattern and "Props" in e.key))]
     if unused_props:
         imp.note(cp, unused_props[0].key, "sub-dictionaries of models not selected, dropped: "
                  + ", ".join(e.key for e in unused_props))
         used.update(e.key for e in unused_props)
     for e in d.entries:
-        if e.key not in used:
+        if not is_used(e):
             imp.error(cp, e, "not a CFDEMcoupling entry this import knows; remove it or convert it by hand"
                       " (docs/cfdem-migration.md)")
 
@@ -511,8 +565,30 @@ def convert(case):
             if read_dict(fs).get("PIMPLE") is None:
                 imp.note(fs, "PIMPLE", "missing: cfdDemFoam reads PIMPLE { nCorrectors ..; } (a PISO"
                          " dictionary is not read); see openfoam-solver/README.md")
+            solvers = read_dict(fs).get("solvers")
+            if solvers is not None and isinstance(solvers.value, Dict):
+                missing = [k for k in ("pFinal", "UFinal") if solvers.value.get(k) is None]
+                if missing:
+                    imp.note(fs, "solvers", "no " + " and no ".join(missing) + ": PIMPLE's last corrector"
+                             " reads them (e.g. `pFinal { $p; relTol 0; }`), or the run stops at its first step")
         except ParseError as err:
             imp.notes.append(str(err))
+    # 0/p: fixedFluxPressure wherever p is not fixed; cfdDemFoam refuses CFDEM's usual zeroGradient
+    # there (with the gas's weight in its pressure equation, the gas would cross a closed wall)
+    p0 = os.path.join(case, "0", "p")
+    if os.path.isfile(p0):
+        try:
+            bf = read_dict(p0).get("boundaryField")
+        except ParseError as err:
+            bf = None
+            imp.notes.append(f"{err} (0/p not checked: it needs fixedFluxPressure where p is not fixed)")
+        for e in (bf.value.entries if bf is not None and isinstance(bf.value, Dict) else []):
+            t = e.value.get("type") if isinstance(e.value, Dict) else None
+            v = words(t.value) if t is not None else None
+            if v and v[0] in ("zeroGradient", "fixedGradient"):
+                imp.error(p0, e, f"type {v[0]}: cfdDemFoam needs fixedFluxPressure where p is not fixed"
+                          " (inlets, walls), so that the gas flux there is the one U gives it; write"
+                          " `type fixedFluxPressure; value uniform 0;`")
 
     if imp.errors:
         return imp, None
