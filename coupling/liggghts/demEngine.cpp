@@ -13,6 +13,7 @@
 #include "universe.h"
 
 #include <algorithm>
+#include <set>
 #include <iterator>
 #include <fstream>
 #include <sstream>
@@ -151,7 +152,7 @@ namespace
         reportFailedCommand(log, error);
     }
 
-    // LIGGGHTS' screen without demScreen: only its ERROR lines, to stderr at once.
+    // LIGGGHTS' screen without demScreen: only its ERROR and WARNING lines, to stderr at once.
     // error->one() (an error found on one rank) writes "ERROR on proc N: ..." to that
     // rank's screen alone, not to the log, and calls MPI_Abort without flushing: the
     // stream is line-buffered and passes each ERROR line on as it is completed.
@@ -173,6 +174,19 @@ namespace
                 inError = errorShown = true;
             }
             if (inError) std::fprintf(stderr, "    %.*s\n", int(eol), pending.c_str());
+            // a WARNING (e.g. the plugin's: a surface tension no liquid has, a bridge volume
+            // outside the regression's range) reaches the terminal too, each text once
+            else if (pending.compare(0, 7, "WARNING") == 0)
+            {
+                static std::set<std::string> shown;
+                if (shown.insert(pending.substr(0, eol)).second)
+                {
+                    std::cout.flush();
+                    std::fflush(stdout);
+                    std::fprintf(stderr, "cfdDem: LIGGGHTS (DEM script %s): %.*s\n",
+                                 exitScript.c_str(), int(eol), pending.c_str());
+                }
+            }
             static bool oneRankError = false;   // error->one's message: "ERROR on proc N: ... (file:line)"
             if (pending.compare(0, 13, "ERROR on proc") == 0) oneRankError = true;
             const std::string text = pending.substr(0, eol);

@@ -253,7 +253,9 @@ TABLE = [
 ]
 # entries that are accepted with a warning (exit 0): the regression outside its range
 WARN = [
-    ("V^ above the regression's range (0.05)", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 0.2"), r"WARNING.*V\^ .*outside"),
+    ("V^ above the regression's range (0.05)", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 0.2"), r"cfdDem: LIGGGHTS \(DEM script \S*in.liggghts\): WARNING.*V\^ .*outside"),
+    ("V^ below the regression's range (1e-5)", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 1e-7"), r"cfdDem: LIGGGHTS \(DEM script \S*in.liggghts\): WARNING.*V\^ .*outside 1e-5"),
+    ("surface tension in mN/m (73)", True, sub(DEM, "surfaceTension scalar 0.073", "surfaceTension scalar 73"), r"cfdDem: LIGGGHTS \(DEM script \S*in.liggghts\): WARNING.*a value in mN/m\?"),
 ]
 
 
@@ -314,8 +316,8 @@ def serial():
         shutil.copytree(bases[wet], case, ignore=shutil.ignore_patterns("log.*"))
         mutate(case)
         rc, out, sec = run_solver(case)
-        log = open(f"{case}/log.liggghts").read() if os.path.exists(f"{case}/log.liggghts") else ""
-        m = re.search(rx, one_line(out + log))
+        # on the terminal (the solver's output), not only in log.liggghts
+        m = re.search(rx, one_line(out))
         ok = rc == 0 and m is not None
         print(f"{'ok  ' if ok else 'FAIL'} warn {name}: exit {rc}, message /{rx}/ -> '{m.group(0)[:110] if m else '(none)'}'")
         chk.failed += not ok
@@ -332,7 +334,7 @@ def serial():
     kept = os.path.exists(f"{case}/log.liggghts.1") and open(f"{case}/log.liggghts.1").read() == first
     chk.true("a second run in the same folder keeps the first run's log.liggghts as log.liggghts.1",
              rc == 0 and kept and os.path.getsize(f"{case}/log.liggghts") > 0)
-    print(f"{len(TABLE)} distinct bad inputs (+{len(WARN)} warning)")
+    print(f"{len(TABLE)} distinct bad inputs (+{len(WARN)} warnings)")
     chk.done()
 
 
