@@ -163,8 +163,10 @@ def test_run(work):
           "... on the run's --short settling (gas from 0.15 s, not caseParameters' 0.25 s), with a mean dP (%s)"
           % dry.get("dp_bed_mean_Pa"))
     p = allrun(case, env, "--report")
-    check(p.returncode != 0 and "run/wet has no particle dumps" in p.stderr and "--only dry" in p.stderr,
-          "./Allrun --report with a variant never run: refused, naming it and --only")
+    check(p.returncode != 0 and "run/wet has no particle dumps" in p.stderr and "--only dry" in p.stderr
+          and "Traceback" not in p.stdout + p.stderr,
+          "./Allrun --report with a variant never run: refused, naming it and --only, before any report"
+          " starts (no report cut off with a traceback)")
     # ... decomposed by hand, ./Allrun --continue goes on in parallel, on as many ranks; on
     # this narrow bed (200 cells a rank) the shipped GAMG settings would stop OpenFOAM in the
     # first pressure solve: refused at start naming the file, then run without the gathering
