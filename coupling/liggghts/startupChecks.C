@@ -71,9 +71,11 @@ bool Foam::cfdDem::liggghtsCoupling::startupChecks(const volVectorField& U) cons
     if (ratio > 1 && !dem_->implicitForce())
     {
         FatalErrorInFunction
-            << "coupling time " << dt << " s exceeds the particle relaxation time " << tau
-            << " s with the explicit couple/cfd/force: reduce couplingInterval or use "
-            << "couple/cfd/force/implicit" << exit(FatalError);
+            << "coupling time " << dt << " s (couplingInterval " << couplingInterval_
+            << " of constant/couplingProperties x the DEM time step) exceeds the particle"
+            << " relaxation time " << tau << " s with the explicit couple/cfd/force of the DEM"
+            << " script " << demScript_ << ": reduce couplingInterval or use"
+            << " couple/cfd/force/implicit there" << exit(FatalError);
     }
     else if (ratio > 0.005)
     {

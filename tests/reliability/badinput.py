@@ -180,7 +180,8 @@ TABLE = [
      both(props(couplingInterval=100), sub(DEM, f"couple_every {N} mpi", "couple_every 100 mpi"),
           sub(DEM, "diameter 0.001 density 2500", "diameter 0.0005 density 0.5"),
           sub(CD, f"deltaT {DT * N};", f"deltaT {DT * 100};"), sub(CD, f"endTime {2 * DT * N};", f"endTime {2 * DT * 100};")),
-     None, r"coupling time 0.001 s exceeds the particle relaxation time 0.000385"),
+     CP, r"coupling time 0.001 s \(couplingInterval 100 of constant/couplingProperties x the DEM time step\) exceeds the particle"
+         r" relaxation time 0.000385\d* s with the explicit couple/cfd/force of the DEM script \"in.liggghts\""),
     ("the same, particles inserted after the start", False,
      # no particle at the start: the checks run at the first coupling with particles
      both(props(couplingInterval=100), sub(DEM, f"couple_every {N} mpi", "couple_every 100 mpi"),
@@ -190,8 +191,8 @@ TABLE = [
               "fix ins all insert/pack seed 49979687 distributiontemplate pdd start 50 insert_every 1000 overlapcheck yes "
               "all_in yes particles_in_region 8 region pts\n"),
           sub(CD, f"deltaT {DT * N};", f"deltaT {DT * 100};"), sub(CD, f"endTime {2 * DT * N};", f"endTime {2 * DT * 100};")),
-     None, r"no particles yet: the particle checks run at the first coupling with particles.*"
-           r"coupling time 0.001 s exceeds the particle relaxation time 0.000385"),
+     CP, r"no particles yet: the particle checks run at the first coupling with particles.*"
+         r"coupling time 0.001 s \(couplingInterval 100 of constant/couplingProperties.*the DEM script \"in.liggghts\""),
     # gas properties
     ("rho negative", False, sub(TP, f"rho {ck.RHO_F};", "rho -1.2;"), TP, r"rho.*must .*positive"),
     ("nu zero", False, sub(TP, "nu ", "nu 0; //"), TP, r"nu.*must .*positive|positive.*nu"),
