@@ -427,6 +427,19 @@ bool demEngine::readsCheckpoint(const std::string& script)
     return false;
 }
 
+std::string demEngine::logCommand(const std::string& script)
+{
+    std::ifstream in(script);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+    {
+        std::istringstream code(line.substr(0, line.find('#')));
+        std::string first;
+        if (code >> first && first == "log") return script + ":" + std::to_string(n) + ": " + line;
+    }
+    return std::string();
+}
+
 void demEngine::writeCheckpoint(const std::string& file)
 {
     LAMMPS_NS::Atom& atom = *lmp_->atom;

@@ -77,6 +77,8 @@ public:
     //- Whether the script reads the checkpoint the coupling gives it (it names
     //  cfdDemRestartFile, e.g. if "${cfdDemRestart} == 1" then "read_restart ${cfdDemRestartFile}")
     static bool readsCheckpoint(const std::string& script);
+    //- "script:line: log ..." of the script's first `log` command, else empty
+    static std::string logCommand(const std::string& script);
     bool implicitForce() const { return Ksl_ != nullptr; }
     //- The `couple_every` of the script's fix couple/cfd (-1 when absent)
     int coupleEvery() const { return coupleEvery_; }

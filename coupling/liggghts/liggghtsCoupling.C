@@ -175,6 +175,18 @@ Foam::cfdDem::liggghtsCoupling::liggghtsCoupling(const dictionary& dict, const f
 
     const fileName demLog(dict.getOrDefault<fileName>("demLog", "log.liggghts"));
     Info<< "    LIGGGHTS output and errors: " << demLog << nl;
+    // a `log` command in the script (every CFDEMcoupling tutorial has one) takes LIGGGHTS'
+    // output away from demLog, where the coupling looks for an error's text and command
+    {
+        const std::string logLine(::cfdDemLiggghts::demEngine::logCommand(script));
+        if (!logLine.empty())
+        {
+            WarningInFunction
+                << logLine.c_str() << ": this `log` command sends LIGGGHTS' output to another file"
+                << " than demLog " << demLog << ", so a LIGGGHTS error is reported without its"
+                << " command; remove it (demLog in constant/couplingProperties names the log)" << endl;
+        }
+    }
     // restart: a checkpoint is <time>/ with the gas fields, cfdDemState and liggghts.restart
     // (written last, renamed into place): the script gets cfdDemRestart 1 and cfdDemRestartFile
     const fileName restart(restartFile(mesh.time().timeName()));

@@ -256,6 +256,9 @@ TABLE = [
 WARN = [
     ("V^ above the regression's range (0.05)", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 0.2"), r"cfdDem: LIGGGHTS \(DEM script \S*in.liggghts\): WARNING.*V\^ .*outside"),
     ("V^ below the regression's range (1e-5)", True, sub(DEM, "liquidContent peratomtype 1e-3", "liquidContent peratomtype 1e-7"), r"cfdDem: LIGGGHTS \(DEM script \S*in.liggghts\): WARNING.*V\^ .*outside 1e-5"),
+    ("a `log` command in the DEM script (CFDEMcoupling's tutorials have one)", False,
+     sub(DEM, "atom_modify map array", "log log.dem\natom_modify map array"),
+     r"in\.liggghts:\d+: log log\.dem: this `log` command sends LIGGGHTS' output to another file than demLog"),
     ("surface tension in mN/m (73)", True, sub(DEM, "surfaceTension scalar 0.073", "surfaceTension scalar 73"), r"cfdDem: LIGGGHTS \(DEM script \S*in.liggghts\): WARNING.*a value in mN/m\?"),
 ]
 
