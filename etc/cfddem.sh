@@ -8,6 +8,8 @@ export WM_PROJECT_DIR=/usr/share/openfoam
 export FOAM_SIGFPE=1            # floating-point exceptions abort: no NaN travels silently
 export CFDDEM_ROOT=$_cfddem_repo
 export CFDDEM_BUILD=${CFDDEM_BUILD:-$_cfddem_repo/build}
+# a relative build folder is meant from here: made absolute (cases run in other folders)
+case $CFDDEM_BUILD in /*) ;; *) CFDDEM_BUILD=$(pwd)/$CFDDEM_BUILD ;; esac
 case ":$PATH:" in *":$CFDDEM_BUILD/bin:"*) ;; *) export PATH=$CFDDEM_BUILD/bin:$PATH ;; esac
 # the package's own command (cfddem sample, cfddem run, ...) after the binaries
 case ":$PATH:" in *":$CFDDEM_ROOT:"*) ;; *) export PATH=$PATH:$CFDDEM_ROOT ;; esac

@@ -52,7 +52,7 @@ if [ ! -f "$stamp" ]; then
     apt-get "${aptopts[@]}" update -qq || die "apt-get update for deb-src failed"
     (cd "$cache/dl" && apt-get "${aptopts[@]}" source --download-only -qq openfoam) \
         || die "apt-get source --download-only openfoam failed"
-    orig=$(ls "$cache"/dl/openfoam_*.orig.tar.* 2>/dev/null | head -1)
+    orig=$(ls "$cache"/dl/openfoam_*.orig.tar.* 2>/dev/null | head -1 || true)
     [ -n "$orig" ] || die "openfoam orig tarball not found in $cache/dl"
     rm -rf "$ofsrc" "$cache/unpack"; mkdir -p "$cache/unpack"
     tar -xf "$orig" -C "$cache/unpack"
@@ -79,6 +79,7 @@ fi
 
 # ------------------------------------------------------------------ 3. build
 say "configuring and building in $build"
+mkdir -p "$build" "$(dirname "$build")"
 cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOPENFOAM_SRC="$ofsrc" >"$build.cmake.log" 2>&1 \
     || { cat "$build.cmake.log" >&2; die "cmake configure failed (log: $build.cmake.log)"; }
 cmake --build "$build" -j"$(nproc)" || die "build failed (see the compiler messages above)"

@@ -235,13 +235,15 @@ bed_settle() {
     # progress from the log's thermo lines (step atoms ke zmean zmax cpu), every 15 s
     while kill -0 "$pid" 2>/dev/null; do
         sleep 15 & wait $! 2>/dev/null || true
-        step=$(awk '$1 ~ /^[0-9]+$/ && NF >= 6 {s = $1} END {print s}' "$dir/log.settle" 2>/dev/null)
+        # (no log yet, when LIGGGHTS did not start: no step, and the failure is reported below)
+        step=$(awk '$1 ~ /^[0-9]+$/ && NF >= 6 {s = $1} END {print s}' "$dir/log.settle" 2>/dev/null || true)
         if [ -n "$step" ] && [ "$step" != "$last" ]; then
             echo "[settle] DEM step $step of $nsteps ($("$BED_PY" -c "print(round(100*$step/$nsteps))") %)"
             last=$step
         fi
     done
-    wait "$pid" || bed_die "settling failed, see $dir/log.settle"
+    wait "$pid" || bed_die "settling failed, see $dir/log.settle; its last output:
+$(tail -n 5 "$dir/screen.settle" 2>/dev/null)"
     grep -q "^settled:" "$dir/log.settle" || bed_die "settling did not finish, see $dir/log.settle"
     grep "^settled:" "$dir/log.settle" | sed 's/^/[settle] /'
     echo "$key" > "$dir/settled.key"
