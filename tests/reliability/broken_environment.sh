@@ -60,5 +60,18 @@ expect_usage() { # name, expected-regex, command...
 expect_usage "benchmark --help" "steps +DEM steps coupled" "$repo/cfddem" bench coupling --help
 expect_usage "scaling benchmark --help" "[-]-plot +only redraw" "$repo/cfddem" bench scaling --help
 expect_usage "validation case --help" "\./Allrun \[--short\] \[--help\]" "$repo/cfddem" run packed-bed --help
+expect_usage "setup --help (no install, no build)" "Idempotent set-up: Debian packages" "$repo/cfddem" setup --help
+expect_usage "test --help (no set-up)" "without -L, -LE, -R or -E the statistical long checks" "$repo/cfddem" test --help
+expect "setup with an argument" "cfddem setup: takes no arguments \('--bogus'\)" "$repo/cfddem" setup --bogus
+# a settling whose LIGGGHTS cannot start (no build on PATH): the Allrun says so, with its
+# output, instead of stopping without a word; a relative CFDDEM_BUILD is made absolute
+rm -rf "$work/qs-nobuild" "$work/qs-nobuild-settled"
+cp -r "$repo/cases/quickstart" "$work/qs-nobuild"
+expect "settling without liggghts-mikami" "settling failed, see .*log.settle; its last output: .*liggghts-mikami: command not found" \
+    env -u CFDDEM_ROOT PATH=/usr/sbin:/usr/bin:/sbin:/bin CFDDEM_BUILD="$work/no-build" BED_SETTLED_ROOT="$work/qs-nobuild-settled" \
+    bash -c ". '$repo/etc/cfddem.sh' && cd '$work/qs-nobuild' && ./Allrun --short --prepare"
+rel=$(cd "$work" && bash -c "CFDDEM_BUILD=rel/build; . '$repo/etc/cfddem.sh'; echo \$CFDDEM_BUILD")
+if [ "$rel" = "$work/rel/build" ]; then echo "ok   relative CFDDEM_BUILD made absolute ($rel)"; passed=$((passed+1))
+else echo "FAIL relative CFDDEM_BUILD: $rel, expected $work/rel/build"; fails=$((fails+1)); fi
 echo "$passed passed, $fails failed"
 [ $fails -eq 0 ]
