@@ -184,6 +184,8 @@ variants = [
      "couplingProperties: entry 'forceModels'", "no DiFeliceDrag"),
     ("scaled drag", [("CFD/constant/couplingProperties", 'DiFeliceDragProps\n{\n', 'DiFeliceDragProps\n{\n    scaleDrag 0.5;\n')],
      "couplingProperties: entry 'scaleDrag'", "scaleDrag 0.5 in DiFeliceDragProps not supported"),
+    ("scaled particle volume", [("CFD/constant/couplingProperties", "scaleUpVol  1.0;", "scaleUpVol  1.5;")],
+     "couplingProperties: entry 'scaleUpVol'", "scaleUpVol 1.5 in dividedProps not supported"),
     ("drag on the particles only", [("CFD/constant/couplingProperties", 'DiFeliceDragProps\n{\n',
                                      'DiFeliceDragProps\n{\n    treatForceDEM true;\n')],
      "couplingProperties: entry 'treatForceDEM'", "treatForceDEM true in DiFeliceDragProps not supported"),

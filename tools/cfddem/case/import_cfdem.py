@@ -197,6 +197,21 @@ def word_list(imp, path, e):
     return w
 
 
+def refuse_unless_one(imp, path, props, keys, why):
+    """an error for each of keys in props whose value is not 1 (a factor this project has not)"""
+    for k in keys:
+        x = props.get(k)
+        if x is None:
+            continue
+        v = one_word(imp, path, x)
+        try:
+            unity = abs(float(v) - 1) < 1e-12
+        except (TypeError, ValueError):
+            unity = False
+        if not unity:
+            imp.error(path, x, why(k, v))
+
+
 def boolean(s):
     return {"true": True, "on": True, "yes": True, "1": True,
             "false": False, "off": False, "no": False, "0": False}.get(s)
@@ -295,17 +310,8 @@ def convert(case):
                             raise ValueError
                     except (TypeError, ValueError):
                         imp.error(cp, a, f"alphaMin in {v}Props must lie in (0, 1), not '{s}'")
-                for k in ("scaleUpVol", "weight", "porosity"):
-                    x = props.get(k)
-                    if x is None:
-                        continue
-                    s = one_word(imp, cp, x)
-                    try:
-                        ok = abs(float(s) - 1) < 1e-12
-                    except (TypeError, ValueError):
-                        ok = False
-                    if not ok:
-                        imp.error(cp, x, f"{k} {s} in {v}Props not supported: the particle volume is"
+                refuse_unless_one(imp, cp, props, ("scaleUpVol", "weight", "porosity"),
+                                  lambda k, s: f"{k} {s} in {v}Props not supported: the particle volume is"
                                   " placed as it is (only 1 is accepted)")
                 x = props.get("interpolation")
                 if x is not None and boolean(one_word(imp, cp, x) or "") is True:
@@ -400,17 +406,8 @@ def convert(case):
                            "voidageFunctionTang", "forceSubModels"})
         if props is not None:
             # options that change the force: refused, not dropped (the run would go on with another physics)
-            for k in ("scale", "scaleDrag"):
-                x = props.get(k)
-                if x is None:
-                    continue
-                v = one_word(imp, cp, x)
-                try:
-                    unity = abs(float(v) - 1) < 1e-12
-                except (TypeError, ValueError):
-                    unity = False
-                if not unity:
-                    imp.error(cp, x, f"{k} {v} in DiFeliceDragProps not supported: the drag is Di Felice's"
+            refuse_unless_one(imp, cp, props, ("scale", "scaleDrag"),
+                              lambda k, s: f"{k} {s} in DiFeliceDragProps not supported: the drag is Di Felice's"
                               " eq. (9) for the particles as they are (no coarse-graining or scaled drag;"
                               " only 1 is accepted)")
             refused = {"treatForceDEM": "the drag on the particles only, none on the gas; here the gas"
