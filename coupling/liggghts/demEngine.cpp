@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <set>
+#include <utility>
 #include <iterator>
 #include <fstream>
 #include <sstream>
@@ -229,6 +230,23 @@ namespace
         if (f) setvbuf(f, nullptr, _IOLBF, 0);
         return f;
     }
+
+    // the commands of a DEM script file, as read before LIGGGHTS runs it: per line, its
+    // number and its words, '#' comments cut (lines without a word left out)
+    std::vector<std::pair<int, std::vector<std::string>>> scriptCommands(const std::string& script)
+    {
+        std::vector<std::pair<int, std::vector<std::string>>> commands;
+        std::ifstream in(script);
+        std::string line;
+        for (int n = 1; std::getline(in, line); ++n)
+        {
+            std::istringstream code(line.substr(0, line.find('#')));
+            std::vector<std::string> w;
+            for (std::string s; code >> s;) w.push_back(s);
+            if (!w.empty()) commands.emplace_back(n, std::move(w));
+        }
+        return commands;
+    }
 }
 
 int demEngine::mikamiPluginVersion()
@@ -242,14 +260,9 @@ int demEngine::mikamiPluginVersion()
 
 std::string demEngine::coupleEveryToken(const std::string& script)
 {
-    std::ifstream in(script);
-    std::string line;
-    while (std::getline(in, line))
+    for (const auto& c : scriptCommands(script))
     {
-        const std::string code = line.substr(0, line.find('#'));
-        std::istringstream words(code);
-        std::vector<std::string> w;
-        for (std::string s; words >> s;) w.push_back(s);
+        const std::vector<std::string>& w = c.second;
         if (w.size() >= 6 && w[0] == "fix" && w[3] == "couple/cfd" && w[4] == "couple_every")
         {
             return w[5];
@@ -417,25 +430,20 @@ long demEngine::step() const
 
 bool demEngine::readsCheckpoint(const std::string& script)
 {
-    std::ifstream in(script);
-    std::string line;
-    while (std::getline(in, line))
-    {
-        const std::string code = line.substr(0, line.find('#'));
-        if (code.find("cfdDemRestartFile") != std::string::npos) return true;
-    }
+    for (const auto& c : scriptCommands(script))
+        for (const std::string& w : c.second)
+            if (w.find("cfdDemRestartFile") != std::string::npos) return true;
     return false;
 }
 
 std::string demEngine::logCommand(const std::string& script)
 {
-    std::ifstream in(script);
-    std::string line;
-    for (int n = 1; std::getline(in, line); ++n)
+    for (const auto& c : scriptCommands(script))
     {
-        std::istringstream code(line.substr(0, line.find('#')));
-        std::string first;
-        if (code >> first && first == "log") return script + ":" + std::to_string(n) + ": " + line;
+        if (c.second[0] != "log") continue;
+        std::string text;
+        for (const std::string& w : c.second) text += (text.empty() ? "" : " ") + w;
+        return script + ":" + std::to_string(c.first) + ": " + text;
     }
     return std::string();
 }
