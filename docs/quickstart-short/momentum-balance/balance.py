@@ -4,9 +4,13 @@ writes ../momentum-balance-dry.csv, every term per base area [Pa]."""
 import csv
 import math
 import os
+import sys
 import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "..", "tools"))
+from cfddem.post import monitor  # noqa: E402
+
 dt, t_settle = 2e-6, 0.15                      # DEM step; the gas starts at t = 0.15 s
 N, d, rho_p, rho_g, g = 4000, 1e-3, 2500.0, 1.205, 9.81
 A, Lz = 0.032 * 0.008, 0.2
@@ -14,9 +18,8 @@ W_A = N * rho_p * math.pi / 6 * d**3 * g / A   # the particles' weight per base 
 column = Lz - N * math.pi / 6 * d**3 / A       # gas column whose weight dP_bed leaves out
 walls = np.loadtxt(os.path.join(here, "wallforce.txt"))   # step, mean z-force of x0 x1 y0 y1 z0 [N]
 pz = {int(s): p for s, p in np.loadtxt(os.path.join(here, "momentum.txt"))}   # step, m vcm_z
-p_in = np.loadtxt(os.path.join(here, "inletPressure.dat"))  # gas time, kinematic p at the inlet
-dp_bed = rho_g * p_in[:, 1] - rho_g * g * column
-t = p_in[:, 0] + t_settle
+# the monitor's dP_bed from the solver's inletPressure output (as the run kept it here)
+t, dp_bed = np.array(monitor.read_pressure_drop(here, rho_g, column, t_offset=t_settle)).T
 rows = []
 for t0, t1 in [(0.15, 0.3), (0.3, 0.55), (0.15, 0.55)]:
     s0, s1 = round(t0 / dt), round(t1 / dt)
