@@ -13,7 +13,6 @@ usage: setup.py [--short] [--np2]
            processors 2 1 1 = split in x, OpenFOAM simple (1 1 2) = split in z)
 Writes cases.txt: one line per case, "<folder> <ranks>"."""
 import os
-import shutil
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT") or os.path.join(here, "..", ".."), "tools"))
