@@ -16,10 +16,13 @@
   U_mf from the curve (fixed-bed fit a U + b U^2 meets the measured plateau) against the
       fixed-bed Di Felice force balance at the measured eps (10 %); Wen & Yu printed;
   --np2: serial and np 2 give the same time-averaged dP and mean bed height (2 %) over the
-      bed's statistically steady state, and the window resolves 2 % (2.5 standard errors
-      of the difference, batch means); the serial level's closure (0.5 %) and, if fully
+      bed's statistically steady state, and the window resolves 2 %: dP by 2.5 standard
+      errors of the difference (batch means), the bed height by 2.5 standard deviations
+      of the difference of two runs, measured on this window by realisations.py
+      (results/np2-same-bed.csv); the serial level's closure (0.5 %) and, if fully
       fluidized, dP = W/A (2 %).
 Writes fluidization.csv and fluidization.png (--np2 also np2.png: both runs against time)."""
+import csv
 import math
 import os
 import sys
@@ -60,6 +63,29 @@ def np2_plot(U, a, b, nb, series):
     fig.tight_layout()
     fig.savefig(os.path.join(here, "np2.png"), dpi=110)
     print("wrote np2.png")
+
+def height_resolution(a, b, z_serial):
+    """The --np2 window resolves 2 % in the mean bed height: 2.5 standard deviations of the
+    difference of two runs, from the runs of one bed in results/np2-same-bed.csv
+    (realisations.py), measured on the same window a-b"""
+    path = os.path.join(here, "results", "np2-same-bed.csv")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    measured = {(float(r["window_from_s"]), float(r["window_to_s"])) for r in rows}
+    same = measured == {(a, b)}
+    if not chk.true(f"the compared window {a:g}-{b:g} s is the one whose scatter between runs {path} measured",
+                    same, "" if same else f"(it measured {sorted(measured)}: run realisations.py after ./Allrun --np2)"):
+        return
+
+    def sd(v):
+        m = sum(v) / len(v)
+        return math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
+    spread = [sd([float(r["height_mm"]) for r in rows if r["ranks"] == k]) for k in ("1", "2")]
+    diff = math.hypot(*spread)
+    chk.true(f"the window resolves a 2 % difference in the mean bed height (2.5 standard deviations of the"
+             f" difference of two runs, {len(rows)} runs of one bed: serial {spread[0]:.3f}, np 2 {spread[1]:.3f}"
+             f" mm) <= 2 %", 2.5 * diff <= 0.02 * z_serial, f"({2.5 * diff / z_serial * 100:.2f} %)")
+
 chk = ck.Checks()
 cases = [l.split() for l in open(os.path.join(here, "cases.txt"))]
 first = os.path.join(here, cases[0][0])
@@ -198,9 +224,17 @@ else:
               f"np 2 {v2:.4f} +- {e2:.4f} {unit} (standard errors); difference {(v2 - v1) / v1 * 100:+.2f} % "
               f"= {(v2 - v1) / se:+.2f} standard errors")
         # 2 % >= 2.5 standard errors: two statistically equal runs differ by more than
-        # 2 % with a probability below 1.2 %
-        chk.true(f"U = {U} m/s: the window resolves a 2 % difference in the {what} (2.5 standard errors of the"
-                 f" difference <= 2 %)", 2.5 * se <= 0.02 * abs(v1), f"({2.5 * se / abs(v1) * 100:.2f} %)")
+        # 2 % with a probability below 1.2 %.  The bed height's batch means understate its
+        # scatter when the window holds few of the rare bursts (0.008 mm in a run with one
+        # burst, 0.035-0.046 mm between runs of one bed): its resolution is the scatter
+        # between runs, measured on this window (realisations.py, the committed ensemble)
+        if what == "dP":
+            chk.true(f"U = {U} m/s: the window resolves a 2 % difference in the {what} (2.5 standard errors of"
+                     f" the difference <= 2 %)", 2.5 * se <= 0.02 * abs(v1), f"({2.5 * se / abs(v1) * 100:.2f} %)")
+        else:
+            print(f"      (2.5 batch-mean standard errors of the difference: {2.5 * se / abs(v1) * 100:.2f} %;"
+                  " not the resolution, see below)")
+            height_resolution(a, b, v1)
         chk.rel(f"U = {U} m/s: time-averaged {what}, np 2 (DEM x-split, CFD z-split) against serial", v2, v1, 0.02)
     np2_plot(U, a, b, nb, series_np2)
     (_, _, _, _, (wall1, fluid1)), = ck.bed_levels(os.path.join(here, "B-np1"), details=True, forces=True)

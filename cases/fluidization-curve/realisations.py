@@ -102,6 +102,7 @@ for name in ["B-np1"] + [os.path.basename(c) for c in serial] + ["B-np2"] + [os.
     r = name.rsplit("-r", 1)[1] if "-r" in name else "0"
     rows.append(dict(run=name, ranks=2 if name.startswith("B-np2") else 1, realisation=r,
                      perturbation="none" if r == "0" else "atom %d %s +1e-9 m/s" % REALISATIONS[int(r) - 1],
+                     window_from_s=skip, window_to_s=d,
                      dp_Pa=round(dp, 4), dp_se_Pa=round(se_dp, 4), height_mm=round(z * 1e3, 4),
                      height_se_mm=round(se_z * 1e3, 4), burst_windows_of_0p5s=len(windows)))
     print(rows[-1])
@@ -116,18 +117,29 @@ def spread(values):
     return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
 
 
+stats = {}
 for ranks in (1, 2):
     h = [r["height_mm"] for r in rows if r["ranks"] == ranks]
     m, sd = spread(h)
+    stats[ranks] = (m, sd, len(h))
     se = sum(r["height_se_mm"] for r in rows if r["ranks"] == ranks) / len(h)
     print(f"{'serial' if ranks == 1 else 'np 2  '}: {len(h)} runs, mean bed height {m:.3f} mm, standard deviation"
           f" between runs {sd:.3f} mm (mean batch-mean standard error of a run {se:.3f} mm)")
+# no parallel bias: the np 2 runs' mean height within 2.5 standard errors of the serial runs'
+(m1, sd1, n1), (m2, sd2, n2) = stats[1], stats[2]
+se_diff = math.hypot(sd1 / math.sqrt(n1), sd2 / math.sqrt(n2))
+chk = ck.Checks()
+chk.below(f"mean bed height, np 2 runs against serial runs: |difference of the means| / its standard error"
+          f" ({(m2 - m1) / m1 * 100:+.2f} %)", abs(m2 - m1) / se_diff, 2.5)
+print(f"two runs differ by {math.hypot(sd1, sd2) / m1 * 100:.2f} % (one standard deviation) in the mean bed height;"
+      " check.py --np2 compares one pair with 2 %")
 try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 except ImportError as e:
     print("no plot:", e)
+    chk.done()
     sys.exit(0)
 fig, ax = plt.subplots(figsize=(7, 3.6))
 for k, r in enumerate(rows):
@@ -145,3 +157,4 @@ ax.set_title("one settled bed, runs perturbed by 1e-9 m/s (open); bars: batch-me
 fig.tight_layout()
 fig.savefig(os.path.join(here, "np2-same-bed.png"), dpi=110)
 print("wrote np2-same-bed.csv, np2-same-bed.png")
+chk.done()

@@ -58,8 +58,9 @@ cfddem_add_test(coupling_fluidization_curve LABEL coupling TIMEOUT 420 PROCESSOR
 # the fluidized bed serial vs mpirun -np 2 (DEM split in x, CFD in z): time-averaged dP and bed height (2 %)
 # Statistical: serial and np 2 follow different (chaotic) histories.  The 1-D bed slugs for
 # about 1.5 s after the gas is switched on, then expands steadily with rare bursts; the
-# means are taken over the 8 s after that, with standard errors from batch means, and the
-# window must resolve 2 % (2.5 standard errors of the difference).  8-13 min on 2 cores:
+# means are taken over the 8 s after that, and the window must resolve 2 % (dP: 2.5 batch-mean
+# standard errors of the difference; bed height: 2.5 standard deviations of the difference
+# of two runs, measured by the case's realisations.py).  8-13 min on 2 cores:
 # label `long`, outside the default suite (./cfddem test); `ctest -L coupling` runs it.
 cfddem_add_test(coupling_fluidization_np2 LABEL coupling long TIMEOUT 1800 PROCESSORS 2
     COMMAND ${_dir}/run_case.sh fluidization-curve --np2)
