@@ -64,18 +64,27 @@ def np2_plot(U, a, b, nb, series):
     fig.savefig(os.path.join(here, "np2.png"), dpi=110)
     print("wrote np2.png")
 
-def height_resolution(a, b, z_serial):
+
+
+def height_resolution(a, b, z_serial, z_np2):
     """The --np2 window resolves 2 % in the mean bed height: 2.5 standard deviations of the
     difference of two runs, from the runs of one bed in results/np2-same-bed.csv
-    (realisations.py), measured on the same window a-b"""
+    (realisations.py), measured on the same window a-b.  Printed: whether that ensemble's
+    unperturbed runs are this build's (the runs are deterministic: the same heights)"""
     path = os.path.join(here, "results", "np2-same-bed.csv")
     with open(path) as f:
         rows = list(csv.DictReader(f))
     measured = {(float(r["window_from_s"]), float(r["window_to_s"])) for r in rows}
     same = measured == {(a, b)}
     if not chk.true(f"the compared window {a:g}-{b:g} s is the one whose scatter between runs {path} measured",
-                    same, "" if same else f"(it measured {sorted(measured)}: run realisations.py after ./Allrun --np2)"):
+                    same, "" if same else f"(it measured {sorted(measured)}: run realisations.py after ./Allrun --np2 and copy its np2-same-bed.csv into results/)"):
         return
+
+    r0 = {r["ranks"]: float(r["height_mm"]) for r in rows if r["realisation"] == "0"}
+    this = abs(r0.get("1", 0) - z_serial) < 1e-3 and abs(r0.get("2", 0) - z_np2) < 1e-3
+    print(f"      {path}: its unperturbed runs {'are' if this else 'are not'} this build's"
+          f" ({r0.get('1')}, {r0.get('2')} mm against {z_serial:.4f}, {z_np2:.4f} mm)"
+          + ("" if this else ": the scatter is another build's; realisations.py measures this one's"))
 
     def sd(v):
         m = sum(v) / len(v)
@@ -234,7 +243,7 @@ else:
         else:
             print(f"      (2.5 batch-mean standard errors of the difference: {2.5 * se / abs(v1) * 100:.2f} %;"
                   " not the resolution, see below)")
-            height_resolution(a, b, v1)
+            height_resolution(a, b, v1, v2)
         chk.rel(f"U = {U} m/s: time-averaged {what}, np 2 (DEM x-split, CFD z-split) against serial", v2, v1, 0.02)
     np2_plot(U, a, b, nb, series_np2)
     (_, _, _, _, (wall1, fluid1)), = ck.bed_levels(os.path.join(here, "B-np1"), details=True, forces=True)

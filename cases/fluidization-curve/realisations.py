@@ -3,8 +3,8 @@
 same bed, serial or np 2, come out over the compared window.
 
 After `./Allrun --np2` (B-np1: serial, B-np2: np 2), each of REALISATIONS below copies
-both cases and changes one particle's velocity by 1e-9 m/s at the start (LIGGGHTS `set
-atom`), a perturbation far below anything measured; the chaotic bed then follows another
+both cases and sets one particle's velocity component from 0 (the settled bed is at rest)
+to 1e-9 m/s at the start (LIGGGHTS `set atom`), a perturbation far below anything measured; the chaotic bed then follows another
 history.  The runs are deterministic (the same input gives the same numbers to every
 digit), so these copies are the only way to see a run's scatter.  Serial copies run two
 at a time, np 2 copies alone.
@@ -65,6 +65,13 @@ def wait(procs):
 for base in ("B-np1", "B-np2"):
     if not os.path.isfile(os.path.join(here, base, "log.cfdDemFoam")):
         raise SystemExit(f"{base}/ has not run: ./Allrun --np2 first")
+if evaluate_only:
+    missing = [f"{b}-r{r}" for b in ("B-np1", "B-np2") for r in range(1, len(REALISATIONS) + 1)
+               if not os.path.isfile(os.path.join(here, f"{b}-r{r}", "log.cfdDemFoam"))]
+    if missing:
+        raise SystemExit(f"--evaluate: {', '.join(missing)} not run: realisations.py without --evaluate first")
+elif not shutil.which("cfdDemFoam"):
+    raise SystemExit("cfdDemFoam is not on PATH: source <package>/etc/cfddem.sh first")
 serial = [copy("B-np1", r) for r in range(1, len(REALISATIONS) + 1)]
 par = [copy("B-np2", r) for r in range(1, len(REALISATIONS) + 1)]
 if not evaluate_only:
@@ -98,10 +105,10 @@ for name in ["B-np1"] + [os.path.basename(c) for c in serial] + ["B-np2"] + [os.
     z, se_z, _ = ck.batch_means(t, z_t, skip, d)
     # bursts: 0.5 s windows of the compared window whose highest particle is above BURST
     top = highest(case)
-    windows = {math.floor(2 * ti) for ti, zt in top.items() if skip < ti <= d + 1e-9 and zt > BURST}
+    windows = {math.floor(2 * ti) for ti, zt in top.items() if skip < ti < d - 1e-9 and zt > BURST}
     r = name.rsplit("-r", 1)[1] if "-r" in name else "0"
     rows.append(dict(run=name, ranks=2 if name.startswith("B-np2") else 1, realisation=r,
-                     perturbation="none" if r == "0" else "atom %d %s +1e-9 m/s" % REALISATIONS[int(r) - 1],
+                     perturbation="none" if r == "0" else "atom %d %s set from 0 to 1e-9 m/s" % REALISATIONS[int(r) - 1],
                      window_from_s=skip, window_to_s=d,
                      dp_Pa=round(dp, 4), dp_se_Pa=round(se_dp, 4), height_mm=round(z * 1e3, 4),
                      height_se_mm=round(se_z * 1e3, 4), burst_windows_of_0p5s=len(windows)))
