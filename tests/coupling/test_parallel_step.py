@@ -43,14 +43,8 @@ first = os.path.join(work, "to-checkpoint")
 ck.box_case(first, (0, 0, 0), (Lx, Ly, Lz), (4, 2, 10), U_in=(0, 0, 1.2), deltaT=DT * N,
             endTime=T1, writeInterval=T1,
             coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre", modelType="B"))
-cd, nset = re.subn(r"writePrecision\s+\d+", "writePrecision 17", open(f"{first}/system/controlDict").read())
-if nset != 1:
-    raise SystemExit(f"{first}/system/controlDict: no writePrecision entry to set to 17")
-open(f"{first}/system/controlDict", "w").write(cd)
-fv, nset = re.subn(r"tolerance 1e-10", "tolerance 1e-14", open(f"{first}/system/fvSolution").read())
-if nset != 2:
-    raise SystemExit(f"{first}/system/fvSolution: expected 2 solver tolerances to tighten, found {nset}")
-open(f"{first}/system/fvSolution", "w").write(fv)
+ck.edit_file(f"{first}/system/controlDict", r"writePrecision\s+\d+", "writePrecision 17")
+ck.edit_file(f"{first}/system/fvSolution", r"tolerance 1e-10", "tolerance 1e-14", expect=2)
 
 dem = ck.dem_header((0, 0, 0), (Lx, Ly, Lz), DT, N)
 create = ['create_box 1 domain', 'lattice sc 0.00105 origin 0.5 0.5 0.5',

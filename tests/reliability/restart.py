@@ -76,10 +76,7 @@ ck.box_case(full, (0, 0, 0), (Lx, Ly, Lz), (2, 2, 10), U_in=(0, 0, 1.6), deltaT=
             coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="divided", modelType="B"))
 # every digit of the gas state in the checkpoint (a silent no-op here once made the
 # continued run differ at round-off)
-cd, nset = re.subn(r"writePrecision\s+\d+", "writePrecision 17", open(f"{full}/system/controlDict").read())
-if nset != 1:
-    raise SystemExit(f"{full}/system/controlDict: no writePrecision entry to set to 17")
-open(f"{full}/system/controlDict", "w").write(cd)
+ck.edit_file(f"{full}/system/controlDict", r"writePrecision\s+\d+", "writePrecision 17")
 
 dem = ck.dem_header((0, 0, 0), (Lx, Ly, Lz), DT, N,
                     force="couple/cfd/force" if VARIANT == "exact" else "couple/cfd/force/implicit")

@@ -28,6 +28,16 @@ def write(path, text):
         f.write(text)
 
 
+def edit_file(path, pattern, replacement, expect=1):
+    """Replace the regular expression pattern in the file path; exactly `expect` matches, or
+    stop naming the file (a test's edit that silently matched nothing would test nothing)"""
+    text, n = re.subn(pattern, replacement, open(path).read())
+    if n != expect:
+        raise SystemExit(f"{path}: expected {expect} match(es) of {pattern!r} to set {replacement!r}, found {n}")
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def foam(path, cls, body):
     write(path, HEADER.format(cls=cls, obj=os.path.basename(path)) + body)
 
