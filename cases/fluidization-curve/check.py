@@ -233,7 +233,7 @@ else:
               f"np 2 {v2:.4f} +- {e2:.4f} {unit} (standard errors); difference {(v2 - v1) / v1 * 100:+.2f} % "
               f"= {(v2 - v1) / se:+.2f} standard errors")
         # 2 % >= 2.5 standard errors: two statistically equal runs differ by more than
-        # 2 % with a probability below 1.2 %.  The bed height's batch means understate its
+        # 2 % with a probability of 1.2 %.  The bed height's batch means understate its
         # scatter when the window holds few of the rare bursts (0.008 mm in a run with one
         # burst, 0.035-0.046 mm between runs of one bed): its resolution is the scatter
         # between runs, measured on this window (realisations.py, the committed ensemble)
