@@ -70,7 +70,8 @@ def height_resolution(a, b, z_serial, z_np2):
     """The --np2 window resolves 2 % in the mean bed height: 2.5 standard deviations of the
     difference of two runs, from the runs of one bed in results/np2-same-bed.csv
     (realisations.py), measured on the same window a-b.  Printed: whether that ensemble's
-    unperturbed runs are this build's (the runs are deterministic: the same heights)"""
+    unperturbed runs are these two (the runs are deterministic: the same build on the same
+    bed gives the same heights)"""
     path = os.path.join(here, "results", "np2-same-bed.csv")
     with open(path) as f:
         rows = list(csv.DictReader(f))
@@ -82,9 +83,10 @@ def height_resolution(a, b, z_serial, z_np2):
 
     r0 = {r["ranks"]: float(r["height_mm"]) for r in rows if r["realisation"] == "0"}
     this = abs(r0.get("1", 0) - z_serial) < 1e-3 and abs(r0.get("2", 0) - z_np2) < 1e-3
-    print(f"      {path}: its unperturbed runs {'are' if this else 'are not'} this build's"
+    print(f"      {path}: its unperturbed runs {'are' if this else 'are not'} these two"
           f" ({r0.get('1')}, {r0.get('2')} mm against {z_serial:.4f}, {z_np2:.4f} mm)"
-          + ("" if this else ": the scatter is another build's; realisations.py measures this one's"))
+          + ("" if this else ": its scatter was measured with another build or on another settled bed;"
+             " realisations.py measures this one's"))
 
     def sd(v):
         m = sum(v) / len(v)
