@@ -86,13 +86,12 @@ if not evaluate_only:
 def highest(case):
     """{t: the highest particle's z} from the monitor's thermo lines in log.liggghts
     (every 10000 DEM steps: step atoms ke zmean zmax)"""
-    ref = {k: v for k, *v in (l.split() for l in open(os.path.join(case, "reference.txt")))}
-    dt, s0 = float(ref["dt"][0]), int(ref["settleSteps"][0])
+    time = ck.bed_step_time(ck.bed_reference(case))
     out = {}
     for line in open(os.path.join(case, "log.liggghts")):
         w = line.split()
         if len(w) == 5 and w[0].isdigit() and w[1].isdigit():
-            out[round((int(w[0]) - s0) * dt, 9)] = float(w[4])
+            out[time(int(w[0]))] = float(w[4])
     return out
 
 

@@ -510,13 +510,25 @@ write_dump all custom {name}/settled.dump id x y z radius
     return f"{folder}/in.settle"
 
 
+def bed_reference(case):
+    """A bed_case's reference.txt: {key: [words]}"""
+    ref = {}
+    for line in open(f"{case}/reference.txt"):
+        k, *v = line.split()
+        ref[k] = v
+    return ref
+
+
+def bed_step_time(ref):
+    """The gas time [s] of a DEM step of a bed_case (its reference: dt, settleSteps)"""
+    dt, s0 = float(ref["dt"][0]), int(ref["settleSteps"][0])
+    return lambda step: round((step - s0) * dt, 9)
+
+
 def bed_series(case):
     """Time series of the bed: t, dP of the bed (inlet - outlet - gas column) [Pa],
     mean particle height [m], per CFD step; and the levels ((U, duration, skip), ...)."""
-    ref = {}
-    for l in open(f"{case}/reference.txt"):
-        k, *v = l.split()
-        ref[k] = v
+    ref = bed_reference(case)
     levels = []
     for s in ref["levels"]:
         v = [float(a) for a in s.split(":")]
@@ -524,9 +536,8 @@ def bed_series(case):
     H = float(ref["H"][0])
     pin = function_object_table(case, "pInlet")
     pout = function_object_table(case, "pOutlet")
-    dt = float(ref["dt"][0])
-    s0 = int(ref["settleSteps"][0])
-    bed = {round((r[0] - s0) * dt, 9): r[1] for r in read_table(f"{case}/DEM/bed.dat")}
+    time = bed_step_time(ref)
+    bed = {time(r[0]): r[1] for r in read_table(f"{case}/DEM/bed.dat")}
     ts = sorted(t for t in pin if t in pout)
     dp = [RHO_F * (pin[t] - pout[t]) - RHO_F * G * H for t in ts]
     z = [bed.get(t, float("nan")) for t in ts]
@@ -539,12 +550,8 @@ def bed_forces(case):
     path = f"{case}/DEM/forces.dat"
     if not os.path.exists(path):
         return None
-    ref = {}
-    for l in open(f"{case}/reference.txt"):
-        k, *v = l.split()
-        ref[k] = v
-    dt, s0 = float(ref["dt"][0]), int(ref["settleSteps"][0])
-    return {round((r[0] - s0) * dt, 9): (r[1], r[2]) for r in read_table(path)}
+    time = bed_step_time(bed_reference(case))
+    return {time(r[0]): (r[1], r[2]) for r in read_table(path)}
 
 
 def whole_cycles(t, z, a, b, halfwidth=0.04):
@@ -651,10 +658,7 @@ def read_dump(path):
 def bed_cells(case):
     """Per-cell eps from the settled particles (centre binning, done here
     independently of the coupling code) and the list of each particle's cell eps."""
-    ref = {}
-    for l in open(f"{case}/reference.txt"):
-        k, *v = l.split()
-        ref[k] = v
+    ref = bed_reference(case)
     Lx, Ly, H = (float(ref[k][0]) for k in ("Lx", "Ly", "H"))
     n = tuple(int(v) for v in ref["n"])
     hx, hy, h = Lx / n[0], Ly / n[1], H / n[2]
