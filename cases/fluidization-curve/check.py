@@ -25,6 +25,7 @@ Writes fluidization.csv and fluidization.png (--np2 also np2.png: both runs agai
 import csv
 import math
 import os
+import statistics
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.environ.get("CFDDEM_ROOT") or os.path.join(here, "..", ".."), "tools"))
@@ -65,7 +66,6 @@ def np2_plot(U, a, b, nb, series):
     print("wrote np2.png")
 
 
-
 def height_resolution(a, b, z_serial, z_np2):
     """The --np2 window resolves 2 % in the mean bed height: 2.5 standard deviations of the
     difference of two runs, from the runs of one bed in results/np2-same-bed.csv
@@ -87,11 +87,7 @@ def height_resolution(a, b, z_serial, z_np2):
           f" ({r0.get('1')}, {r0.get('2')} mm against {z_serial:.4f}, {z_np2:.4f} mm)"
           + ("" if this else ": its scatter was measured with another build or on another settled bed;"
              " realisations.py measures this one's"))
-
-    def sd(v):
-        m = sum(v) / len(v)
-        return math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
-    spread = [sd([float(r["height_mm"]) for r in rows if r["ranks"] == k]) for k in ("1", "2")]
+    spread = [statistics.stdev(float(r["height_mm"]) for r in rows if r["ranks"] == k) for k in ("1", "2")]
     diff = math.hypot(*spread)
     chk.true(f"the window resolves a 2 % difference in the mean bed height (2.5 standard deviations of the"
              f" difference of two runs, {len(rows)} runs of one bed: serial {spread[0]:.3f}, np 2 {spread[1]:.3f}"

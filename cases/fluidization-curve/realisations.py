@@ -4,8 +4,8 @@ same bed, serial or np 2, come out over the compared window.
 
 After `./Allrun --np2` (B-np1: serial, B-np2: np 2), each of REALISATIONS below copies
 both cases and sets one particle's velocity component from 0 (the settled bed is at rest)
-to 1e-9 m/s at the start (LIGGGHTS `set atom`), a perturbation far below anything measured; the chaotic bed then follows another
-history.  The runs are deterministic (the same input gives the same numbers to every
+to 1e-9 m/s at the start (LIGGGHTS `set atom`), a perturbation far below anything
+measured; the chaotic bed then follows another history.  The runs are deterministic (the same input gives the same numbers to every
 digit), so these copies are the only way to see a run's scatter.  Serial copies run two
 at a time, np 2 copies alone.
 
@@ -16,6 +16,7 @@ import csv
 import math
 import os
 import shutil
+import statistics
 import subprocess
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
@@ -118,15 +119,10 @@ with open(os.path.join(here, "np2-same-bed.csv"), "w", newline="") as f:
     w.writerows(rows)
 
 
-def spread(values):
-    m = sum(values) / len(values)
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
-
-
 stats = {}
 for ranks in (1, 2):
     h = [r["height_mm"] for r in rows if r["ranks"] == ranks]
-    m, sd = spread(h)
+    m, sd = statistics.mean(h), statistics.stdev(h)
     stats[ranks] = (m, sd, len(h))
     se = sum(r["height_se_mm"] for r in rows if r["ranks"] == ranks) / len(h)
     print(f"{'serial' if ranks == 1 else 'np 2  '}: {len(h)} runs, mean bed height {m:.3f} mm, standard deviation"
