@@ -79,7 +79,7 @@ fi
 
 # ------------------------------------------------------------------ 3. build
 say "configuring and building in $build"
-mkdir -p "$build" "$(dirname "$build")"
+mkdir -p "$build"                # (and its parent, where the cmake log goes)
 cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOPENFOAM_SRC="$ofsrc" >"$build.cmake.log" 2>&1 \
     || { cat "$build.cmake.log" >&2; die "cmake configure failed (log: $build.cmake.log)"; }
 cmake --build "$build" -j"$(nproc)" || die "build failed (see the compiler messages above)"
