@@ -23,7 +23,9 @@ The quickstart's bed (4,000 spheres of 1 mm, 2500 kg/m3, in a 32 x 8 x 200 mm co
 and the dry bed as the reference.  For each run: the mixing time (M > 0.8 to the end) or
 'not reached', M at the end (mean of the last 0.1 s, and its scatter there), dP / (W/A) and the mean bed height
 (second half of the run), the largest agglomerate's share and the number of agglomerates
-(>= 2 particles) at the end, the solver's CPU time; the regime named by the rules below.
+(>= 2 particles) at the end, the solver's CPU time, the drag's smoothing length (from the
+run's couplingProperties: the quickstart's, 0 = each particle's cell's values); the regime
+named by the rules below.
 
     wet_regime.py [--jobs 2] [--only CONV ...] [--phi ...] [--settling dry wet]
                   [--work DIR] [--gas-time 0.4]
@@ -54,7 +56,7 @@ RESULTS = os.path.join(ROOT, "tests", "benchmarks", "results")
 CSV = os.path.join(RESULTS, "wet-regime.csv")
 COLUMNS = ["phi", "convention", "settling", "mixing_time_s", "lacey_final", "dp_over_wa", "bed_height_mm",
            "largest_agglomerate_share", "agglomerates", "cpu_s", "regime", "liquid_volume_fraction",
-           "gas_time_s", "settled_height_mm", "particles_end", "lacey_final_sd"]
+           "gas_time_s", "settled_height_mm", "particles_end", "lacey_final_sd", "smoothing_length_m"]
 
 # the quickstart's bed, from its caseParameters, with the --short settling (0.15 s) and
 # fewer VTK files (every 0.1 s: output only)
@@ -126,6 +128,9 @@ def evaluate(run, tgas, rc):
     end = t >= t[-1] - 0.1 + 1e-9
     half = t >= t_gas + tgas / 2
     cpu = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", open(os.path.join(run, "log.cfdDemFoam")).read())
+    # the drag the run used: smoothed over this length, or (0) each particle's cell's values
+    smoothing = re.findall(r"^\s*smoothingLength\s+([^;\s]+)\s*;",
+                           open(os.path.join(run, "constant", "couplingProperties")).read(), re.M)
 
     def last(k):
         v = d.get(k)
@@ -140,7 +145,8 @@ def evaluate(run, tgas, rc):
                 largest_agglomerate_share=last("largest_agglomerate_share"),
                 agglomerates=None if last("agglomerates") is None else int(last("agglomerates")),
                 cpu_s=float(cpu[-1]) if cpu else None, particles_end=int(d["particles"][-1]),
-                height_start_mm=float(1e3 * d["bed_height"][0]))
+                height_start_mm=float(1e3 * d["bed_height"][0]),
+                smoothing_length_m=float(smoothing[-1]) if smoothing else 0.0)
 
 
 def regime(r, dry, settled_height_mm):
@@ -227,13 +233,25 @@ def figure(rows, path):
     ax2.yaxis.set_minor_locator(NullLocator())
     ax2.yaxis.set_major_formatter(ScalarFormatter())
     gt = rows[0].get("gas_time_s", "") if rows else ""
-    ax.set_title(f"Wet-bed regime map: the quickstart bed (4,000 spheres), 1.6 m/s, {gt} s of gas")
+    ax.set_title(f"Wet-bed regime map: the quickstart bed (4,000 spheres), 1.6 m/s, {gt} s of gas\n"
+                 + drag_label(rows), fontsize=10)
     ax.legend(fontsize=6.5, ncol=2, loc="best")
     for a_ in (ax, ax2):
         a_.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def drag_label(rows):
+    """the drag the table's runs used, for the figure: one smoothing length, cell values, or mixed"""
+    ls = {None if r.get("smoothing_length_m") in ("", None) else float(r["smoothing_length_m"]) for r in rows}
+    if ls == {None}:
+        return "drag setting not recorded in the table"
+    if len(ls) > 1:
+        return "runs with different drag settings: see smoothing_length_m in the table"
+    length = ls.pop()
+    return f"drag smoothed over {1e3 * length:g} mm" if length > 0 else "drag from each particle's cell (no smoothing)"
 
 
 def print_markdown(rows):
