@@ -29,7 +29,8 @@ named by the rules below.
 
     wet_regime.py [--jobs 2] [--only CONV ...] [--phi ...] [--settling dry wet]
                   [--work DIR] [--gas-time 0.4]
-    wet_regime.py --markdown | --plot     (run nothing: the table as Markdown; redraw the figure)
+    wet_regime.py --markdown | --plot [--table CSV]   (run nothing: the table as Markdown;
+                                                      redraw the figure)
 Writes tests/benchmarks/results/wet-regime.csv (one row per run, rows of earlier calls
 with other selections kept) and wet-regime.png (final M against phi, one line per
 convention and settling, the dry bed as a reference line).
@@ -171,10 +172,10 @@ def regime(r, dry, settled_height_mm):
     return "agglomerates that mix slowly"
 
 
-def read_rows():
-    if not os.path.exists(CSV):
+def read_rows(path=CSV):
+    if not os.path.exists(path):
         return []
-    with open(CSV, newline="") as f:
+    with open(path, newline="") as f:
         return list(csv.DictReader(f))
 
 
@@ -194,7 +195,7 @@ def figure(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(7.5, 7.2), dpi=120, sharex=True,
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(10, 7.2), dpi=120, sharex=True,
                                   gridspec_kw=dict(height_ratios=[3, 2]))
     dry = [r for r in rows if r["convention"] == "dry"]
     markers = {"mixes like dry": "o", "agglomerates that mix slowly": "s", "defluidized": "x", "plug": "^", "failed": "."}
@@ -235,7 +236,8 @@ def figure(rows, path):
     gt = rows[0].get("gas_time_s", "") if rows else ""
     ax.set_title(f"Wet-bed regime map: the quickstart bed (4,000 spheres), 1.6 m/s, {gt} s of gas\n"
                  + drag_label(rows), fontsize=10)
-    ax.legend(fontsize=6.5, ncol=2, loc="best")
+    # beside the axes: inside, it covers the runs that mix like dry at the top
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     for a_ in (ax, ax2):
         a_.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
@@ -286,13 +288,21 @@ def main(argv=None):
     ap.add_argument("--markdown", action="store_true",
                     help="run nothing: print the table as Markdown (docs/paper.md), one row per run")
     ap.add_argument("--plot", action="store_true", help="run nothing: redraw wet-regime.png from wet-regime.csv")
+    ap.add_argument("--table", help="with --markdown or --plot: another table of this script's columns "
+                                    "(--plot draws it beside it, as the same name with .png)")
     a = ap.parse_args(argv)
+    table = a.table or CSV
+    if a.table and not (a.markdown or a.plot):
+        ap.error("--table goes with --markdown or --plot (a run writes wet-regime.csv)")
+    if a.table and not os.path.isfile(a.table):
+        ap.error(f"--table {a.table}: no such file")
     if a.markdown:
-        print_markdown(read_rows())
+        print_markdown(read_rows(table))
         return 0
     if a.plot:
-        figure(read_rows(), os.path.join(RESULTS, "wet-regime.png"))
-        print(f"[regime] {os.path.join(RESULTS, 'wet-regime.png')} redrawn from {CSV}")
+        png = os.path.splitext(table)[0] + ".png"
+        figure(read_rows(table), png)
+        print(f"[regime] {png} redrawn from {table}")
         return 0
     os.makedirs(a.work, exist_ok=True)
     if a.reclassify:
