@@ -365,11 +365,22 @@ bool Foam::cfdDem::liggghtsCoupling::checkStartTime
         }
         return true;
     }
+    // the latest checkpoint before this start time whose LIGGGHTS restart is complete
+    const auto lastComplete = [&]()
+    {
+        instantList complete;
+        for (const instant& i : Time::findTimes(time.globalPath()))
+        {
+            if (i.value() > 0 && i.value() < time.value() && isFile(restartFile(i.name()))) complete.append(i);
+        }
+        return complete.size() ? word(complete.last().name()) : word("none: start from 0");
+    };
     if (isFile(restart + ".tmp"))
     {
         FatalIOErrorInFunction(dict)
             << "start time " << t << " has an incomplete LIGGGHTS restart "
             << fileName(restart + ".tmp").c_str() << " (run killed while writing it): start from the previous time folder"
+            << " with a complete one (" << lastComplete() << ")"
             << " (the cases' Allrun --continue does this)"
             << exit(FatalIOError);
     }
@@ -389,17 +400,12 @@ bool Foam::cfdDem::liggghtsCoupling::checkStartTime
         }
         // the gas would go on from t while the particles started again from the script's
         // initial state (a killed run's half-written time folder, or a copied one)
-        instantList complete;
-        for (const instant& i : Time::findTimes(time.globalPath()))
-        {
-            if (i.value() > 0 && i.value() < time.value() && isFile(restartFile(i.name()))) complete.append(i);
-        }
         FatalIOErrorInFunction(time.controlDict())
             << "start time " << t << " (startFrom in system/controlDict) is no checkpoint: "
             << restart << " is missing (a run killed while writing time " << t << ", or gas fields"
             << " without particles). Starting there would restart the particles from the DEM script's"
             << " initial state under the gas of time " << t << ". Continue from the last complete"
-            << " checkpoint (" << (complete.size() ? word(complete.last().name()) : word("none: start from 0"))
+            << " checkpoint (" << lastComplete()
             << ") after moving " << (Pstream::parRun() ? "processor*/" + t + "/ (and " + t + "/)" : t + "/").c_str()
             << " aside, or start from 0"
             << " (the cases' Allrun --continue does this)"

@@ -231,8 +231,9 @@ if NP == 1:
 
     c2, rc, out = continue_from("killed", killed)
     flat = re.sub(r"\s+", " ", out)
-    chk.true("half-written checkpoint refused: non-zero exit, message names it and says what to do",
-             rc != 0 and re.search(r"start time 0.02 has an incomplete LIGGGHTS restart .*0.02/liggghts.restart.tmp.*previous time folder", flat) is not None,
+    chk.true("half-written checkpoint refused: non-zero exit, message names it and the checkpoint to start from (0.01)",
+             rc != 0 and re.search(r"start time 0.02 has an incomplete LIGGGHTS restart .*0.02/liggghts.restart.tmp.*previous time folder"
+                                   r" with a complete one \(0\.01\)", flat) is not None,
              f"(exit {rc})")
     shutil.rmtree(f"{c2}/0.02")
     rc, out = solver(c2)
