@@ -20,7 +20,7 @@ foreach(_np 2 4 8)
 endforeach()
 
 # the particle exchange (manyToMany, allreduce) at np 2 / 4 / 8 against the serial run, DEM and
-# CFD grids lined up and not, simple and scotch: third law and solid volume every interval,
+# CFD grids lined up and not, simple and an irregular manual one: third law and solid volume every interval,
 # each particle's drag to round-off, the particle outside the mesh counted once
 foreach(_np 2 4 8)
     cfddem_add_test(coupling_exchange_np${_np} LABEL coupling TIMEOUT 300 PROCESSORS 2
