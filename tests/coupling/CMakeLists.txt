@@ -30,7 +30,7 @@ endforeach()
 # the whole coupled step (LIGGGHTS with contacts, exchange, voidage, drag, the gas) under
 # mpirun -np 2, the bed cut across x for the DEM and across y or z (through the bed) for the
 # gas, against the serial step from one checkpoint: every particle and the gas fields to
-# 1e-10 over 8 intervals
+# 1e-10 over 8 intervals; with cell values and with the shipped smoothed drag
 cfddem_add_test(coupling_parallel_step LABEL coupling TIMEOUT 300 PROCESSORS 2
     COMMAND ${_py} ${_dir}/test_parallel_step.py)
 # Newton's third law every interval, model A/B, cell/cellPoint, centre/divided, explicit/implicit

@@ -9,7 +9,11 @@ and, for the gas, across y (simple (1 2 1)) or across the flow at z = 8 mm, thro
 bed (manual), so the two cuts do not line up and particles touch and move across both.
 Everything of a coupled step is in the comparison: LIGGGHTS with contacts between its
 ranks, the exchange, locate, voidage and drag, and the gas solved on two ranks (its
-linear solvers to 1e-14, so that their tolerance does not hide a difference).  Two runs of
+linear solvers to 1e-14, so that their tolerance does not hide a difference).  All of it
+twice: with each particle's drag from its cell's values, and with the shipped default (eps
+and gas velocity at the particle, the solid fraction and momentum exchange smoothed over one
+diameter: the filter's fluxes cross the processor faces; treating those faces as walls fails
+the smoothed runs by 1e-4 of a diameter in x and 3-7 % in the fluid force).  Two runs of
 the same algorithm differ by round-off only, and over 8 intervals a round-off difference
 stays far below 1e-10 of the values (it grows about x10 per 1000 DEM steps with the
 particles' chaotic motion, tests/reliability/restart.py).
@@ -39,12 +43,20 @@ Lx, Ly, Lz = 0.016, 0.008, 0.04
 DT, N, T1, K = 5e-6, 40, 0.03, 8
 T2 = round(T1 + K * N * DT, 9)
 TOL = 1e-10
-first = os.path.join(work, "to-checkpoint")
-ck.box_case(first, (0, 0, 0), (Lx, Ly, Lz), (4, 2, 10), U_in=(0, 0, 1.2), deltaT=DT * N,
-            endTime=T1, writeInterval=T1,
-            coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre", modelType="B"))
-ck.edit_file(f"{first}/system/controlDict", r"writePrecision\s+\d+", "writePrecision 17")
-ck.edit_file(f"{first}/system/fvSolution", r"tolerance 1e-10", "tolerance 1e-14", expect=2)
+# the drag from each particle's cell, and the shipped default: eps and gas velocity at the
+# particle, solid fraction and momentum exchange smoothed over one diameter (the filter's
+# fluxes cross the processor faces)
+SMOOTHED = dict(smoothingLength=0.001, particleVoidage="cellPoint", interpolation="cellPoint")
+
+
+def checkpoint_case(first, coupling):
+    ck.box_case(first, (0, 0, 0), (Lx, Ly, Lz), (4, 2, 10), U_in=(0, 0, 1.2), deltaT=DT * N,
+                endTime=T1, writeInterval=T1,
+                coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre", modelType="B",
+                              **coupling))
+    ck.edit_file(f"{first}/system/controlDict", r"writePrecision\s+\d+", "writePrecision 17")
+    ck.edit_file(f"{first}/system/fvSolution", r"tolerance 1e-10", "tolerance 1e-14", expect=2)
+
 
 dem = ck.dem_header((0, 0, 0), (Lx, Ly, Lz), DT, N)
 create = ['create_box 1 domain', 'lattice sc 0.00105 origin 0.5 0.5 0.5',
@@ -55,17 +67,24 @@ dem = dem.replace("create_box 1 domain\n",
                   + " ".join(f'"{c}"' for c in create) + "\n")
 dem = dem.replace("fix integr all nve/sphere\n",
                   ck.bed_walls(Lx, Ly, Lz) + "fix integr all nve/sphere\n")
-ck.write(f"{first}/in.liggghts", dem.replace("${procs}", ""))
-ck.run(["blockMesh"], first, "log.blockMesh")
-ck.run([ck.build_bin("cfdDemFoam")], first, "log.cfdDemFoam")
-chk.true(f"checkpoint {T1:g}/ written (liggghts.restart)", os.path.isfile(f"{first}/{T1:g}/liggghts.restart"))
+
+
+def checkpoint(name, coupling):
+    """the serial run to the checkpoint at T1"""
+    first = os.path.join(work, name)
+    checkpoint_case(first, coupling)
+    ck.write(f"{first}/in.liggghts", dem.replace("${procs}", ""))
+    ck.run(["blockMesh"], first, "log.blockMesh")
+    ck.run([ck.build_bin("cfdDemFoam")], first, "log.cfdDemFoam")
+    chk.true(f"{name}: checkpoint {T1:g}/ written (liggghts.restart)", os.path.isfile(f"{first}/{T1:g}/liggghts.restart"))
+    return first
 
 DUMP = (f"dump d all custom {N} parts.*.dump id x y z vx vy vz omegax omegay omegaz "
         "f_dragforce[1] f_dragforce[2] f_dragforce[3]\n"
         'dump_modify d sort id format "%d' + " %.17g" * 12 + '"\n')
 
 
-def continued(name, nprocs, gas_cut=None):
+def continued(first, name, nprocs, gas_cut=None):
     c = os.path.join(work, name)
     shutil.copytree(first, c, ignore=shutil.ignore_patterns("log.*", "postProcessing"))
     cdict = open(f"{c}/system/controlDict").read()
@@ -109,13 +128,9 @@ def field(path):
     return [float(w) for w in re.findall(r"[-+]?\d[\d.eE+-]*", m.group(1))] if m else None
 
 
-serial = continued("serial", 1)
-A = snapshots(serial)
-steps = sorted(A)
-
-
-def compare(par, tag):
-    B = snapshots(par)
+def compare(serial, par, tag):
+    A, B = snapshots(serial), snapshots(par)
+    steps = sorted(A)
     chk.true(f"{tag}: both runs dumped the {K + 1} intervals from the checkpoint on",
              steps == sorted(B) and len(steps) == K + 1, f"({len(A)} vs {len(B)})")
     worst = {"x": 0.0, "v": 0.0, "omega": 0.0, "fluid force": 0.0}
@@ -146,6 +161,16 @@ def compare(par, tag):
              min(ex["demLocal"]) > 0 and min(ex["located"]) > 0, f"(DEM {ex['demLocal']}, gas {ex['located']})")
 
 
-compare(continued("np2-gas-y", 2, "y"), "np 2, gas cut in y")
-compare(continued("np2-gas-z", 2, "z"), "np 2, gas cut in z")
+first = checkpoint("to-checkpoint", {})
+serial = continued(first, "serial", 1)
+compare(serial, continued(first, "np2-gas-y", 2, "y"), "np 2, gas cut in y")
+compare(serial, continued(first, "np2-gas-z", 2, "z"), "np 2, gas cut in z")
+
+first = checkpoint("to-checkpoint-smoothed", SMOOTHED)
+serial = continued(first, "serial-smoothed", 1)
+log = open(f"{serial}/log.cfdDemFoam").read()
+chk.true("smoothed: the run smooths over 1 mm (its start-up check says so)",
+         re.search(r"cfdDem check: smoothingLength 0\.001 m", log) is not None)
+compare(serial, continued(first, "np2-gas-y-smoothed", 2, "y"), "np 2 smoothed, gas cut in y")
+compare(serial, continued(first, "np2-gas-z-smoothed", 2, "z"), "np 2 smoothed, gas cut in z")
 chk.done()
