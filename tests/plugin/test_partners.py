@@ -161,12 +161,15 @@ def every_n(c):
            str(sorted(second)))
     c.true("mikami_partners_every 2: those dumps are the every-step ones, every column bit for bit",
            all(second[t] == each[t] for t in second))
-    for n, dump_every, partners, what in ((2, 3, "on", "a dump every 3 steps of partners recorded every 2"),
-                                          (0, 1, "on", "mikami_partners_every 0"),
-                                          (1.5, 1, "on", "mikami_partners_every 1.5"),
-                                          (2, 2, "off", "mikami_partners_every 2 with mikami_partners off")):
+    # each refusal by its own message (the keyword alone is in every log: LIGGGHTS echoes the
+    # input; and with partners off the dump's partner columns fail on their own)
+    for n, dump_every, partners, what, want in (
+            (2, 3, "on", "a dump every 3 steps of partners recorded every 2", "not computed at compatible times"),
+            (0, 1, "on", "mikami_partners_every 0", "mikami_partners_every 0: need a whole number of steps >= 1"),
+            (1.5, 1, "on", "mikami_partners_every 1.5", "mikami_partners_every 1.5: need a whole number of steps >= 1"),
+            (2, 2, "off", "mikami_partners_every 2 with mikami_partners off",
+             "mikami_partners_every 2 without mikami_partners on: there are no partners to record")):
         _, log = approaching(n, dump_every, "every-bad", partners=partners, expect_error=True)
-        want = "not computed at compatible times" if dump_every == 3 else "mikami_partners_every"
         c.true("%s: refused" % what, "ERROR" in log and want in log,
                next((l for l in log.splitlines() if "ERROR" in l), "no ERROR"))
 
