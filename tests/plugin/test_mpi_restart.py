@@ -66,6 +66,10 @@ def states(runs, first_step=0):
 
 
 def max_difference(a, b):
+    """largest |dx|, |dv| over the steps of both; infinite unless both hold the same steps
+    (an empty or cut-short run would otherwise compare nothing)"""
+    if not a or sorted(a) != sorted(b):
+        return float("inf"), float("inf")
     dx = dv = 0.0
     for step in a:
         for k, (p, q) in enumerate(zip(a[step], b[step])):

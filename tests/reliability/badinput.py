@@ -202,7 +202,8 @@ TABLE = [
     # fields the solver relies on
     ("0/U missing", False, remove("0/U"), "0/U", r"cannot find file|[Cc]annot open"),
     ("0/p missing", False, remove("0/p"), "0/p", r"cannot find file|[Cc]annot open"),
-    ("Ksl with wrong dimensions", False, sub("0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"), "Ksl", r"expected \[1 -3 -1 0 0 0 0\]"),
+    ("Ksl with wrong dimensions", False, sub("0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"), "0/Ksl",
+     r"0/Ksl has dimensions \[1 -3 0 0 0 0 0\]; expected \[1 -3 -1 0 0 0 0\]"),
     ("p in Pa (not kinematic)", False, sub("0/p", "[0 2 -2 0 0 0 0]", "[1 -1 -2 0 0 0 0]"), "0/p",
      r"0/p has dimensions \[1 -1 -2 0 0 0 0\]; expected \[0 2 -2 0 0 0 0\] \(kinematic pressure"),
     ("p zeroGradient at the inlet and walls (CFDEMcoupling's usual)", False,
@@ -363,7 +364,7 @@ def np2():
         ("processor1/0/voidfraction above 1 (rank 1 only)", sub("processor1/0/voidfraction", "internalField   uniform 1;", "internalField   uniform 1.5;"),
          r"FATAL ERROR.*processor1/0/voidfraction: cell 0 has 1.5 \(values outside \(0, 1\]\)"),
         ("processor1/0/Ksl with wrong dimensions (rank 1 only)", sub("processor1/0/Ksl", "[1 -3 -1 0 0 0 0]", "[1 -3 0 0 0 0 0]"),
-         r"expected \[1 -3 -1 0 0 0 0\]"),
+         r"processor1/0/Ksl has dimensions \[1 -3 0 0 0 0 0\]; expected \[1 -3 -1 0 0 0 0\]"),
         # one particle (on rank 1: z > 10 mm) at 500 m/s: particle CFL 10, the guard stops all ranks
         ("one particle at 500 m/s (guard)", sub(DEM, "set group all diameter 0.001 density 2500\n",
                                                  "set group all diameter 0.001 density 2500\nset atom 8 vz 500.0\n"),

@@ -185,6 +185,7 @@ elif which == "restart":
             n0, n1 = th[min(th)][0], th[max(th)][0]
             chk.true("every particle still there", n0 == n1 == 392, f"({n0} -> {n1})")
         cos = [float(x) for x in re.findall(r"Courant Number mean: \S+ max: (\S+)", out2)]
+        chk.true("continued run: its Courant numbers are in the log", bool(cos))
         if cos:
             print(f"fluid CFL (OpenFOAM's Courant number) of the continued run: max {max(cos):.3g}")
             chk.below("continued run: largest fluid CFL (limit 1)", max(cos), 1.0)

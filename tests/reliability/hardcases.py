@@ -72,15 +72,19 @@ elif which == "outlet":
     chk.true("particles left through the outlet", n1 < n0, f"({n0 - n1})")
     chk.true("every particle that left is counted once: start - end = counted", n0 - n1 == nleft, f"({n0 - n1} vs {nleft})")
     # every progress line: particles in the mesh + counted so far = start
-    tally, bad = 0, []
+    tally, bad, lines = 0, [], 0
     for line in out.splitlines():
         g = re.search(r"(\d+) left in total", line)
         if g:
             tally = int(g.group(1))
         g = re.search(r"cfdDem: t = (\S+) s,.* particles (\d+) \((\d+) outside the mesh\)", line)
-        if g and int(g.group(2)) + int(g.group(3)) + tally != n0:
-            bad.append((g.group(1), g.group(2), tally))
-    chk.true("at every write: particles in the mesh + outside + counted leavers = start", not bad, f"({bad[:3]})")
+        if g:
+            lines += 1
+            if int(g.group(2)) + int(g.group(3)) + tally != n0:
+                bad.append((g.group(1), g.group(2), tally))
+    # (a progress line whose format changed would leave nothing to check)
+    chk.true("at every write: particles in the mesh + outside + counted leavers = start",
+             lines > 0 and not bad, f"({lines} progress lines; {bad[:3]})")
 
 elif which == "wet005":
     # wet bed at the top of the regression's range, V^ = phi V_p/(pi R^3) = 4/3 phi = 0.05
