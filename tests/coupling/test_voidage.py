@@ -77,12 +77,14 @@ dump pos all custom 1000 atoms.dump id x y z radius
              f"(lost = {int(last[10])}, expected 1)")
     chk.true(f"{tag} np{nprocs}: warning printed", "outside the CFD mesh" in log)
     if smooth and nprocs == 1:
-        # the filter spreads: the densest cell holds less than without it, none goes negative
+        # the filter spreads: the densest cell holds less than without it (by 8 % measured; a
+        # filter that did nothing would give the same value: 3 % asked), none goes negative
         eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
         if chk.true(f"{tag} np{nprocs}: eps written per cell, in (0, 1] everywhere",
                     eps is not None and len(eps) == 125 and all(0 < e <= 1 for e in eps)):
-            chk.below(f"{tag} np{nprocs}: the densest cell's solid fraction, below the unsmoothed run's "
-                      f"{max(1 - e for e in eps_divided):.4f}", max(1 - e for e in eps), max(1 - e for e in eps_divided))
+            densest = max(1 - e for e in eps_divided)
+            chk.below(f"{tag} np{nprocs}: the densest cell's solid fraction, at least 3 % below the unsmoothed "
+                      f"run's {densest:.4f}", max(1 - e for e in eps), 0.97 * densest)
     if voidage == "divided" and nprocs == 1 and not smooth:
         eps = ck.read_internal_field(f"{case}/{2 * dt * N:g}/voidfraction")
         eps_divided = eps

@@ -198,13 +198,18 @@ def compare_roundoff(c, label, tol=1e-12):
     rel = particle_difference(c, early)
     for name, r in rel.items():
         chk.below(f"{label}: max |d{name}| / max |{name}| at {T1 + 1000 * DT:g} s", r, tol)
+    # at 0.02 s the round-off has grown with the motion (measured at np 2: v 4e-10, omega
+    # 8e-10, the gas 2e-13; serially 2e-16 and 0): bounded loosely, far below what a checkpoint
+    # that changed the run would leave (a step's forces missing: of order 1e-3)
     late = particle_difference(c, f"dump.{int(T2 / DT)}.particles")
     print(f"{label}: at 0.02 s (round-off grown with the motion): " + ", ".join(f"{k} {v:.2e}" for k, v in late.items()))
+    for name, r in late.items():
+        chk.below(f"{label}: max |d{name}| / max |{name}| at 0.02 s (round-off grown, bound 1e-6)", r, 1e-6)
     for f in [d + "0.02/" + f for d in FIELD_DIRS for f in ("U", "p", "voidfraction", "Ksl")]:
         a = [float(w) for w in numbers(f"{full}/{f}")]
         b = [float(w) for w in numbers(f"{c}/{f}")]
-        d = max(abs(p - q) for p, q in zip(a, b)) if len(a) == len(b) else float("inf")
-        print(f"{label}: {f} max |difference| / max |value| {d / max(abs(p) for p in a):.2e}")
+        d = max(abs(p - q) for p, q in zip(a, b)) / max(max(abs(p) for p in a), 1e-300) if a and len(a) == len(b) else float("inf")
+        chk.below(f"{label}: {f} max |difference| / max |value| (bound 1e-8)", d, 1e-8)
 
 
 # writing a checkpoint does not perturb the run beyond round-off: the first step after it
