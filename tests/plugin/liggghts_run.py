@@ -124,9 +124,12 @@ def run(lines, name, np=1, preload=False, expect_error=False):
     p = subprocess.run(cmd, cwd=WORK, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True, timeout=300)
     text = open(log, errors="replace").read() if os.path.exists(log) else ""
-    if (p.returncode != 0) != expect_error and not (expect_error and "ERROR" in text):
+    # an expected error must stop LIGGGHTS (non-zero exit): "ERROR" in a log that went on
+    # would not show a refusal
+    if (p.returncode != 0) != expect_error:
         sys.stdout.write(p.stdout[-3000:] + text[-3000:])
-        raise RuntimeError("%s: liggghts exited with %d" % (name, p.returncode))
+        raise RuntimeError("%s: liggghts exited with %d%s" % (name, p.returncode,
+                           " (an error was expected)" if expect_error else ""))
     return parse_thermo(text), text + p.stdout
 
 

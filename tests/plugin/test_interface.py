@@ -13,6 +13,7 @@
 - a keyword without its value, or with a value it does not take, stops naming it.
 """
 import math
+import re
 
 import liggghts_run as L
 import mikami_reference as M
@@ -100,7 +101,8 @@ def main():
     lines, _ = collision_script(skin=1e-5)
     _, log = L.run(lines, "skin", expect_error=True)
     c.true("skin 1e-5 m < pw rupture distance: error asks for a larger skin",
-           "ERROR" in log and "neighbor" in log and "rupture distance" in log)
+           "ERROR" in log and re.search(r"finds particles only within the neighbor skin \(1e-05\) of its surface, "
+                                        r"less than the largest rupture distance \([0-9.e+-]+\): use neighbor", log) is not None)
 
     # a wet wall under a dry pair style (the walls' bridges only): the pair collision is
     # elastic and dry (its rebound keeps the impact energy), the wall's loses the rupture
