@@ -29,8 +29,10 @@ named by the rules below.
 
     wet_regime.py [--jobs 2] [--only CONV ...] [--phi ...] [--settling dry wet]
                   [--work DIR] [--gas-time 0.4]
-    wet_regime.py --markdown | --plot [--table CSV]   (run nothing: the table as Markdown;
-                                                      redraw the figure)
+    wet_regime.py --realisations K [--only ... --phi ... --settling ...]   (K perturbed copies
+                  of those cells and of the dry bed: wet-regime-realisations.csv/.png)
+    wet_regime.py --markdown | --summary | --plot [--table CSV]   (run nothing: the table
+                  as Markdown, a row per run or the grid; redraw the figure)
 Writes tests/benchmarks/results/wet-regime.csv (one row per run, rows of earlier calls
 with other selections kept) and wet-regime.png (final M against phi, one line per
 convention and settling, the dry bed as a reference line).
@@ -88,10 +90,35 @@ def log(msg):
         print(msg, flush=True)
 
 
-def run_one(work, conv, phi, settling, tgas):
-    """one coupled run (bedcase.sh functions, the quickstart's case as the template)"""
+# the realisations beyond the map's own run: one particle's start velocity set to 1e-9 m/s
+# (the settled bed's velocities are round-off), the atoms and components of
+# cases/fluidization-curve/realisations.py
+PERTURBATIONS = [(500, "vx"), (700, "vy"), (100, "vx"), (900, "vy")]
+
+
+def run_name(conv, phi, settling, realisation=0):
     name = "dry" if conv == "dry" else f"{conv}_phi{phi}_settle-{settling}"
+    return name + (f"_r{realisation}" if realisation else "")
+
+
+def run_one(work, conv, phi, settling, tgas, realisation=0):
+    """one coupled run (bedcase.sh functions, the quickstart's case as the template);
+    realisation k > 0: the same run with PERTURBATIONS[k - 1] after the settled bed is read"""
+    name = run_name(conv, phi, settling, realisation)
     run = os.path.join(work, name)
+    perturb = ""
+    if realisation:
+        atom, comp = PERTURBATIONS[realisation - 1]
+        perturb = f"""
+"$BED_PY" - "{run}/DEM/in.fluidize" <<'PY'
+import sys
+path = sys.argv[1]
+text = open(path).read()
+marker = 'if "${{cfdDemRestart}} == 1" then "read_restart ${{cfdDemRestartFile}}" else "read_restart ${{restart}}"\\n'
+if marker not in text:
+    sys.exit(path + ": no read_restart line to perturb after")
+open(path, "w").write(text.replace(marker, marker + "set atom {atom} {comp} 1e-9\\n", 1))
+PY"""
     env = dict(os.environ, **BED, BED_SETTLED_ROOT=os.path.join(work, "settled"))
     wet = ""
     if conv != "dry":
@@ -107,7 +134,7 @@ mkdir -p "$(dirname "$settled")"
 exec 9>"$settled.lock"; flock 9          # one settling per bed, shared by the runs
 bed_settle "$settled"
 flock -u 9
-bed_prepare "{ROOT}/cases/quickstart" "{run}" "$contact" {phi if conv != 'dry' else 0} "$settled/settled.restart" {tgas}
+bed_prepare "{ROOT}/cases/quickstart" "{run}" "$contact" {phi if conv != 'dry' else 0} "$settled/settled.restart" {tgas}{perturb}
 bed_run "{run}" "{name}" "$("$BED_PY" -c "print($BED_TSETTLE + {tgas})")"
 """
     t0 = time.time()
@@ -155,7 +182,11 @@ def regime(r, dry, settled_height_mm):
        plug              the bed moves as one body: particles leave the column, or the
                          largest agglomerate holds >= 50 % of the bed while dP < 0.7 W/A
                          (the gas lifts a body it does not fluidize: a fluidized bed
-                         carries its weight, dP = W/A)
+                         carries its weight, dP = W/A), or it holds the whole bed
+                         (>= 99.5 %) while the mean height is above 5 x the settled one
+                         (one body lifted high in the column; added with the map of
+                         2026-12-25, where dry walls held such a body at 120-140 mm with
+                         dP 1.2 W/A; it changes no class of the map of 2026-12-15)
        defluidized       dP >= 1.3 W/A (the bridges hold the bed, the gas flows through it)
                          or the bed does not expand (mean height < 1.2 x settled)
        mixes like dry    final M >= 0.8 x the dry bed's
@@ -163,7 +194,8 @@ def regime(r, dry, settled_height_mm):
     if r is None:
         return "failed"
     share = r["largest_agglomerate_share"] or 0
-    if r["particles_end"] < 0.9 * int(BED["BED_N"]) or (share >= 0.5 and r["dp_over_wa"] < 0.7):
+    if (r["particles_end"] < 0.9 * int(BED["BED_N"]) or (share >= 0.5 and r["dp_over_wa"] < 0.7)
+            or (share >= 0.995 and r["bed_height_mm"] > 5 * settled_height_mm)):
         return "plug"
     if r["dp_over_wa"] >= 1.3 or r["bed_height_mm"] < 1.2 * settled_height_mm:
         return "defluidized"
@@ -256,6 +288,42 @@ def drag_label(rows):
     return f"drag smoothed over {1e3 * length:g} mm" if length > 0 else "drag from each particle's cell (no smoothing)"
 
 
+SHORT = {"mixes like dry": "like dry", "agglomerates that mix slowly": "**agglomerates, slow mixing**",
+         "defluidized": "at rest", "plug": "plug", "failed": "failed"}
+
+
+WHAT = {"printed": "eqs. (14)-(22) as printed: f(h = 0) while overlapping, h^ = h/R, eq. (21)",
+        "no-overlap": "no capillary force while the surfaces overlap",
+        "bounded-wall": "eq. (21) with -0.012 ln V^ (wall bridge 0.92 x the limit)",
+        "dry-walls": "bridges between particles only",
+        "group-code": "no force at overlap, half gap h/(2R), liquid as mass fraction (2.5 x the volume)"}
+
+
+def print_summary(rows):
+    """the map as a grid (docs/paper.md): a row per reading and settling, a column per phi"""
+    phis = sorted({r["phi"] for r in rows if r["phi"]}, key=float)
+    print("| reading (`--convention`) | what it changes | settled | " + " | ".join(f"phi = {p}" for p in phis) + " |")
+    print("|---|---|---|" + "---|" * len(phis))
+    for conv in CONVENTIONS:
+        for settling in ("dry", "wet"):
+            cells = []
+            for p in phis:
+                r = next((r for r in rows if (r["convention"], r["phi"], r["settling"]) == (conv, p, settling)), None)
+                if r is None:
+                    cells.append("-")
+                    continue
+                m = "%.2f" % float(r["lacey_final"]) if r["lacey_final"] else "-"
+                leaves = r.get("particles_end") and int(float(r["particles_end"])) < int(BED["BED_N"])
+                cells.append(f"{SHORT.get(r['regime'], r['regime'])}: M {m}, dP {float(r['dp_over_wa']):.2f}"
+                             + (", leaves the column" if leaves else ""))
+            head = f"| `{conv}` | {WHAT[conv]} |" if settling == "dry" else "|  |  |"
+            print(f"{head} {settling} | " + " | ".join(cells) + " |")
+    d = next((r for r in rows if r["convention"] == "dry"), None)
+    if d:
+        print(f"| dry bed | | dry | M {float(d['lacey_final']):.2f}, dP {float(d['dp_over_wa']):.2f}, "
+              f"H {float(d['bed_height_mm']):.0f} mm |" + " |" * (len(phis) - 1))
+
+
 def print_markdown(rows):
     """the table's rows as a Markdown table, sorted by reading, settling and liquid content"""
     print("| reading | phi | settled | M at the end (scatter) | dP / (W/A) | mean height [mm] | largest agglomerate "
@@ -274,6 +342,93 @@ def print_markdown(rows):
                  if r.get("particles_end") and int(float(r["particles_end"])) < int(BED["BED_N"]) else "") + " |")
 
 
+REAL_CSV = os.path.join(RESULTS, "wet-regime-realisations.csv")
+
+
+def realisations(a):
+    """K perturbed copies of the selected cells (and of the dry bed): how far one run of a
+    cell can be trusted; the map's own run is realisation 0"""
+    cells = ([] if a.no_dry else [("dry", "", "dry")]) + [(c, p, s_) for c in a.only for p in a.phi for s_ in a.settling]
+    tasks = [cell + (k,) for cell in cells for k in range(1, a.realisations + 1)]
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        done = list(pool.map(lambda t: (t, run_one(a.work, t[0], t[1], t[2], a.gas_time, t[3])), tasks))
+    table = read_rows()
+    old = [r for r in table if r["convention"] == "dry"]
+    if not old:
+        raise SystemExit(f"wet_regime --realisations: {CSV} has no dry reference row (run the map first)")
+    dry = {"lacey_final": float(old[0]["lacey_final"]), "bed_height_mm": float(old[0]["bed_height_mm"])}
+    settled_h = float(old[0]["settled_height_mm"])
+    rows = []
+    for (conv, phi, settling, k), (_, run, rc) in done:
+        r = evaluate(run, a.gas_time, rc)
+        atom, comp = PERTURBATIONS[k - 1]
+        row = dict(phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time, realisation=k,
+                   perturbation=f"atom {atom} {comp} 1e-9 m/s at the start")
+        if r is not None:
+            row.update({key: r[key] for key in r if key in COLUMNS})
+            for key in ("mixing_time_s", "lacey_final", "lacey_final_sd", "dp_over_wa", "bed_height_mm",
+                        "largest_agglomerate_share", "cpu_s"):
+                if row.get(key) is not None:
+                    row[key] = "%.4g" % row[key]
+        row["regime"] = "reference" if conv == "dry" else regime(r, dry, settled_h)
+        rows.append(row)
+    columns = COLUMNS + ["realisation", "perturbation"]
+    key = lambda r: (r["convention"], r["phi"], r["settling"], str(r["realisation"]))   # noqa: E731
+    import fcntl
+    with open(REAL_CSV + ".lock", "w") as lk:
+        fcntl.flock(lk, fcntl.LOCK_EX)
+        mine = {key(r) for r in rows}
+        merged = [r for r in read_rows(REAL_CSV) if key(r) not in mine] + rows
+        merged.sort(key=lambda r: (r["convention"] != "dry", r["convention"], r["settling"], float(r["phi"] or 0),
+                                   int(r["realisation"])))
+        with open(REAL_CSV, "w", newline="") as f:
+            w = csv.DictWriter(f, columns)
+            w.writeheader()
+            for r in merged:
+                w.writerow({c: ("" if r.get(c) is None else r.get(c)) for c in columns})
+    # every cell's runs: the map's own (realisation 0) and the perturbed ones
+    allrows = read_rows(REAL_CSV)
+    summary = []
+    for conv, phi, settling in sorted({(r["convention"], r["phi"], r["settling"]) for r in allrows}):
+        own = [r for r in table if (r["convention"], r["phi"], r["settling"]) == (conv, phi, settling)]
+        runs = own + [r for r in allrows if (r["convention"], r["phi"], r["settling"]) == (conv, phi, settling)]
+        M = [float(r["lacey_final"]) for r in runs if r.get("lacey_final") not in ("", None)]
+        regimes = [r["regime"] for r in runs]
+        sd = float(np.std(M, ddof=1)) if len(M) > 1 else float("nan")
+        summary.append((conv, phi, settling, M, regimes))
+        log(f"[regime] {conv:13s} phi {phi or '-':5s} settled {settling}: M at the end "
+            + ", ".join("%.3f" % m for m in M) + f" (mean {np.mean(M):.3f}, sd {sd:.3f}); regimes: "
+            + ", ".join(regimes))
+    realisations_figure(summary, dry, os.path.splitext(REAL_CSV)[0] + ".png")
+    print(f"[regime] {REAL_CSV} and its .png written")
+    return 0
+
+
+def realisations_figure(summary, dry, path):
+    """M at the end of every run of each cell (the map's own filled), the 0.8 x dry line"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(max(5, 1.3 * len(summary) + 2), 4.5), dpi=120)
+    drys = [M for conv, _, _, M, _ in summary if conv == "dry"]
+    if drys:
+        ax.axhspan(0.8 * min(drys[0]), 0.8 * max(drys[0]), color="0.85", label="0.8 x the dry runs' range")
+    ax.axhline(0.8 * dry["lacey_final"], color="k", lw=0.8, ls=":", label="0.8 x the map's dry run (the rule)")
+    for i, (conv, phi, settling, M, regimes) in enumerate(summary):
+        for j, m in enumerate(M):
+            ax.plot(i, m, "o", color="C0" if conv != "dry" else "k", mfc="C0" if j == 0 else "none", ms=7)
+    ax.set_xticks(range(len(summary)))
+    ax.set_xticklabels([("dry bed" if c == "dry" else f"{c}\nphi {p}, settled {s_}") for c, p, s_, _, _ in summary],
+                       fontsize=7)
+    ax.set_ylabel("Lacey index M at the end (mean of the last 0.1 s)")
+    ax.set_title("Wet regime map: realisations of single cells (filled: the map's own run)", fontsize=10)
+    ax.legend(fontsize=7, loc="best")
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
@@ -283,21 +438,30 @@ def main(argv=None):
     ap.add_argument("--work", default=os.path.join(os.getcwd(), "wet-regime"))
     ap.add_argument("--gas-time", type=float, default=0.4)
     ap.add_argument("--no-dry", action="store_true", help="reuse the dry reference of the table")
+    ap.add_argument("--realisations", type=int, default=0, choices=range(0, len(PERTURBATIONS) + 1), metavar="K",
+                    help="run nothing of the map: K more realisations of the selected cells and of the dry bed, "
+                         "each with one particle's start velocity set to 1e-9 m/s, into "
+                         "wet-regime-realisations.csv/.png beside the map's own runs")
     ap.add_argument("--reclassify", action="store_true",
                     help="run nothing: evaluate every run of the table again from its folder in --work")
     ap.add_argument("--markdown", action="store_true",
                     help="run nothing: print the table as Markdown (docs/paper.md), one row per run")
+    ap.add_argument("--summary", action="store_true",
+                    help="run nothing: print the map as a grid in Markdown (reading and settling x phi)")
     ap.add_argument("--plot", action="store_true", help="run nothing: redraw wet-regime.png from wet-regime.csv")
-    ap.add_argument("--table", help="with --markdown or --plot: another table of this script's columns "
+    ap.add_argument("--table", help="with --markdown, --summary or --plot: another table of this script's columns "
                                     "(--plot draws it beside it, as the same name with .png)")
     a = ap.parse_args(argv)
     table = a.table or CSV
-    if a.table and not (a.markdown or a.plot):
+    if a.table and not (a.markdown or a.plot or a.summary):
         ap.error("--table goes with --markdown or --plot (a run writes wet-regime.csv)")
     if a.table and not os.path.isfile(a.table):
         ap.error(f"--table {a.table}: no such file")
     if a.markdown:
         print_markdown(read_rows(table))
+        return 0
+    if a.summary:
+        print_summary(read_rows(table))
         return 0
     if a.plot:
         png = os.path.splitext(table)[0] + ".png"
@@ -305,6 +469,8 @@ def main(argv=None):
         print(f"[regime] {png} redrawn from {table}")
         return 0
     os.makedirs(a.work, exist_ok=True)
+    if a.realisations:
+        return realisations(a)
     if a.reclassify:
         tasks = [(r["convention"], r["phi"], r["settling"]) for r in read_rows()]
         rows = []
