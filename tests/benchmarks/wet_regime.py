@@ -386,7 +386,14 @@ def realisations(a):
             w.writeheader()
             for r in merged:
                 w.writerow({c: ("" if r.get(c) is None else r.get(c)) for c in columns})
-    # every cell's runs: the map's own (realisation 0) and the perturbed ones
+    summarise_realisations(table, dry)
+    print(f"[regime] {REAL_CSV} and its .png written")
+    return 0
+
+
+def summarise_realisations(table, dry):
+    """every cell's runs, the map's own (realisation 0) and the perturbed ones: printed, and
+    drawn into wet-regime-realisations.png"""
     allrows = read_rows(REAL_CSV)
     summary = []
     for conv, phi, settling in sorted({(r["convention"], r["phi"], r["settling"]) for r in allrows}):
@@ -400,8 +407,6 @@ def realisations(a):
             + ", ".join("%.3f" % m for m in M) + f" (mean {np.mean(M):.3f}, sd {sd:.3f}); regimes: "
             + ", ".join(regimes))
     realisations_figure(summary, dry, os.path.splitext(REAL_CSV)[0] + ".png")
-    print(f"[regime] {REAL_CSV} and its .png written")
-    return 0
 
 
 def realisations_figure(summary, dry, path):
@@ -416,7 +421,8 @@ def realisations_figure(summary, dry, path):
     ax.axhline(0.8 * dry["lacey_final"], color="k", lw=0.8, ls=":", label="0.8 x the map's dry run (the rule)")
     for i, (conv, phi, settling, M, regimes) in enumerate(summary):
         for j, m in enumerate(M):
-            ax.plot(i, m, "o", color="C0" if conv != "dry" else "k", mfc="C0" if j == 0 else "none", ms=7)
+            colour = "C0" if conv != "dry" else "k"
+            ax.plot(i, m, "o", color=colour, mfc=colour if j == 0 else "none", ms=7)
     ax.set_xticks(range(len(summary)))
     ax.set_xticklabels([("dry bed" if c == "dry" else f"{c}\nphi {p}, settled {s_}") for c, p, s_, _, _ in summary],
                        fontsize=7)
@@ -462,6 +468,11 @@ def main(argv=None):
         return 0
     if a.summary:
         print_summary(read_rows(table))
+        return 0
+    if a.plot and os.path.abspath(table) == os.path.abspath(REAL_CSV):
+        old = [r for r in read_rows() if r["convention"] == "dry"]
+        summarise_realisations(read_rows(), {"lacey_final": float(old[0]["lacey_final"])})
+        print(f"[regime] {os.path.splitext(REAL_CSV)[0]}.png redrawn from {REAL_CSV} and {CSV}")
         return 0
     if a.plot:
         png = os.path.splitext(table)[0] + ".png"

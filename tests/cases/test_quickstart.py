@@ -6,8 +6,9 @@ buoyant weight per area W/A (evaluated by hand from N, d, rho_p, rho_f), and - p
 checks, not tuned numbers - the dry Lacey index must rise faster than the wet one over
 the same simulated time, while the wet bed (the default reading: phi = 1e-3, no capillary
 force while surfaces overlap) fluidizes as agglomerates: it moves, expands to more than
-twice its settled height (4.4 x measured in the regime map's identical run) and ends as
-more than one agglomerate (7 measured)."""
+twice its settled height (3.4 x measured in the regime map's identical run, with the shipped
+smoothed drag; 4.4 x with cell values) and ends as more than one agglomerate (3 measured;
+7 with cell values)."""
 import glob
 import math
 import os
