@@ -7,7 +7,7 @@ checks, not tuned numbers - the dry Lacey index must rise faster than the wet on
 the same simulated time, while the wet bed (the default reading: phi = 1e-3, no capillary
 force while surfaces overlap) fluidizes as agglomerates: it moves, expands to more than
 twice its settled height (3.4 x measured in the regime map's identical run, with the shipped
-smoothed drag; 4.4 x with cell values) and ends as more than one agglomerate (3 measured;
+smoothed drag; 4.5 x with cell values) and ends as more than one agglomerate (3 measured;
 7 with cell values)."""
 import glob
 import math
