@@ -177,6 +177,19 @@ def evaluate(run, tgas, rc):
                 smoothing_length_m=float(smoothing[-1]) if smoothing else 0.0)
 
 
+def table_row(r, **fields):
+    """a table row: the given fields and the evaluated run's figures (r, or None for a failed
+    run) in the table's columns, to 4 significant digits"""
+    row = dict(fields)
+    if r is not None:
+        row.update({k: r[k] for k in r if k in COLUMNS})
+        for k in ("mixing_time_s", "lacey_final", "lacey_final_sd", "dp_over_wa", "bed_height_mm",
+                  "largest_agglomerate_share", "cpu_s"):
+            if row.get(k) is not None:
+                row[k] = "%.4g" % row[k]
+    return row
+
+
 def regime(r, dry, settled_height_mm):
     """the regime of a wet run, against the dry bed (the rules the README states):
        plug              the bed moves as one body: particles leave the column, or the
@@ -362,14 +375,8 @@ def realisations(a):
     for (conv, phi, settling, k), (_, run, rc) in done:
         r = evaluate(run, a.gas_time, rc)
         atom, comp = PERTURBATIONS[k - 1]
-        row = dict(phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time, realisation=k,
-                   perturbation=f"atom {atom} {comp} 1e-9 m/s at the start")
-        if r is not None:
-            row.update({key: r[key] for key in r if key in COLUMNS})
-            for key in ("mixing_time_s", "lacey_final", "lacey_final_sd", "dp_over_wa", "bed_height_mm",
-                        "largest_agglomerate_share", "cpu_s"):
-                if row.get(key) is not None:
-                    row[key] = "%.4g" % row[key]
+        row = table_row(r, phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time, realisation=k,
+                        perturbation=f"atom {atom} {comp} 1e-9 m/s at the start")
         row["regime"] = "reference" if conv == "dry" else regime(r, dry, settled_h)
         rows.append(row)
     columns = COLUMNS + ["realisation", "perturbation"]
@@ -517,15 +524,9 @@ def main(argv=None):
     # the settled (dry) bed's height: the dry run's first dump, when the gas comes on
     settled_h = dry.get("height_start_mm") or 0.0
     for (conv, phi, settling), r in results.items():
-        row = dict(phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time,
-                   liquid_volume_fraction="" if conv == "dry" else
-                   (float(phi) * 2500 / 1000 if conv in BY_WEIGHT else float(phi)))
-        if r is not None:
-            row.update({k: r[k] for k in r if k in COLUMNS})
-            for k in ("mixing_time_s", "lacey_final", "lacey_final_sd", "dp_over_wa", "bed_height_mm",
-                      "largest_agglomerate_share", "cpu_s"):
-                if row.get(k) is not None:
-                    row[k] = "%.4g" % row[k]
+        row = table_row(r, phi=phi, convention=conv, settling=settling, gas_time_s=a.gas_time,
+                        liquid_volume_fraction="" if conv == "dry" else
+                        (float(phi) * 2500 / 1000 if conv in BY_WEIGHT else float(phi)))
         row["regime"] = "reference" if conv == "dry" else regime(r, dry, settled_h)
         if conv == "dry" and r is not None:
             row["settled_height_mm"] = "%.4g" % r["height_start_mm"]
