@@ -224,14 +224,32 @@ def read_rows(path=CSV):
         return list(csv.DictReader(f))
 
 
-def write_rows(rows):
+def write_rows(rows, path=CSV, columns=COLUMNS):
+    """the dry bed first, then by reading, settling, liquid content (and realisation)"""
     os.makedirs(RESULTS, exist_ok=True)
-    key = lambda r: (r["convention"] != "dry", r["convention"], r["settling"], float(r["phi"] or 0))   # noqa: E731
-    with open(CSV, "w", newline="") as f:
-        w = csv.DictWriter(f, COLUMNS)
+    key = lambda r: (r["convention"] != "dry", r["convention"], r["settling"], float(r["phi"] or 0),   # noqa: E731
+                     int(r.get("realisation") or 0))
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, columns)
         w.writeheader()
         for r in sorted(rows, key=key):
-            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in COLUMNS})
+            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in columns})
+
+
+def table_dry(rows, missing):
+    """the dry reference of a table's rows (M at the end, mean height, settled height);
+    SystemExit(missing) when it has none"""
+    old = [r for r in rows if r["convention"] == "dry"]
+    if not old:
+        raise SystemExit(missing)
+    dry = {k: (float(old[0][k]) if old[0][k] not in ("", None) else None) for k in ("lacey_final", "bed_height_mm")}
+    dry["height_start_mm"] = float(old[0]["settled_height_mm"]) if old[0].get("settled_height_mm") else None
+    return dry
+
+
+def leaves_column(r):
+    """fewer particles in the column at the last dump than the bed has"""
+    return bool(r.get("particles_end")) and int(float(r["particles_end"])) < int(BED["BED_N"])
 
 
 def figure(rows, path):
@@ -326,9 +344,8 @@ def print_summary(rows):
                     cells.append("-")
                     continue
                 m = "%.2f" % float(r["lacey_final"]) if r["lacey_final"] else "-"
-                leaves = r.get("particles_end") and int(float(r["particles_end"])) < int(BED["BED_N"])
                 cells.append(f"{SHORT.get(r['regime'], r['regime'])}: M {m}, dP {float(r['dp_over_wa']):.2f}"
-                             + (", leaves the column" if leaves else ""))
+                             + (", leaves the column" if leaves_column(r) else ""))
             head = f"| `{conv}` | {WHAT[conv]} |" if settling == "dry" else "|  |  |"
             print(f"{head} {settling} | " + " | ".join(cells) + " |")
     d = next((r for r in rows if r["convention"] == "dry"), None)
@@ -352,7 +369,7 @@ def print_markdown(rows):
         print(f"| {r['convention']} | {r['phi'] or '-'} | {r['settling']} | {m} ({sd}) | {r['dp_over_wa'] or '-'} "
               f"| {r['bed_height_mm'] or '-'} | {share} | {r['agglomerates'] or '-'} | {r['cpu_s'] or '-'} | {r['regime']}"
               + (f" ({r['particles_end']} of {BED['BED_N']} particles in the column at the last dump)"
-                 if r.get("particles_end") and int(float(r["particles_end"])) < int(BED["BED_N"]) else "") + " |")
+                 if leaves_column(r) else "") + " |")
 
 
 REAL_CSV = os.path.join(RESULTS, "wet-regime-realisations.csv")
@@ -366,11 +383,8 @@ def realisations(a):
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         done = list(pool.map(lambda t: (t, run_one(a.work, t[0], t[1], t[2], a.gas_time, t[3])), tasks))
     table = read_rows()
-    old = [r for r in table if r["convention"] == "dry"]
-    if not old:
-        raise SystemExit(f"wet_regime --realisations: {CSV} has no dry reference row (run the map first)")
-    dry = {"lacey_final": float(old[0]["lacey_final"]), "bed_height_mm": float(old[0]["bed_height_mm"])}
-    settled_h = float(old[0]["settled_height_mm"])
+    dry = table_dry(table, f"wet_regime --realisations: {CSV} has no dry reference row (run the map first)")
+    settled_h = dry["height_start_mm"]
     rows = []
     for (conv, phi, settling, k), (_, run, rc) in done:
         r = evaluate(run, a.gas_time, rc)
@@ -385,14 +399,7 @@ def realisations(a):
     with open(REAL_CSV + ".lock", "w") as lk:
         fcntl.flock(lk, fcntl.LOCK_EX)
         mine = {key(r) for r in rows}
-        merged = [r for r in read_rows(REAL_CSV) if key(r) not in mine] + rows
-        merged.sort(key=lambda r: (r["convention"] != "dry", r["convention"], r["settling"], float(r["phi"] or 0),
-                                   int(r["realisation"])))
-        with open(REAL_CSV, "w", newline="") as f:
-            w = csv.DictWriter(f, columns)
-            w.writeheader()
-            for r in merged:
-                w.writerow({c: ("" if r.get(c) is None else r.get(c)) for c in columns})
+        write_rows([r for r in read_rows(REAL_CSV) if key(r) not in mine] + rows, REAL_CSV, columns)
     summarise_realisations(table, dry)
     print(f"[regime] {REAL_CSV} and its .png written")
     return 0
@@ -467,7 +474,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     table = a.table or CSV
     if a.table and not (a.markdown or a.plot or a.summary):
-        ap.error("--table goes with --markdown or --plot (a run writes wet-regime.csv)")
+        ap.error("--table goes with --markdown, --summary or --plot (a run writes wet-regime.csv)")
     if a.table and not os.path.isfile(a.table):
         ap.error(f"--table {a.table}: no such file")
     if a.markdown:
@@ -477,8 +484,8 @@ def main(argv=None):
         print_summary(read_rows(table))
         return 0
     if a.plot and os.path.abspath(table) == os.path.abspath(REAL_CSV):
-        old = [r for r in read_rows() if r["convention"] == "dry"]
-        summarise_realisations(read_rows(), {"lacey_final": float(old[0]["lacey_final"])})
+        rows = read_rows()
+        summarise_realisations(rows, table_dry(rows, f"wet_regime --plot: {CSV} has no dry reference row"))
         print(f"[regime] {os.path.splitext(REAL_CSV)[0]}.png redrawn from {REAL_CSV} and {CSV}")
         return 0
     if a.plot:
@@ -516,11 +523,7 @@ def main(argv=None):
         results[(conv, phi, settling)] = evaluate(run, a.gas_time, rc)
     dry = results.get(("dry", "", "dry"))
     if dry is None:
-        old = [r for r in rows if r["convention"] == "dry"]
-        if not old:
-            raise SystemExit("wet_regime: no dry reference (run without --no-dry)")
-        dry = {k: (float(old[0][k]) if old[0][k] not in ("", None) else None) for k in ("lacey_final", "bed_height_mm")}
-        dry["height_start_mm"] = float(old[0]["settled_height_mm"]) if old[0].get("settled_height_mm") else None
+        dry = table_dry(rows, "wet_regime: no dry reference (run without --no-dry)")
     # the settled (dry) bed's height: the dry run's first dump, when the gas comes on
     settled_h = dry.get("height_start_mm") or 0.0
     for (conv, phi, settling), r in results.items():
