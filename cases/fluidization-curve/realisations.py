@@ -5,8 +5,9 @@ same bed, serial or np 2, come out over the compared window.
 After `./Allrun --np2` (B-np1: serial, B-np2: np 2), each of REALISATIONS below copies
 both cases and sets one particle's velocity component from 0 (the settled bed is at rest)
 to 1e-9 m/s at the start (LIGGGHTS `set atom`), a perturbation far below anything
-measured; the chaotic bed then follows another history.  The runs are deterministic (the same input gives the same numbers to every
-digit), so these copies are the only way to see a run's scatter.  Serial copies run two
+measured; the chaotic bed then follows another history.  The runs are deterministic (the
+same input gives the same numbers to every digit), so these copies are the only way to see
+a run's scatter.  Serial copies run two
 at a time, np 2 copies alone.
 
 usage: realisations.py [--evaluate]   (--evaluate: the copies already run, only the table)

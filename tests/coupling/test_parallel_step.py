@@ -49,15 +49,6 @@ TOL = 1e-10
 SMOOTHED = dict(smoothingLength=0.001, particleVoidage="cellPoint", interpolation="cellPoint")
 
 
-def checkpoint_case(first, coupling):
-    ck.box_case(first, (0, 0, 0), (Lx, Ly, Lz), (4, 2, 10), U_in=(0, 0, 1.2), deltaT=DT * N,
-                endTime=T1, writeInterval=T1,
-                coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre", modelType="B",
-                              **coupling))
-    ck.edit_file(f"{first}/system/controlDict", r"writePrecision\s+\d+", "writePrecision 17")
-    ck.edit_file(f"{first}/system/fvSolution", r"tolerance 1e-10", "tolerance 1e-14", expect=2)
-
-
 dem = ck.dem_header((0, 0, 0), (Lx, Ly, Lz), DT, N)
 create = ['create_box 1 domain', 'lattice sc 0.00105 origin 0.5 0.5 0.5',
           f'region pts block 0.0005 {Lx - 0.0005} 0.0005 {Ly - 0.0005} 0.0005 0.012 units box',
@@ -72,7 +63,12 @@ dem = dem.replace("fix integr all nve/sphere\n",
 def checkpoint(name, coupling):
     """the serial run to the checkpoint at T1"""
     first = os.path.join(work, name)
-    checkpoint_case(first, coupling)
+    ck.box_case(first, (0, 0, 0), (Lx, Ly, Lz), (4, 2, 10), U_in=(0, 0, 1.2), deltaT=DT * N,
+                endTime=T1, writeInterval=T1,
+                coupling=dict(demScript="in.liggghts", couplingInterval=N, voidage="centre", modelType="B",
+                              **coupling))
+    ck.edit_file(f"{first}/system/controlDict", r"writePrecision\s+\d+", "writePrecision 17")
+    ck.edit_file(f"{first}/system/fvSolution", r"tolerance 1e-10", "tolerance 1e-14", expect=2)
     ck.write(f"{first}/in.liggghts", dem.replace("${procs}", ""))
     ck.run(["blockMesh"], first, "log.blockMesh")
     ck.run([ck.build_bin("cfdDemFoam")], first, "log.cfdDemFoam")

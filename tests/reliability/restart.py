@@ -145,6 +145,16 @@ def numbers(path):
     return [w for w in re.findall(r"[-+]?\d[\d.eE+-]*", open(path).read())]
 
 
+def field_difference(path_a, path_b):
+    """largest |difference| / largest |value| of two field files' numbers; infinite unless
+    both hold the same, non-zero count"""
+    a = [float(w) for w in numbers(path_a)]
+    b = [float(w) for w in numbers(path_b)]
+    if not a or len(a) != len(b):
+        return float("inf")
+    return max(abs(p - q) for p, q in zip(a, b)) / max(max(abs(p) for p in a), 1e-300)
+
+
 def compare(c, label):
     dump = f"dump.{int(T2 / DT)}.particles"
     oa, ra = particles(f"{full}/{dump}")
@@ -168,9 +178,7 @@ def compare(c, label):
     # the time averages go on from the checkpoint's means and averagingTime: the running
     # sums are rebuilt from fields written at writePrecision 17, so equal to round-off
     for f in [d + "0.02/" + f for d in FIELD_DIRS for f in ("solidFractionMean", "particleVelocityMean", "particleFractionMean")]:
-        a = [float(w) for w in numbers(f"{full}/{f}")]
-        b = [float(w) for w in numbers(f"{c}/{f}")]
-        d = max(abs(p - q) for p, q in zip(a, b)) / max(max(abs(p) for p in a), 1e-300) if a and len(a) == len(b) else float("inf")
+        d = field_difference(f"{full}/{f}", f"{c}/{f}")
         chk.below(f"{label}: {f} continued = uninterrupted (max |difference| / max |value|)", d, 1e-12)
     ta, tb = thermo(full, int(T2 / DT)), thermo(c, int(T2 / DT))
     print(f"{label}: kinetic energy, 2 x live bridges at step {int(T2 / DT)}: {ta} vs {tb}")
@@ -206,9 +214,7 @@ def compare_roundoff(c, label, tol=1e-12):
     for name, r in late.items():
         chk.below(f"{label}: max |d{name}| / max |{name}| at 0.02 s (round-off grown, bound 1e-6)", r, 1e-6)
     for f in [d + "0.02/" + f for d in FIELD_DIRS for f in ("U", "p", "voidfraction", "Ksl")]:
-        a = [float(w) for w in numbers(f"{full}/{f}")]
-        b = [float(w) for w in numbers(f"{c}/{f}")]
-        d = max(abs(p - q) for p, q in zip(a, b)) / max(max(abs(p) for p in a), 1e-300) if a and len(a) == len(b) else float("inf")
+        d = field_difference(f"{full}/{f}", f"{c}/{f}")
         chk.below(f"{label}: {f} max |difference| / max |value| (bound 1e-8)", d, 1e-8)
 
 
