@@ -4,6 +4,10 @@ cfddem_add_test(cases_monitor LABEL cases TIMEOUT 60
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.py)
 cfddem_add_test(cases_agglomerates LABEL cases TIMEOUT 60
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_agglomerates.py)
+# the figures of runs side by side (compare_runs.py, the docs' tables of the paper runs) on
+# particles.csv files with hand-computed answers, and its refusals
+cfddem_add_test(cases_compare_runs LABEL cases TIMEOUT 60
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_runs.py)
 # the default case's short form: settling, dry and wet coupled runs at once (2 cores)
 cfddem_add_test(cases_quickstart_short LABEL cases TIMEOUT 2400 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_quickstart.py)
@@ -27,6 +31,10 @@ cfddem_add_test(cases_layering LABEL cases TIMEOUT 60
 # time-averaged particle density at the cell period above 0.03 (measured 0.012; cell values 0.098)
 cfddem_add_test(cases_face_layering LABEL coupling cases TIMEOUT 1500
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_face_layering.py)
+# its negative control: the same bed with cell values must layer above 0.03 (measured 0.098);
+# label long (./cfddem test -L long), 150 s of CPU
+cfddem_add_test(cases_face_layering_cell_values LABEL coupling cases long TIMEOUT 1500
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_face_layering.py --cell-values)
 # cfddem sample along a line on meshes whose cells are known by index: the mid-depth row,
 # the mean of the two rows on an even depth, and a line inside one cell refused
 cfddem_add_test(cases_sample_lines LABEL cases TIMEOUT 120
