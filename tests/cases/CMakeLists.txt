@@ -28,10 +28,10 @@ cfddem_add_test(cases_layering LABEL cases TIMEOUT 60
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.py)
 # face layering with the shipped defaults: a short pseudo-2D bubbling bed (4,620 spheres of
 # 1.2 mm, 3 mm cells, 0.5 s of gas) made from cases/quickstart shows no component of the
-# time-averaged particle density at the cell period above 0.03 (measured 0.012; cell values 0.098)
+# time-averaged particle density at the cell period above 0.03 (measured 0.0135; cell values 0.126)
 cfddem_add_test(cases_face_layering LABEL coupling cases TIMEOUT 1500
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_face_layering.py)
-# its negative control: the same bed with cell values must layer above 0.03 (measured 0.098);
+# its negative control: the same bed with cell values must layer above 0.03 (measured 0.126);
 # label long (./cfddem test -L long), 150 s of CPU
 cfddem_add_test(cases_face_layering_cell_values LABEL coupling cases long TIMEOUT 1500
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_face_layering.py --cell-values)

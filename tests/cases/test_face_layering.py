@@ -12,14 +12,19 @@ of the mean bed height (tools/cfddem/post/layering.py).
 
     test_face_layering.py                 the shipped defaults: amplitude < THRESHOLD
     test_face_layering.py --cell-values   the same bed with each particle's drag from its
-                                          cell (smoothingLength 0, particleVoidage and
-                                          interpolation cell): expected to FAIL (the
-                                          check that the test can fail)
+                                          cell (caseParameters smoothingLength 0: Allrun
+                                          writes particleVoidage and interpolation cell
+                                          into couplingProperties): the amplitude must be ABOVE
+                                          THRESHOLD (the check that the measure can fail;
+                                          ctest cases_face_layering_cell_values, label long)
 
-Measured: the shipped defaults (smoothingLength one diameter, 1.2 mm; cellPoint) amplitude
-0.012 (noise 0.010); cell values 0.098 (noise 0.018, 5.3 x its noise); with 2.5 diameters
-0.003. THRESHOLD 0.03 is 3 x the noise: the default passes by 2.4 x, cell values fail by
-3.3 x. About 250 s of CPU (cell values 150 s).
+Measured (2026-12-25): the shipped defaults (smoothingLength one diameter, 1.2 mm; cellPoint)
+amplitude 0.0135 (noise 0.0097); cell values 0.126 (noise 0.022, 5.7 x its noise); earlier, with
+2.5 diameters, 0.003. THRESHOLD 0.03 is 3 x the noise of the default: the default passes by
+2.2 x, cell values fail by 4.2 x. The run's own couplingProperties is checked to hold the drag
+settings meant (an earlier --cell-values edited the case's couplingProperties, which Allrun
+rewrites from caseParameters, and measured the smoothed drag: 0.0135). About 250 s of CPU
+(cell values 150 s).
 """
 import os
 import re
@@ -52,16 +57,13 @@ s = open(cp).read()
 for k, v in PARAMETERS.items():
     s, n = re.subn(r"(?m)^%s\s+[^;]*;" % k, "%s %s;" % (k, v), s)
     assert n == 1, k
-open(cp, "w").write(s)
-props = os.path.join(case, "constant", "couplingProperties")
-shipped = open(props).read()
-settings = {k: (re.search(r"(?m)^%s\s+([^;]*);" % k, shipped) or [None, "(package default)"])[1]
-            for k in ("smoothingLength", "particleVoidage", "interpolation", "voidage")}
-print("shipped couplingProperties of cases/quickstart:", settings, flush=True)
 if cell_values:
-    txt = re.sub(r"(?m)^(smoothingLength|particleVoidage|interpolation)\s+[^;]*;.*\n", "", shipped)
-    open(props, "w").write(txt)
-    print("--cell-values: smoothingLength, particleVoidage, interpolation removed (cell values)")
+    # as a user would: caseParameters, from which Allrun writes couplingProperties (an edit of
+    # couplingProperties itself is overwritten by Allrun)
+    assert not re.search(r"(?m)^smoothingLength\s", s), "caseParameters already sets smoothingLength"
+    s += "smoothingLength 0;\n"
+    print("--cell-values: caseParameters smoothingLength 0 (each particle's drag from its cell)")
+open(cp, "w").write(s)
 
 env = dict(os.environ, BED_SETTLED_ROOT=os.path.join(work, "settled"))
 p = subprocess.run(["./Allrun", "--only", "dry"], cwd=case, env=env, capture_output=True, text=True, timeout=1500)
@@ -69,13 +71,29 @@ print(p.stdout[-1500:], p.stderr[-1500:])
 if p.returncode != 0:
     raise SystemExit(f"FAIL: the bed did not run (exit {p.returncode}), see {case}")
 run = os.path.join(case, "run", "dry")
+# what the run used: the run folder's couplingProperties, as Allrun wrote it
+used_text = open(os.path.join(run, "constant", "couplingProperties")).read()
+used = {k: (re.search(r"(?m)^%s\s+([^;]*);" % k, used_text) or [None, "(package default)"])[1].strip()
+        for k in ("smoothingLength", "particleVoidage", "interpolation", "voidage")}
+print("the run's couplingProperties:", used, flush=True)
+want_sl = 0.0 if cell_values else float(PARAMETERS["particleDiameter"])   # one diameter by default
+want_at = "cell" if cell_values else "cellPoint"
+try:
+    sl = float(used["smoothingLength"])
+except ValueError:
+    sl = None
+if sl != want_sl or (used["particleVoidage"], used["interpolation"]) != (want_at, want_at):
+    raise SystemExit(f"FAIL: the run's drag settings {used} are not smoothingLength {want_sl:g}, "
+                     f"particleVoidage and interpolation {want_at}")
 # gas time 0.15 s: DEM step 0.2/4e-6 + 0.15/4e-6
 first = round(0.2 / 4e-6) + round(0.15 / 4e-6)
 amp, noise, nd = layering.measure(run, CELL, first)
 print(f"face layering over {nd} dumps: amplitude {amp:.4f} at the cell period {CELL * 1e3:g} mm, "
       f"noise {noise:.4f} (ratio {amp / noise:.2f}); threshold {THRESHOLD}")
-ok = nd >= 70 and amp < THRESHOLD
-print(("PASS" if ok else "FAIL") + f"  layering amplitude {amp:.4f} < {THRESHOLD} over >= 70 dumps ({nd})")
+# the shipped defaults must not layer; cell values must (else the measure cannot see layering)
+ok = nd >= 70 and ((amp > THRESHOLD) if cell_values else (amp < THRESHOLD))
+print(("PASS" if ok else "FAIL") + f"  layering amplitude {amp:.4f} {'>' if cell_values else '<'} {THRESHOLD}"
+      f" over >= 70 dumps ({nd})")
 if ok:
     shutil.rmtree(work, ignore_errors=True)
 sys.exit(0 if ok else 1)
