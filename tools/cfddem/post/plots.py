@@ -3,6 +3,7 @@
 agglomerate), agglomerate size distributions and time-series plots with several runs on
 the same axes."""
 import csv
+import textwrap
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -210,7 +211,8 @@ def time_series(runs, columns, path, xlabel="time [s]", ylabels=None, hlines=Non
         ax.legend(fontsize=7, loc="best")
     axes[-1, 0].set_xlabel(xlabel)
     if title:
-        axes[0, 0].set_title(title, fontsize=9)
+        # many runs' labels make a long title: wrapped to the figure's width, not cut off
+        axes[0, 0].set_title("\n".join(textwrap.wrap(title, 90)), fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
