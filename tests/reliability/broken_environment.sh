@@ -61,7 +61,7 @@ expect_usage "benchmark --help" "steps +DEM steps coupled" "$repo/cfddem" bench 
 expect_usage "scaling benchmark --help" "[-]-plot +only redraw" "$repo/cfddem" bench scaling --help
 expect_usage "validation case --help" "\./Allrun \[--short\] \[--help\]" "$repo/cfddem" run packed-bed --help
 expect_usage "setup --help (no install, no build)" "Idempotent set-up: Debian packages" "$repo/cfddem" setup --help
-expect_usage "test --help (no set-up)" "without -L, -LE, -R or -E the statistical long checks" "$repo/cfddem" test --help
+expect_usage "test --help (no set-up)" "without -L, -LE, -R or -E the long checks \(label long\) are left out" "$repo/cfddem" test --help
 expect "setup with an argument" "cfddem setup: takes no arguments \('--bogus'\)" "$repo/cfddem" setup --bogus
 # a settling whose LIGGGHTS cannot start (no build on PATH): the Allrun says so, with its
 # output, instead of stopping without a word; a relative CFDDEM_BUILD is made absolute
