@@ -2,7 +2,8 @@
 """tools/cfddem/post/compare_runs.py on particles.csv files with hand-computed answers:
 dumps every 0.02 s from 0.5 to 2.5 s, gas from 0.5 s;
   - M 0.1 before 1.2 s, 0.9 after, one dip to 0.7 at 1.4 s: mixing time 1.42 - 0.5 = 0.92 s;
-  - bed height t / 10 m: mean over t >= 0.7 s = (0.7 + 2.5) / 2 / 10 = 0.16 m, highest 0.25 m at 2.5 s;
+  - bed height t / 10 m: mean over t >= 0.7 s = (0.7 + 2.5) / 2 / 10 = 0.16 m, its sd over those
+    91 dumps 0.002 sqrt((91^2 - 1) / 12) = 0.052535 m (over all 101: 0.0583), highest 0.25 m at 2.5 s;
   - dP 600 Pa, none at the first dump: mean 600 Pa, sd 0, 0.96 W/A against 625 Pa;
   - the wet run's agglomerates at 1.0 s (7 / 3, 80 %); the dry run has none ("-");
   - a time past the run's end is "-"; a run whose M never stays above 0.8 is "not reached";
@@ -57,6 +58,7 @@ if os.path.exists(out):
     chk.rel("mixing time (dip at 1.4 s)", d["mixing_time_s"], 0.92, 1e-9)
     chk.true("never above 0.8: no mixing time", s["mixing_time_s"] is None)
     chk.rel("mean bed height over t >= 0.7 s", d["bed_height_mean_m"], 0.16, 1e-9)
+    chk.rel("bed height sd over t >= 0.7 s", d["bed_height_sd_m"], 0.002 * ((91 ** 2 - 1) / 12) ** 0.5, 1e-9)
     chk.rel("highest bed", d["highest_bed_m"], 0.25, 1e-12)
     chk.rel("highest bed at", d["highest_bed_at_s"], 2.5, 1e-12)
     chk.rel("mean dP (the first dump has none)", d["dp_bed_mean_Pa"], 600.0, 1e-12)

@@ -13,7 +13,6 @@ averages are over t >= --t-from. A value a run does not reach (a time past its e
 run's agglomerates) is shown as "-".
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -22,26 +21,33 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
-from cfddem.post.report import mixing_time, time_average  # noqa: E402
+from cfddem.post.plots import read_csv as read_columns  # noqa: E402
+from cfddem.post.report import finite_or_none, mixing_time, since, time_average  # noqa: E402
 
 
 def read_csv(path):
-    """particles.csv as {column: float array}; a missing file or column is an error naming it"""
+    """particles.csv as {column: float array}; a missing file, no rows or a missing column is
+    an error naming it"""
     if os.path.isdir(path):
         path = os.path.join(path, "postProcessing", "particles.csv")
     if not os.path.isfile(path):
         sys.exit(f"compare_runs: ERROR: {path}: no such file (a run folder with postProcessing/particles.csv, or the CSV)")
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
+    data = read_columns(path)
+    if not data or not len(data.get("t", [])):
         sys.exit(f"compare_runs: ERROR: {path}: no rows")
     for need in ("t", "lacey", "bed_height", "dp_bed", "mean_ke"):
-        if need not in rows[0]:
+        if need not in data:
             sys.exit(f"compare_runs: ERROR: {path}: no column '{need}'")
-    data = {}
-    for k in rows[0]:
-        data[k] = np.array([float(r[k]) if r[k] not in ("", None) else math.nan for r in rows])
     return data
+
+
+def json_ready(v):
+    """the figures with every undefined number (nan) as None: JSON has no NaN"""
+    if isinstance(v, dict):
+        return {k: json_ready(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [json_ready(x) for x in v]
+    return finite_or_none(v) if isinstance(v, float) else v
 
 
 def at(d, key, t, tol=1e-6):
@@ -55,7 +61,7 @@ def at(d, key, t, tol=1e-6):
 def figures(d, t_gas, t_from, times):
     """one run's figures (nan where it has none)"""
     tm = mixing_time(d["t"], d["lacey"])
-    h = d["bed_height"]
+    h, window = d["bed_height"], since(d["t"], t_from)
     ok = np.isfinite(h)
     imax = int(np.argmax(np.where(ok, h, -np.inf)))
     return {
@@ -64,9 +70,9 @@ def figures(d, t_gas, t_from, times):
         "mixing_time_s": None if tm is None else tm - t_gas,
         "highest_bed_m": float(h[imax]), "highest_bed_at_s": float(d["t"][imax]),
         "bed_height_mean_m": time_average(d["t"], h, t_from),
-        "bed_height_sd_m": float(np.nanstd(h[d["t"] >= t_from - 1e-9])),
+        "bed_height_sd_m": float(np.nanstd(h[window])),
         "dp_bed_mean_Pa": time_average(d["t"], d["dp_bed"], t_from),
-        "dp_bed_sd_Pa": float(np.nanstd(d["dp_bed"][d["t"] >= t_from - 1e-9])),
+        "dp_bed_sd_Pa": float(np.nanstd(d["dp_bed"][window])),
         "agglomerates": {f"{t:g}": [at(d, "agglomerates", t), at(d, "agglomerates_10", t),
                                     at(d, "largest_agglomerate_share", t)] for t in times},
         "mean_ke_J": {f"{t:g}": at(d, "mean_ke", t) for t in times},
@@ -113,10 +119,9 @@ def main(argv=None):
     figs = {lab: figures(read_csv(p), a.t_gas, a.t_from, a.times) for lab, p in a.run}
     print(markdown(labels, figs, a.times, a.weight_per_area))
     if a.json:
-        clean = json.loads(json.dumps(figs, allow_nan=True).replace("NaN", "null"))
         with open(a.json, "w") as f:
             json.dump({"t_gas_s": a.t_gas, "t_from_s": a.t_from, "weight_per_area_Pa": a.weight_per_area,
-                       "sources": {lab: p for lab, p in a.run}, "runs": clean}, f, indent=1)
+                       "sources": {lab: p for lab, p in a.run}, "runs": json_ready(figs)}, f, indent=1, allow_nan=False)
             f.write("\n")
 
 

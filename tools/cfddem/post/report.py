@@ -55,10 +55,15 @@ def finite_or_none(v):
     return float(v) if v is not None and math.isfinite(v) else None
 
 
+def since(t, t_from):
+    """the rows at t >= t_from; a row at t_from itself is in (its time, from the dump's step,
+    may differ in the last bits)"""
+    return np.asarray(t) >= t_from - 1e-9 * max(1.0, abs(t_from))
+
+
 def time_average(t, y, t_from):
-    t, y = np.asarray(t), np.asarray(y)
-    # a row at t_from itself is in (its time, from the dump's step, may differ in the last bits)
-    sel = (t >= t_from - 1e-9 * max(1.0, abs(t_from))) & np.isfinite(y)
+    y = np.asarray(y)
+    sel = since(t, t_from) & np.isfinite(y)
     return float(np.mean(y[sel])) if sel.any() else float("nan")
 
 
