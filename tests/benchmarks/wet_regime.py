@@ -236,6 +236,21 @@ def write_rows(rows, path=CSV, columns=COLUMNS):
             w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in columns})
 
 
+def merge_rows(rows, key, path=CSV, columns=COLUMNS, replace_all=False, then=None):
+    """rows into the table at path as it is now (another invocation may have added rows
+    meanwhile), under its lock: its rows with a key of rows replaced (replace_all: all of
+    them); then(), if given, still under the lock (a figure reads a whole table)"""
+    import fcntl
+    os.makedirs(RESULTS, exist_ok=True)
+    with open(path + ".lock", "w") as lk:
+        fcntl.flock(lk, fcntl.LOCK_EX)
+        mine = {key(r) for r in rows}
+        kept = [] if replace_all else [r for r in read_rows(path) if key(r) not in mine]
+        write_rows(kept + rows, path, columns)
+        if then is not None:
+            then()
+
+
 def table_dry(rows, missing):
     """the dry reference of a table's rows (M at the end, mean height, settled height);
     SystemExit(missing) when it has none"""
@@ -393,13 +408,8 @@ def realisations(a):
                         perturbation=f"atom {atom} {comp} 1e-9 m/s at the start")
         row["regime"] = "reference" if conv == "dry" else regime(r, dry, settled_h)
         rows.append(row)
-    columns = COLUMNS + ["realisation", "perturbation"]
-    key = lambda r: (r["convention"], r["phi"], r["settling"], str(r["realisation"]))   # noqa: E731
-    import fcntl
-    with open(REAL_CSV + ".lock", "w") as lk:
-        fcntl.flock(lk, fcntl.LOCK_EX)
-        mine = {key(r) for r in rows}
-        write_rows([r for r in read_rows(REAL_CSV) if key(r) not in mine] + rows, REAL_CSV, columns)
+    merge_rows(rows, lambda r: (r["convention"], r["phi"], r["settling"], str(r["realisation"])),
+               REAL_CSV, COLUMNS + ["realisation", "perturbation"])
     summarise_realisations(table, dry)
     print(f"[regime] {REAL_CSV} and its .png written")
     return 0
@@ -509,7 +519,7 @@ def main(argv=None):
             return 0 if "\nEnd\n" in text and "FOAM FATAL" not in text else 1
         done = []
         for t in tasks:
-            run = os.path.join(a.work, "dry" if t[0] == "dry" else f"{t[0]}_phi{t[1]}_settle-{t[2]}")
+            run = os.path.join(a.work, run_name(*t))
             done.append((t, (None, run, finished(run))))
     else:
         tasks = [] if a.no_dry else [("dry", "", "dry")]
@@ -537,20 +547,11 @@ def main(argv=None):
         log(f"[regime] {conv:13s} phi {phi:5s} settled {settling}: {row['regime']}  "
             + ", ".join(f"{k} {row.get(k)}" for k in ("lacey_final", "mixing_time_s", "dp_over_wa", "bed_height_mm",
                                                       "largest_agglomerate_share", "agglomerates", "cpu_s")))
-    # merged into the table as it is now (another invocation may have added rows meanwhile)
-    import fcntl
-    os.makedirs(RESULTS, exist_ok=True)
-    with open(CSV + ".lock", "w") as lk:
-        fcntl.flock(lk, fcntl.LOCK_EX)
-        mine = [r for r in rows if (r["convention"], r["phi"], r["settling"]) in
-                {(c, p, s_) for (c, p, s_) in results}]
-        if a.reclassify:
-            merged = mine
-        else:
-            keys = {(c, p, s_) for (c, p, s_) in results}
-            merged = [r for r in read_rows() if (r["convention"], r["phi"], r["settling"]) not in keys] + mine
-        write_rows(merged)
-        figure(read_rows(), os.path.join(RESULTS, "wet-regime.png"))
+    # the rows of this invocation's runs (rows also holds the table's others, as read at the
+    # start); --reclassify: the table is these rows
+    cell = lambda r: (r["convention"], r["phi"], r["settling"])   # noqa: E731
+    merge_rows([r for r in rows if cell(r) in results], cell, replace_all=a.reclassify,
+               then=lambda: figure(read_rows(), os.path.join(RESULTS, "wet-regime.png")))
     print(f"[regime] {CSV} and wet-regime.png written")
     return 0
 
