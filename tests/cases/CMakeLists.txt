@@ -44,7 +44,8 @@ cfddem_add_test(cases_sample_lines LABEL cases TIMEOUT 120
 cfddem_add_test(cases_speed_vs_error_smoke LABEL cases TIMEOUT 900
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_vs_error_smoke.py)
 # Newton's second law for the whole bed in a coupled run (small quickstart copy, dry and wet,
-# slip gas walls): <dP> A + wall forces - W = momentum change / time, to 0.3 % of W (measured
-# <= 0.16 %); the wall and inertia terms it checks are 8-29 % of W
+# slip gas walls), recorded by tests/benchmarks/force_balance.py in a copy that must be the
+# run: particles F_gas + F_walls - W = momentum change / time, gas <dP> A = F_gas, each to
+# 0.3 % of W (measured <= 7e-6 and <= 0.15 %); the wall and inertia terms are 8-29 % of W
 cfddem_add_test(cases_momentum_balance LABEL cases TIMEOUT 900 PROCESSORS 2
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_momentum_balance.py)

@@ -1,35 +1,37 @@
 #!/usr/bin/python3
 """Newton's second law for the whole bed, over windows of a coupled run of the shipped case
-scripts (a small copy of cases/quickstart, dry and wet):
+scripts (a small copy of cases/quickstart, dry and wet), each side of the exchange on its own:
 
-    <dP_bed> A + <F_walls,z> - W = (P_z(t1) - P_z(t0)) / (t1 - t0)
+    particles   <F_gas,z> + <F_walls,z> - W = (P_z(t1) - P_z(t0)) / (t1 - t0)
+    gas         <dP_bed> A = <F_gas,z>                      (slip gas walls: no wall shear)
 
-dP_bed is the monitor's pressure drop (inlet pressure less the gas column's weight: the gas
-force on the particles, buoyancy included, plus the gas's shear on the walls), F_walls the
-force of the five walls on the particles (contact, friction and, wet, the wall bridges:
-LIGGGHTS' store_force, time-averaged every DEM step), W = m g and P_z the particles' vertical
-momentum (m vcm_z at the window's ends). The gas walls are made slip, so the gas's own
-wall shear (a no-slip wall adds about 1 Pa on the quickstart's bed, 0.5 % of W/A) is zero.
-Every other force is internal: the drag on the particles must be what the gas loses (the
-coupling's third law), the bridges between particles equal and opposite (the plugin), the
-integrator must conserve momentum. The pressure is taken every CFD step (the shipped
-case samples every 10th). The balance must close to 0.3 % of W; measured here 0.002-0.16 %
-(not attributed; the explicit and the implicit drag leave the same on the quickstart's bed). The terms the balance adds are each far
-larger in some window: the bottom wall carries 8-17 % of W when the slug has fallen back,
-the wet walls' bridges pull down with up to 29 % of W, the momentum change is up to 25 %"""
-import math
+F_gas is the coupling's force on the particles (explicit part plus Ksl (u_gas - v), every DEM
+step), F_walls the force of the five walls on the particles (contact, friction and, wet, the
+wall bridges: LIGGGHTS' store_force, every DEM step), W = m g, P_z the particles' vertical
+momentum, dP_bed the monitor's pressure drop (inlet pressure less the gas column's weight,
+here every CFD step). tests/benchmarks/force_balance.py records them in a copy of each run
+continued from its checkpoint at 0.05 s of gas, and that copy must be the run itself (its
+particle dumps identical to the run's). The gas walls are made slip, so the gas's own wall
+shear (a no-slip wall adds about 1 Pa on this bed, 0.5 % of W/A) is zero. Every other force
+is internal: the drag on the particles must be what the gas loses (the coupling's third law),
+the bridges between particles equal and opposite (the plugin), the integrator must conserve
+momentum. Each side must close to 0.3 % of W, and so must their sum (the balance of the bed
+as a whole). Measured: the particles' side to at most 7e-6 W, the gas's 0.016-0.15 % of W
+and the sum the same (the gas samples its pressure once per CFD step, the particles' force
+every DEM step); a copy with other checkpoints than the run's was not the run (its dumps
+differed after the first checkpoint only one of them wrote), which the identity check caught. The terms the
+balance adds are each far larger in some window: the bottom wall carries 8-17 % of W when the
+slug has fallen back, the wet walls' bridges pull down with up to 29 % of W, the momentum
+change is up to 25 %"""
 import os
 import re
 import shutil
 import subprocess
 import sys
 
-import numpy as np
-
 ROOT = os.environ["CFDDEM_ROOT"]
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from cfddem.case import casekit as ck  # noqa: E402
-from cfddem.post import monitor  # noqa: E402
 
 chk = ck.Checks()
 work = ck.work_dir("momentum-balance")
@@ -39,7 +41,7 @@ shutil.copytree(os.path.join(ROOT, "cases", "quickstart"), case, ignore=shutil.i
 N, d, rho_p, Lx, Ly, Lz, dt = 1500, 1e-3, 2500.0, 0.016, 0.008, 0.1, 2e-6
 t_settle, t_gas = 0.1, 0.2
 params = dict(nParticles=N, bedSize="(%g %g %g)" % (Lx, Ly, Lz), cells="(4 2 25)", settleTime=t_settle,
-              gasTime=t_gas, demTimeStep=dt, dumpInterval=0.01, writeInterval=0.1, vtkInterval=0.1,
+              gasTime=t_gas, demTimeStep=dt, dumpInterval=0.01, writeInterval=0.05, vtkInterval=0.1,
               laceyBlock="(0.002 0.008 0.003)")
 cp_path = os.path.join(case, "caseParameters")
 cp = open(cp_path).read()
@@ -47,33 +49,6 @@ for k, v in params.items():
     cp, n = re.subn(r"(?m)^%s\s+[^;]+;" % k, "%s %s;" % (k, v), cp)
     assert n == 1, "caseParameters: no " + k
 open(cp_path, "w").write(cp)
-
-# the case's own DEM scripts (Allrun uses <case>/DEM when it has in.fluidize): the shipped ones,
-# with the walls' forces stored and averaged, and the particles' momentum written
-dem = os.path.join(case, "DEM")
-shutil.copytree(os.path.join(ROOT, "cases", "common", "DEM"), dem, ignore=shutil.ignore_patterns("post"))
-walls = ["x0", "x1", "y0", "y1", "z0"]
-for name in ("contact.liggghts", "contact-wet.liggghts"):
-    path = os.path.join(dem, name)
-    s, n = re.subn(r"(?m)^(fix\s+wall_\w+ all wall/gran .* primitive type 1 [xyz]plane \S+)", r"\1 store_force yes",
-                   open(path).read())
-    assert n == 5, f"{path}: {n} walls, 5 expected"
-    open(path, "w").write(s)
-fl = os.path.join(dem, "in.fluidize")
-s = open(fl).read()
-diag = "".join(f"compute         fz_{w} all reduce sum f_force_wall_{w}[3]\n" for w in walls)
-diag += ("fix             wallave all ave/time 1 ${dumpEvery} ${dumpEvery} %s file DEM/post/wallforce.txt\n"
-         % " ".join("c_fz_" + w for w in walls))
-diag += "variable        pz equal mass(all)*vcm(all,z)\n"
-diag += "fix             pzave all ave/time ${dumpEvery} 1 ${dumpEvery} v_pz file DEM/post/momentum.txt\n"
-assert "compute         ke all ke\n" in s
-open(fl, "w").write(s.replace("compute         ke all ke\n", diag + "compute         ke all ke\n"))
-
-# the inlet pressure every CFD step (the shipped case samples it every 10th)
-cd_path = os.path.join(case, "system", "controlDict")
-c, n = re.subn(r"(writeControl\s+timeStep;\s*writeInterval\s+)10;", r"\g<1>1;", open(cd_path).read())
-assert n == 1, "controlDict: no inletPressure sampled every 10 steps"
-open(cd_path, "w").write(c)
 
 # slip gas walls: the user's own 0/U (no generated header), the inlet as caseParameters says
 U = os.path.join(case, "0", "U")
@@ -92,36 +67,33 @@ print(r.stdout[-1200:])
 if not chk.true("the copied case runs dry and wet (Allrun exit 0)", r.returncode == 0, r.stderr[-800:]):
     chk.done()
 
-A = Lx * Ly
-m = N * rho_p * math.pi / 6 * d**3
-g = monitor.gravity(case)
-W = m * g
-col = Lz - N * math.pi / 6 * d**3 / A
-rho_g = float(re.search(r"(?m)^rho\s+([0-9.eE+-]+)", open(os.path.join(case, "constant", "transportProperties")).read()).group(1))
-windows = [(t_settle + 0.05, t_settle + t_gas), (t_settle + 0.05, t_settle + 0.1), (t_settle + 0.1, t_settle + t_gas)]
+# force_balance.py continues each run from its checkpoint at 0.05 s of gas with the forces
+# recorded (the walls' store_force, the coupling's force on the particles, the momentum, the
+# inlet pressure every CFD step), in a copy that must be the run itself
+sys.path.insert(0, os.path.join(ROOT, "tests", "benchmarks"))
+import force_balance as fb  # noqa: E402
+
+windows = [(0.05, t_gas), (0.05, 0.1), (0.1, t_gas)]
 for v in ("dry", "wet"):
     run = os.path.join(case, "run", v)
-    wf = np.loadtxt(os.path.join(run, "DEM", "post", "wallforce.txt"))
-    pz = {int(a): b for a, b in np.loadtxt(os.path.join(run, "DEM", "post", "momentum.txt"))}
-    dp = monitor.read_pressure_drop(run, rho_g, col, t_offset=t_settle)
+    copy = os.path.join(work, "recorded-" + v)
+    fb.copy_run(run, copy, windows[0][0], t_gas)
+    fb.run_copy(copy)
     largest = 0.0
     for t0, t1 in windows:
-        s0, s1 = round(t0 / dt), round(t1 / dt)
-        rows = (wf[:, 0] > s0) & (wf[:, 0] <= s1)
-        samples = [p for t, p in dp if t0 + 1e-9 < t <= t1 + 1e-9]
-        expect = round((t1 - t0) / (dt * 50))       # one pressure sample per CFD step (couplingInterval 50)
-        if not chk.true(f"{v} ({t0:g}, {t1:g}] s: every DEM step's wall force and every CFD step's dP",
-                        rows.sum() * round(0.01 / dt) == s1 - s0 and len(samples) == expect and s0 in pz and s1 in pz,
-                        f"({rows.sum()} wall rows, {len(samples)} of {expect} dP samples)"):
-            continue
-        F = wf[rows, 1:].mean(axis=0)
-        inertia = (pz[s1] - pz[s0]) / (t1 - t0)
-        gas = np.mean(samples) * A
-        res = gas + F.sum() - W - inertia
-        largest = max(largest, abs(F[4]) / W, abs(inertia) / W)
-        print(f"  {v} ({t0:g}, {t1:g}]: dP A / W {gas / W:.4f}, bottom wall {F[4] / W:+.4f}, side walls "
-              f"{F[:4].sum() / W:+.4f}, dP_z/dt / W {inertia / W:+.4f}")
-        chk.below(f"{v} ({t0:g}, {t1:g}] s: |dP A + F_walls - W - dP_z/dt| / W", abs(res) / W, 0.003)
+        b = fb.balance(v, run, copy, t0, t1)
+        dem = b["gas_force_over_W"] + b["walls_over_W"] - 1 - b["momentum_rate_over_W"]
+        whole = b["dp_bed_A_over_W"] + b["walls_over_W"] - 1 - b["momentum_rate_over_W"]
+        largest = max(largest, abs(b["bottom_wall_over_W"]), abs(b["side_walls_over_W"]), abs(b["momentum_rate_over_W"]))
+        print(f"  {v} ({t0:g}, {t1:g}] s of gas: dP A / W {b['dp_bed_A_over_W']:.4f}, F_gas / W "
+              f"{b['gas_force_over_W']:.4f}, bottom wall {b['bottom_wall_over_W']:+.4f}, side walls "
+              f"{b['side_walls_over_W']:+.4f}, dP_z/dt / W {b['momentum_rate_over_W']:+.4f}")
+        chk.true(f"{v} ({t0:g}, {t1:g}]: the recorded copy is the run (its dump at the window's end identical)",
+                 b["dump_identical_to_run"])
+        chk.below(f"{v} ({t0:g}, {t1:g}]: particles |F_gas + F_walls - W - dP_z/dt| / W", abs(dem), 0.003)
+        chk.below(f"{v} ({t0:g}, {t1:g}]: gas |dP A - F_gas| / W (slip walls: the gas loses what the "
+                  "particles get)", abs(b["gas_wall_shear_over_W"]), 0.003)
+        chk.below(f"{v} ({t0:g}, {t1:g}]: the whole bed |dP A + F_walls - W - dP_z/dt| / W", abs(whole), 0.003)
     chk.true(f"{v}: the walls or the momentum change carry more than 2 % of W in some window (the balance "
              "tests them)", largest > 0.02, f"(largest {largest:.3f})")
 chk.done()

@@ -1,0 +1,241 @@
+#!/usr/bin/python3
+"""Where the bed's weight goes: the vertical forces on the particles of a finished run of
+a paper case, over a window of its fluidization, measured by continuing the run from one
+of its checkpoints with the forces recorded.
+
+Newton's second law for all the particles, time-averaged over the window (t0, t1]:
+
+    <F_gas,z> + <F_walls,z> - W = (P_z(t1) - P_z(t0)) / (t1 - t0)
+
+F_gas is the coupling's force on the particles (couple/cfd/force/implicit: the explicit
+part plus Ksl (u_gas - v), summed every DEM step), F_walls the five walls' force on them
+(contact, friction and, wet, the wall bridges: LIGGGHTS' store_force, every DEM step),
+W = m g, P_z the particles' vertical momentum (m vcm_z at the window's ends). Between the
+particles every force is internal, so the residual of this balance is what the DEM does
+not conserve. On the gas side the pressure drop carries the gas force on the particles
+and the gas's own shear on the walls (the shipped cases' walls are no-slip):
+
+    <dP_bed> A = <F_gas,z> + F_shear
+
+dP_bed is what the cases report (the inlet pressure, sampled here every CFD step, less the
+gas column's weight). So dP_bed A / W = 1 - F_walls / W + dP_z/dt / W + F_shear / W: a bed
+whose pressure drop is short of its weight is carried by its walls by that much, or it
+is decelerating, or the gas's wall shear is negative (it is not).
+
+The continued copy must be the run itself: the recording changes no force, so the copy's
+last particle dump is compared byte for byte with the run's dump of the same DEM step.
+
+    force_balance.py --run LABEL RUNDIR [--run ...] --from T0 --to T1 [--work DIR]
+                     [--json F] [--csv F] [--plot F]
+RUNDIR: a run folder of cases/fluidized-bed-dry or -wet (a checkpoint at T0 s of gas, the
+run's dumps up to T1). Each copy runs serially; two at a time (--jobs).
+"""
+import argparse
+import concurrent.futures
+import filecmp
+import glob
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+ROOT = os.environ.get("CFDDEM_ROOT") or os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem.post import monitor  # noqa: E402
+
+WALLS = ["x0", "x1", "y0", "y1", "z0"]
+
+
+def fail(msg):
+    sys.exit("force_balance.py: " + msg)
+
+
+def edit(path, pattern, replacement, count):
+    s, n = re.subn(pattern, replacement, open(path).read())
+    if n != count:
+        fail(f"{path}: {n} matches of {pattern!r}, {count} expected (the shipped scripts changed?)")
+    open(path, "w").write(s)
+
+
+def copy_run(run, work, t0, t1):
+    """the run folder at its checkpoint t0, with the forces recorded, ending at t1"""
+    cp = os.path.join(run, "%g" % t0)
+    if not os.path.isfile(os.path.join(cp, "liggghts.restart")):
+        fail(f"{run}: no checkpoint at {t0:g} s of gas ({cp}/liggghts.restart)")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(os.path.join(work, "DEM", "post"))
+    for f in ("0", "constant", "system", "%g" % t0):
+        shutil.copytree(os.path.join(run, f), os.path.join(work, f))
+    for f in glob.glob(os.path.join(run, "DEM", "*")):
+        if os.path.isfile(f):
+            shutil.copy(f, os.path.join(work, "DEM"))
+    for f in ("caseParameters", "inputs.json"):
+        if os.path.isfile(os.path.join(run, f)):
+            shutil.copy(os.path.join(run, f), work)
+    pars = open(os.path.join(work, "DEM", "run-parameters.liggghts")).read()
+    contact = re.search(r"(?m)^variable contact\s+string\s+(\S+)", pars).group(1)
+    # every wall stores its force on each particle (LIGGGHTS' property force_<wall fix>)
+    edit(os.path.join(work, "DEM", contact),
+         r"(?m)^(fix\s+wall_(?:x0|x1|y0|y1|z0) all wall/gran .* primitive type 1 [xyz]plane \S+)", r"\1 store_force yes", 5)
+    diag = ("compute         fwall all reduce sum %s\n" % " ".join(f"f_force_wall_{w}[3]" for w in WALLS)
+            + "variable        fgasz atom f_dragforce[3]+f_Ksl*(f_uf[3]-vz)\n"
+            + "compute         fgas all reduce sum v_fgasz\n"
+            + "fix             forceave all ave/time 1 ${dumpEvery} ${dumpEvery} %s c_fgas file DEM/post/forces.txt\n"
+            % " ".join(f"c_fwall[{i + 1}]" for i in range(len(WALLS)))
+            + "variable        pz equal mass(all)*vcm(all,z)\n"
+            + "fix             pzave all ave/time ${dumpEvery} 1 ${dumpEvery} v_pz file DEM/post/momentum.txt\n")
+    edit(os.path.join(work, "DEM", "in.fluidize"), r"(?m)^(compute\s+ke all ke)$", diag.replace("\\", "\\\\") + r"\1", 1)
+    cd = os.path.join(work, "system", "controlDict")
+    edit(cd, r"(?m)^endTime\s+[^;]+;", "endTime         %g;" % t1, 1)
+    # the inlet pressure every CFD step (the cases sample every 10th)
+    edit(cd, r"(writeControl\s+timeStep;\s*writeInterval\s+)\d+;", r"\g<1>1;", 1)
+    # the checkpoints stay the run's: after writing one the coupling sets LIGGGHTS up afresh
+    # (neighbour lists, ghosts, atom order: demEngine::writeCheckpoint), so the pair forces
+    # are summed in another order, and a copy with other checkpoints is another realisation
+
+
+def run_copy(work):
+    t = time.time()
+    with open(os.path.join(work, "log.cfdDemFoam"), "w") as log:
+        r = subprocess.run(["cfdDemFoam"], cwd=work, stdout=log, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        fail(f"cfdDemFoam failed in {work} (see its log.cfdDemFoam)")
+    return time.time() - t
+
+
+def balance(label, run, work, t0, t1):
+    inp = json.load(open(os.path.join(run, "inputs.json")))
+    N, d, rho_p = inp["nParticles"], inp["particleDiameter"], inp["particleDensity"]
+    Lx, Ly, Lz = (float(v) for v in str(inp["bedSize"]).split())
+    dt = inp["demTimeStep"]
+    step0 = round(inp["settleTime"] / inp["settleTimeStep"])
+    s0, s1 = step0 + round(t0 / dt), step0 + round(t1 / dt)
+    A = Lx * Ly
+    W = N * rho_p * math.pi / 6 * d ** 3 * monitor.gravity(work)
+    col = Lz - N * math.pi / 6 * d ** 3 / A
+    tp = open(os.path.join(work, "constant", "transportProperties")).read()
+    rho_g = float(re.search(r"(?m)^rho\s+([0-9.eE+-]+)", tp).group(1))
+
+    f = np.loadtxt(os.path.join(work, "DEM", "post", "forces.txt"), ndmin=2)
+    rows = (f[:, 0] > s0) & (f[:, 0] <= s1)
+    every = round(inp["dumpSteps"])
+    if rows.sum() * every != s1 - s0:
+        fail(f"{work}: forces.txt holds {rows.sum()} averages of {every} steps in ({s0}, {s1}]")
+    F = f[rows, 1:].mean(axis=0)          # the walls x0 x1 y0 y1 z0, the gas
+    pz = {int(a): b for a, b in np.loadtxt(os.path.join(work, "DEM", "post", "momentum.txt"), ndmin=2)}
+    if s0 not in pz or s1 not in pz:
+        fail(f"{work}: momentum.txt has no row at step {s0} or {s1}")
+    inertia = (pz[s1] - pz[s0]) / (t1 - t0)
+    dp = [p for t, p in monitor.read_pressure_drop(work, rho_g, col) if t0 + 1e-9 < t <= t1 + 1e-9]
+    cfd_steps = round((t1 - t0) / (dt * inp["couplingInterval"]))
+    if len(dp) != cfd_steps:
+        fail(f"{work}: {len(dp)} inlet pressure samples in ({t0:g}, {t1:g}], {cfd_steps} expected")
+    walls, bottom, gas = F[:4].sum(), F[4], F[5]
+    dpA = float(np.mean(dp)) * A
+    # the continued copy is the run: its last dump against the run's
+    name = "dump%010d.liggghts" % s1
+    same = filecmp.cmp(os.path.join(work, "DEM", "post", name), os.path.join(run, "DEM", "post", name), shallow=False)
+    r = {"label": label, "run": os.path.relpath(os.path.abspath(run), ROOT), "t0_gas_s": t0, "t1_gas_s": t1,
+         "weight_N": W, "dp_bed_A_over_W": dpA / W,
+         "gas_force_over_W": gas / W, "side_walls_over_W": walls / W, "bottom_wall_over_W": bottom / W,
+         "walls_over_W": (walls + bottom) / W, "momentum_rate_over_W": inertia / W,
+         "dem_residual_over_W": (gas + walls + bottom - W - inertia) / W,
+         "gas_wall_shear_over_W": (dpA - gas) / W,
+         "dump_identical_to_run": bool(same), "dump_compared": name}
+    return r
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--run", nargs=2, action="append", metavar=("LABEL", "RUNDIR"), required=True,
+                    help="a finished run folder and its label (letters, digits, - _ .: it names the copy's folder)")
+    ap.add_argument("--from", dest="t0", type=float, required=True, help="the run's checkpoint to start from [s of gas]")
+    ap.add_argument("--to", dest="t1", type=float, required=True, help="the end of the window [s of gas]")
+    ap.add_argument("--work", default=os.path.join(ROOT, "build", "force-balance"),
+                    help="where the recorded copies run (default build/force-balance)")
+    ap.add_argument("--jobs", type=int, default=2, help="copies run at the same time (default 2)")
+    ap.add_argument("--json", default=os.path.join(ROOT, "tests", "benchmarks", "results", "force-balance.json"),
+                    help="the results (default tests/benchmarks/results/force-balance.json)")
+    ap.add_argument("--csv", help="the results as a table, one row per run")
+    ap.add_argument("--plot", help="a bar chart of the forces per run (PNG)")
+    ap.add_argument("--reuse", action="store_true", help="the copies ran already: only evaluate them")
+    a = ap.parse_args(argv)
+    if not a.t1 > a.t0:
+        fail("--to must be after --from")
+    for label, run in a.run:
+        if not re.fullmatch(r"[A-Za-z0-9_.-]+", label):
+            fail(f"--run {label!r}: a label of letters, digits and - _ . (it names the copy's folder)")
+        if not os.path.isfile(os.path.join(run, "inputs.json")):
+            fail(f"--run {label} {run}: not a run folder made by a case's Allrun (no inputs.json)")
+    works = {label: os.path.join(a.work, label) for label, _ in a.run}
+    if not a.reuse:
+        for label, run in a.run:
+            copy_run(run, works[label], a.t0, a.t1)
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+            secs = dict(zip(works, ex.map(run_copy, works.values())))
+        for k, s in secs.items():
+            print(f"[force-balance] {k}: {s:.0f} s of wall time")
+    rows = [balance(label, run, works[label], a.t0, a.t1) for label, run in a.run]
+    cols = ["dp_bed_A_over_W", "gas_force_over_W", "side_walls_over_W", "bottom_wall_over_W",
+            "momentum_rate_over_W", "dem_residual_over_W", "gas_wall_shear_over_W"]
+    print("| run | dP A / W | F_gas / W | side walls / W | bottom / W | dP_z/dt / W | DEM residual / W "
+          "| gas wall shear / W | last dump = run's |")
+    print("|---|" + "---|" * (len(cols) + 1))
+    for r in rows:
+        print(f"| {r['label']} | " + " | ".join("%+.4f" % r[c] for c in cols)
+              + f" | {'yes' if r['dump_identical_to_run'] else 'NO'} |")
+    with open(a.json, "w") as f:
+        json.dump({"window_gas_s": [a.t0, a.t1], "runs": rows}, f, indent=1)
+        f.write("\n")
+    if a.csv:
+        with open(a.csv, "w") as f:
+            f.write("label,t0_gas_s,t1_gas_s," + ",".join(cols) + ",dump_identical_to_run\n")
+            for r in rows:
+                f.write(f"{r['label']},{a.t0:g},{a.t1:g}," + ",".join("%.6f" % r[c] for c in cols)
+                        + f",{int(r['dump_identical_to_run'])}\n")
+    if a.plot:
+        plot(rows, a.plot, a.t0, a.t1)
+    bad = [r["label"] for r in rows if not r["dump_identical_to_run"]]
+    if bad:
+        fail("the recorded copy is not the run (its last dump differs): " + ", ".join(bad))
+
+
+def plot(rows, path, t0, t1):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    parts = [("gas_force_over_W", "gas on the particles", "tab:blue"),
+             ("bottom_wall_over_W", "bottom wall", "tab:brown"),
+             ("side_walls_over_W", "side walls (friction, bridges)", "tab:orange"),
+             ("momentum_rate_over_W", "- dP_z/dt (deceleration)", "tab:gray")]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    x = np.arange(len(rows))
+    for i, r in enumerate(rows):
+        pos, neg = 0.0, 0.0
+        for key, name, c in parts:
+            v = -r[key] if key == "momentum_rate_over_W" else r[key]
+            base = pos if v >= 0 else neg
+            ax.bar(i, v, bottom=base, color=c, label=name if i == 0 else None, width=0.6)
+            if v >= 0:
+                pos += v
+            else:
+                neg += v
+        ax.plot([i - 0.3, i + 0.3], [r["dp_bed_A_over_W"]] * 2, "k--", label="dP_bed A" if i == 0 else None)
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_xticks(x)
+    ax.set_xticklabels([r["label"] for r in rows])
+    ax.set_ylabel("time-averaged vertical force / weight")
+    ax.set_title(f"What carries the bed, {t0:g}-{t1:g} s of gas", fontsize=10)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+if __name__ == "__main__":
+    main()
