@@ -164,6 +164,8 @@ def main(argv=None):
                     help="the results (default tests/benchmarks/results/force-balance.json)")
     ap.add_argument("--csv", help="the results as a table, one row per run")
     ap.add_argument("--plot", help="a bar chart of the forces per run (PNG)")
+    ap.add_argument("--series", help="the same balance over every dump interval of the window (CSV)")
+    ap.add_argument("--series-plot", help="that series as a figure, one panel per run (PNG)")
     ap.add_argument("--reuse", action="store_true", help="the copies ran already: only evaluate them")
     a = ap.parse_args(argv)
     if not a.t1 > a.t0:
@@ -201,9 +203,50 @@ def main(argv=None):
                         + f",{int(r['dump_identical_to_run'])}\n")
     if a.plot:
         plot(rows, a.plot, a.t0, a.t1)
+    if a.series or a.series_plot:
+        series = {label: interval_series(label, run, works[label], a.t0, a.t1) for label, run in a.run}
+        if a.series:
+            with open(a.series, "w") as f:
+                f.write("label,t0_gas_s,t1_gas_s," + ",".join(cols) + ",dump_identical_to_run\n")
+                for label, rs in series.items():
+                    for r in rs:
+                        f.write(f"{label},{r['t0_gas_s']:.6g},{r['t1_gas_s']:.6g},"
+                                + ",".join("%.6f" % r[c] for c in cols) + f",{int(r['dump_identical_to_run'])}\n")
+        if a.series_plot:
+            plot_series(series, a.series_plot)
+        rows += [r for rs in series.values() for r in rs]
     bad = [r["label"] for r in rows if not r["dump_identical_to_run"]]
     if bad:
         fail("the recorded copy is not the run (its last dump differs): " + ", ".join(bad))
+
+
+def interval_series(label, run, work, t0, t1):
+    """balance() over each dump interval of (t0, t1]"""
+    inp = json.load(open(os.path.join(run, "inputs.json")))
+    dti = inp["dumpSteps"] * inp["demTimeStep"]
+    n = round((t1 - t0) / dti)
+    return [balance(label, run, work, round(t0 + k * dti, 9), round(t0 + (k + 1) * dti, 9)) for k in range(n)]
+
+
+def plot_series(series, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(series), 1, figsize=(8, 2.6 * len(series)), sharex=True, squeeze=False)
+    for ax, (label, rs) in zip(axes[:, 0], series.items()):
+        t = [0.5 * (r["t0_gas_s"] + r["t1_gas_s"]) for r in rs]
+        for key, name, c in [("dp_bed_A_over_W", "dP_bed A", "k"), ("gas_force_over_W", "gas on the particles", "tab:blue"),
+                             ("side_walls_over_W", "side walls", "tab:orange"), ("bottom_wall_over_W", "bottom wall", "tab:brown"),
+                             ("momentum_rate_over_W", "dP_z/dt", "tab:gray")]:
+            ax.plot(t, [r[key] for r in rs], color=c, lw=1.2 if c == "k" else 1.0, label=name)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.axhline(1, color="k", lw=0.5, ls=":")
+        ax.set_ylabel("force / W")
+        ax.set_title(label, fontsize=10, loc="left")
+    axes[0, 0].legend(fontsize=7, ncol=5, loc="upper right")
+    axes[-1, 0].set_xlabel("gas time [s] (each point: one dump interval)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
 
 
 def plot(rows, path, t0, t1):
