@@ -63,11 +63,29 @@ def edit(path, pattern, replacement, count):
     open(path, "w").write(s)
 
 
+def dem_step(run, t):
+    """the DEM step at t s of gas of a run (the coupled run starts where the settling ended)"""
+    inp = json.load(open(os.path.join(run, "inputs.json")))
+    return round(inp["settleTime"] / inp["settleTimeStep"]) + round(t / inp["demTimeStep"])
+
+
+def dump_name(step):
+    return "dump%010d.liggghts" % step
+
+
 def copy_run(run, work, t0, t1):
     """the run folder at its checkpoint t0, with the forces recorded, ending at t1"""
+    last = os.path.join(run, "DEM", "post", dump_name(dem_step(run, t1)))
+    if not os.path.isfile(last):
+        fail(f"{run}: no particle dump at {t1:g} s of gas ({last}): the window must end where the run has a dump")
     cp = os.path.join(run, "%g" % t0)
     if not os.path.isfile(os.path.join(cp, "liggghts.restart")):
-        fail(f"{run}: no checkpoint at {t0:g} s of gas ({cp}/liggghts.restart)")
+        have = sorted((d for d in os.listdir(run) if re.fullmatch(r"[0-9.eE+-]+", d) and d != "0"
+                       and os.path.isfile(os.path.join(run, d, "liggghts.restart"))), key=float)
+        par = " (a parallel run keeps them in processor*/: reconstructPar first)" if glob.glob(
+            os.path.join(run, "processor*")) else ""
+        fail(f"{run}: no checkpoint at {t0:g} s of gas ({cp}/liggghts.restart); it has "
+             f"{', '.join(have) or 'none'}{par}")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(os.path.join(work, "DEM", "post"))
     for f in ("0", "constant", "system", "%g" % t0):
@@ -114,8 +132,7 @@ def balance(label, run, work, t0, t1):
     N, d, rho_p = inp["nParticles"], inp["particleDiameter"], inp["particleDensity"]
     Lx, Ly, Lz = (float(v) for v in str(inp["bedSize"]).split())
     dt = inp["demTimeStep"]
-    step0 = round(inp["settleTime"] / inp["settleTimeStep"])
-    s0, s1 = step0 + round(t0 / dt), step0 + round(t1 / dt)
+    s0, s1 = dem_step(run, t0), dem_step(run, t1)
     A = Lx * Ly
     W = N * rho_p * math.pi / 6 * d ** 3 * monitor.gravity(work)
     col = Lz - N * math.pi / 6 * d ** 3 / A
@@ -139,7 +156,7 @@ def balance(label, run, work, t0, t1):
     walls, bottom, gas = F[:4].sum(), F[4], F[5]
     dpA = float(np.mean(dp)) * A
     # the continued copy is the run: its last dump against the run's
-    name = "dump%010d.liggghts" % s1
+    name = dump_name(s1)
     same = filecmp.cmp(os.path.join(work, "DEM", "post", name), os.path.join(run, "DEM", "post", name), shallow=False)
     r = {"label": label, "run": os.path.relpath(os.path.abspath(run), ROOT), "t0_gas_s": t0, "t1_gas_s": t1,
          "weight_N": W, "dp_bed_A_over_W": dpA / W,
