@@ -73,6 +73,34 @@ def dump_name(step):
     return "dump%010d.liggghts" % step
 
 
+def same_dump(a, b):
+    """'bytes' when two particle dumps are identical; 'the same, in another order' when they
+    hold the same header and the same values for every particle id, listed in another order
+    and with each particle's bridge partners in another order (a run continued from a
+    checkpoint writes the dump of that step again, after LIGGGHTS was set up afresh: its
+    particles sorted anew, the same partners in its new neighbour order); None otherwise"""
+    if filecmp.cmp(a, b, shallow=False):
+        return "bytes"
+
+    def table(path):
+        with open(path) as f:
+            lines = f.read().splitlines()
+        head = next((i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")), None)
+        if head is None:
+            return None, None
+        cols = lines[head].split()[2:]
+        part = {i for i, c in enumerate(cols) if c.startswith("f_bridgePartners[")}
+        rows = {}
+        for line in lines[head + 1:]:
+            v = line.split()
+            rows[v[0]] = ([x for i, x in enumerate(v) if i not in part], sorted(v[i] for i in part))
+        return lines[:head + 1], rows
+
+    ha, ra = table(a)
+    hb, rb = table(b)
+    return "the same, in another order" if ha is not None and ha == hb and ra == rb else None
+
+
 def copy_run(run, work, t0, t1):
     """the run folder at its checkpoint t0, with the forces recorded, ending at t1"""
     last = os.path.join(run, "DEM", "post", dump_name(dem_step(run, t1)))
@@ -157,14 +185,14 @@ def balance(label, run, work, t0, t1):
     dpA = float(np.mean(dp)) * A
     # the continued copy is the run: its last dump against the run's
     name = dump_name(s1)
-    same = filecmp.cmp(os.path.join(work, "DEM", "post", name), os.path.join(run, "DEM", "post", name), shallow=False)
+    same = same_dump(os.path.join(work, "DEM", "post", name), os.path.join(run, "DEM", "post", name))
     r = {"label": label, "run": os.path.relpath(os.path.abspath(run), ROOT), "t0_gas_s": t0, "t1_gas_s": t1,
          "weight_N": W, "dp_bed_A_over_W": dpA / W,
          "gas_force_over_W": gas / W, "side_walls_over_W": walls / W, "bottom_wall_over_W": bottom / W,
          "walls_over_W": (walls + bottom) / W, "momentum_rate_over_W": inertia / W,
          "dem_residual_over_W": (gas + walls + bottom - W - inertia) / W,
          "gas_wall_shear_over_W": (dpA - gas) / W,
-         "dump_identical_to_run": bool(same), "dump_compared": name}
+         "dump_identical_to_run": same is not None, "dump_match": same, "dump_compared": name}
     return r
 
 
@@ -208,7 +236,7 @@ def main(argv=None):
     print("|---|" + "---|" * (len(cols) + 1))
     for r in rows:
         print(f"| {r['label']} | " + " | ".join("%+.4f" % r[c] for c in cols)
-              + f" | {'yes' if r['dump_identical_to_run'] else 'NO'} |")
+              + f" | {r['dump_match'] or 'NO'} |")
     with open(a.json, "w") as f:
         json.dump({"window_gas_s": [a.t0, a.t1], "runs": rows}, f, indent=1)
         f.write("\n")
