@@ -315,10 +315,13 @@ def plot(rows, path, t0, t1):
             else:
                 neg += v
         ax.plot([i - 0.3, i + 0.3], [r["dp_bed_A_over_W"]] * 2, "k--", label="dP_bed A" if i == 0 else None)
+        ax.text(i, 1.005, "walls %.1f %%\ndP A %.3f W" % (100 * r["walls_over_W"], r["dp_bed_A_over_W"]),
+                ha="center", va="bottom", fontsize=8)
     ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_ylim(0.7, 1.07)
     ax.set_xticks(x)
     ax.set_xticklabels([r["label"] for r in rows])
-    ax.set_ylabel("time-averaged vertical force / weight")
+    ax.set_ylabel("time-averaged vertical force / weight\n(the axis starts at 0.7)")
     ax.set_title(f"What carries the bed, {t0:g}-{t1:g} s of gas", fontsize=10)
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
