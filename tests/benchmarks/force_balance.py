@@ -8,25 +8,32 @@ Newton's second law for all the particles, time-averaged over the window (t0, t1
     <F_gas,z> + <F_walls,z> - W = (P_z(t1) - P_z(t0)) / (t1 - t0)
 
 F_gas is the coupling's force on the particles (couple/cfd/force/implicit: the explicit
-part plus Ksl (u_gas - v), summed every DEM step), F_walls the five walls' force on them
-(contact, friction and, wet, the wall bridges: LIGGGHTS' store_force, every DEM step),
-W = m g, P_z the particles' vertical momentum (m vcm_z at the window's ends). Between the
-particles every force is internal, so the residual of this balance is what the DEM does
-not conserve. On the gas side the pressure drop carries the gas force on the particles
-and the gas's own shear on the walls (the shipped cases' walls are no-slip):
+part plus Ksl (u_gas - v), summed every DEM step; v is the step's final velocity, where the
+fix used the half-step one, which moves the window's mean by about 1e-5 W), F_walls the five
+walls' force on them (contact and friction, and the wall bridges, which pull along the wall's
+normal: vertical only on the bottom; LIGGGHTS' store_force, every DEM step), W = m g, P_z the
+particles' vertical momentum (m vcm_z at the window's ends). Between the particles every
+force is internal, so the balance must close; what is left is the integrator's end-point
+term (the forces at the window's ends, half a step each: up to 1e-4 W over 0.02 s, falling
+as 1/length) and the term above. On the gas side the pressure drop carries the gas force on
+the particles and the gas's own shear on the walls (the shipped cases' walls are no-slip):
 
     <dP_bed> A = <F_gas,z> + F_shear
 
 dP_bed is what the cases report (the inlet pressure, sampled here every CFD step, less the
 gas column's weight). So dP_bed A / W = 1 - F_walls / W + dP_z/dt / W + F_shear / W: a bed
-whose pressure drop is short of its weight is carried by its walls by that much, or it
-is decelerating, or the gas's wall shear is negative (it is not).
+whose mean pressure drop is short of its weight is carried by its walls by that much, or
+its momentum is lower at the window's end than at its start, or the gas's wall shear is
+negative (it is not).
 
-The continued copy must be the run itself: the recording changes no force, so the copy's
-last particle dump is compared byte for byte with the run's dump of the same DEM step.
+The continued copy must be the run itself: the recording changes no force, and the copy
+writes the run's checkpoints (each one sets LIGGGHTS up afresh). Its LIGGGHTS restarts and
+gas fields at every checkpoint inside the window (full precision) must be the run's byte for
+byte, and its particle dump at each window's end the run's (6 digits; byte for byte, or the
+same values in another order where the run was continued from that step later).
 
-    force_balance.py --run LABEL RUNDIR [--run ...] --from T0 --to T1 [--work DIR]
-                     [--json F] [--csv F] [--plot F]
+    force_balance.py --run LABEL RUNDIR [--run ...] --from T0 --to T1 [--work DIR] [--jobs N]
+                     [--json F] [--csv F] [--plot F] [--series F] [--series-plot F] [--reuse]
 RUNDIR: a run folder of cases/fluidized-bed-dry or -wet (a checkpoint at T0 s of gas, the
 run's dumps up to T1). Each copy runs serially; two at a time (--jobs).
 """
@@ -101,8 +108,33 @@ def same_dump(a, b):
     return "the same, in another order" if ha is not None and ha == hb and ra == rb else None
 
 
+def same_checkpoints(run, work, t0, t1):
+    """{checkpoint time: its LIGGGHTS restart and gas fields identical in run and copy} for
+    the checkpoints in (t0, t1]. Not compared: what depends on the clock's last bits. OpenFOAM
+    restarts its clock at the checkpoint folder's name (1.6, where the run had summed its steps
+    to 1.59999999999985), so uniform/time, cfdDemState's averagingTime and the time-averaged
+    fields (*Mean, weighted by the time step) differ from the run's at about 1e-13"""
+    out = {}
+    for d in sorted(os.listdir(work)):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        cp = os.path.join(work, d)
+        if not (t0 + 1e-9 < t <= t1 + 1e-9 and os.path.isfile(os.path.join(cp, "liggghts.restart"))):
+            continue
+        files = [f for f in os.listdir(cp) if os.path.isfile(os.path.join(cp, f)) and f != "cfdDemState" and not f.endswith("Mean")]
+        out[d] = all(os.path.isfile(os.path.join(run, d, f))
+                     and filecmp.cmp(os.path.join(cp, f), os.path.join(run, d, f), shallow=False) for f in files)
+    return out
+
+
 def copy_run(run, work, t0, t1):
     """the run folder at its checkpoint t0, with the forces recorded, ending at t1"""
+    inp = json.load(open(os.path.join(run, "inputs.json")))
+    for t in (t0, t1):
+        if (dem_step(run, t) - dem_step(run, 0)) % round(inp["dumpSteps"]):
+            fail(f"--from/--to {t:g}: not a particle dump's time of {run} (every {inp['dumpSteps']} DEM steps)")
     last = os.path.join(run, "DEM", "post", dump_name(dem_step(run, t1)))
     if not os.path.isfile(last):
         fail(f"{run}: no particle dump at {t1:g} s of gas ({last}): the window must end where the run has a dump")
@@ -125,7 +157,10 @@ def copy_run(run, work, t0, t1):
         if os.path.isfile(os.path.join(run, f)):
             shutil.copy(os.path.join(run, f), work)
     pars = open(os.path.join(work, "DEM", "run-parameters.liggghts")).read()
-    contact = re.search(r"(?m)^variable contact\s+string\s+(\S+)", pars).group(1)
+    m = re.search(r"(?m)^variable contact\s+string\s+(\S+)", pars)
+    if not m:
+        fail(f"{run}/DEM/run-parameters.liggghts: no 'variable contact string <file>' (not written by Allrun?)")
+    contact = m.group(1)
     # every wall stores its force on each particle (LIGGGHTS' property force_<wall fix>)
     edit(os.path.join(work, "DEM", contact),
          r"(?m)^(fix\s+wall_(?:x0|x1|y0|y1|z0) all wall/gran .* primitive type 1 [xyz]plane \S+)", r"\1 store_force yes", 5)
@@ -167,6 +202,9 @@ def balance(label, run, work, t0, t1):
     tp = open(os.path.join(work, "constant", "transportProperties")).read()
     rho_g = float(re.search(r"(?m)^rho\s+([0-9.eE+-]+)", tp).group(1))
 
+    for f in ("forces.txt", "momentum.txt"):
+        if not os.path.isfile(os.path.join(work, "DEM", "post", f)):
+            fail(f"{work}: no DEM/post/{f}: the recorded copy did not run (leave out --reuse to run it)")
     f = np.loadtxt(os.path.join(work, "DEM", "post", "forces.txt"), ndmin=2)
     rows = (f[:, 0] > s0) & (f[:, 0] <= s1)
     every = round(inp["dumpSteps"])
@@ -186,13 +224,15 @@ def balance(label, run, work, t0, t1):
     # the continued copy is the run: its last dump against the run's
     name = dump_name(s1)
     same = same_dump(os.path.join(work, "DEM", "post", name), os.path.join(run, "DEM", "post", name))
+    checkpoints = same_checkpoints(run, work, t0, t1)
     r = {"label": label, "run": os.path.relpath(os.path.abspath(run), ROOT), "t0_gas_s": t0, "t1_gas_s": t1,
          "weight_N": W, "dp_bed_A_over_W": dpA / W,
          "gas_force_over_W": gas / W, "side_walls_over_W": walls / W, "bottom_wall_over_W": bottom / W,
          "walls_over_W": (walls + bottom) / W, "momentum_rate_over_W": inertia / W,
          "dem_residual_over_W": (gas + walls + bottom - W - inertia) / W,
          "gas_wall_shear_over_W": (dpA - gas) / W,
-         "dump_identical_to_run": same is not None, "dump_match": same, "dump_compared": name}
+         "dump_identical_to_run": same is not None and all(checkpoints.values()), "dump_match": same,
+         "dump_compared": name, "checkpoints_identical": checkpoints}
     return r
 
 
@@ -215,6 +255,9 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if not a.t1 > a.t0:
         fail("--to must be after --from")
+    labels = [label for label, _ in a.run]
+    if len(set(labels)) != len(labels):
+        fail("--run: each run needs its own label (it names the copy's folder)")
     for label, run in a.run:
         if not re.fullmatch(r"[A-Za-z0-9_.-]+", label):
             fail(f"--run {label!r}: a label of letters, digits and - _ . (it names the copy's folder)")
@@ -260,9 +303,10 @@ def main(argv=None):
         if a.series_plot:
             plot_series(series, a.series_plot)
         rows += [r for rs in series.values() for r in rs]
-    bad = [r["label"] for r in rows if not r["dump_identical_to_run"]]
+    bad = sorted({r["label"] for r in rows if not r["dump_identical_to_run"]})
     if bad:
-        fail("the recorded copy is not the run (its last dump differs): " + ", ".join(bad))
+        fail("the recorded copy is not the run (a dump at a window's end or a checkpoint differs, see "
+             "dump_match and checkpoints_identical in the JSON): " + ", ".join(bad))
 
 
 def interval_series(label, run, work, t0, t1):
@@ -300,30 +344,33 @@ def plot(rows, path, t0, t1):
     import matplotlib.pyplot as plt
     parts = [("gas_force_over_W", "gas on the particles", "tab:blue"),
              ("bottom_wall_over_W", "bottom wall", "tab:brown"),
-             ("side_walls_over_W", "side walls (friction, bridges)", "tab:orange"),
-             ("momentum_rate_over_W", "- dP_z/dt (deceleration)", "tab:gray")]
-    fig, ax = plt.subplots(figsize=(7, 4))
+             ("side_walls_over_W", "side walls (friction)", "tab:orange"),
+             ("momentum_rate_over_W", "- dP_z/dt (momentum lower at the end)", "tab:gray")]
+    fig, ax = plt.subplots(figsize=(9.5, 4))
     x = np.arange(len(rows))
     for i, r in enumerate(rows):
-        pos, neg = 0.0, 0.0
-        for key, name, c in parts:
-            v = -r[key] if key == "momentum_rate_over_W" else r[key]
-            base = pos if v >= 0 else neg
-            ax.bar(i, v, bottom=base, color=c, label=name if i == 0 else None, width=0.6)
-            if v >= 0:
-                pos += v
-            else:
-                neg += v
+        # the upward parts stacked from 0, then each downward part hatched, hanging from the
+        # top of the stack: the top of the last one is the weight when the balance closes
+        vals = [(-r[key] if key == "momentum_rate_over_W" else r[key], name, c) for key, name, c in parts]
+        top = 0.0
+        for v, name, c in sorted(vals, key=lambda p: p[0] < 0):
+            ax.bar(i, v, bottom=top, color=c, width=0.6, hatch="//" if v < 0 else None,
+                   label=name if i == 0 else None)
+            top += v
         ax.plot([i - 0.3, i + 0.3], [r["dp_bed_A_over_W"]] * 2, "k--", label="dP_bed A" if i == 0 else None)
         ax.text(i, 1.005, "walls %.1f %%\ndP A %.3f W" % (100 * r["walls_over_W"], r["dp_bed_A_over_W"]),
                 ha="center", va="bottom", fontsize=8)
     ax.axhline(1.0, color="k", lw=0.8)
-    ax.set_ylim(0.7, 1.07)
+    # the lowest edge drawn: the gas's bar, or a downward part hanging below it
+    low = min([0.7] + [min(r["gas_force_over_W"], r["dp_bed_A_over_W"], 1 + min(0.0, r["side_walls_over_W"]),
+                           1 + min(0.0, r["bottom_wall_over_W"]), 1 - max(0.0, r["momentum_rate_over_W"]))
+                       for r in rows])
+    ax.set_ylim(0.7 if low >= 0.7 else low - 0.02, 1.07)
     ax.set_xticks(x)
     ax.set_xticklabels([r["label"] for r in rows])
-    ax.set_ylabel("time-averaged vertical force / weight\n(the axis starts at 0.7)")
+    ax.set_ylabel("time-averaged vertical force / weight\n(the axis does not start at 0)")
     ax.set_title(f"What carries the bed, {t0:g}-{t1:g} s of gas", fontsize=10)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 

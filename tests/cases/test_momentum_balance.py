@@ -11,17 +11,19 @@ wall bridges: LIGGGHTS' store_force, every DEM step), W = m g, P_z the particles
 momentum, dP_bed the monitor's pressure drop (inlet pressure less the gas column's weight,
 here every CFD step). tests/benchmarks/force_balance.py records them in a copy of each run
 continued from its checkpoint at 0.05 s of gas, and that copy must be the run itself (its
-particle dumps identical to the run's). The gas walls are made slip, so the gas's own wall
-shear (a no-slip wall adds about 1 Pa on this bed, 0.5 % of W/A) is zero. Every other force
+checkpoints and particle dumps identical to the run's). The gas walls are made slip, so the
+gas's own wall shear (a no-slip wall adds about 1 Pa on the quickstart's bed, 0.5 % of its
+W/A; on the paper's bed the shipped no-slip walls add 0.4-0.5 % of W) is zero. Every other force
 is internal: the drag on the particles must be what the gas loses (the coupling's third law),
 the bridges between particles equal and opposite (the plugin), the integrator must conserve
 momentum. Each side must close to 0.3 % of W, and so must their sum (the balance of the bed
 as a whole). Measured: the particles' side to at most 7e-6 W, the gas's 0.016-0.15 % of W
 and the sum the same (the gas samples its pressure once per CFD step, the particles' force
 every DEM step); a copy with other checkpoints than the run's was not the run (its dumps
-differed after the first checkpoint only one of them wrote), which the identity check caught. The terms the
-balance adds are each far larger in some window: the bottom wall carries 8-17 % of W when the
-slug has fallen back, the wet walls' bridges pull down with up to 29 % of W, the momentum
+differed after the first checkpoint only one of them wrote), which the identity check caught.
+The terms the balance adds are each far larger in some window: the bottom wall carries
+8-17 % of W, the wet bed's side walls pull it down with up to 27 % of W (friction against the
+rising bed; the wall bridges pull along the wall's normal, horizontal there), the momentum
 change is up to 25 %"""
 import os
 import re
