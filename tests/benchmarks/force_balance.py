@@ -110,10 +110,11 @@ def same_dump(a, b):
 
 def same_checkpoints(run, work, t0, t1):
     """{checkpoint time: its LIGGGHTS restart and gas fields identical in run and copy} for
-    the checkpoints in (t0, t1]. Not compared: what depends on the clock's last bits. OpenFOAM
+    the checkpoints in (t0, t1]. Not compared: the clock and the time averages. OpenFOAM
     restarts its clock at the checkpoint folder's name (1.6, where the run had summed its steps
-    to 1.59999999999985), so uniform/time, cfdDemState's averagingTime and the time-averaged
-    fields (*Mean, weighted by the time step) differ from the run's at about 1e-13"""
+    to 1.59999999999985: uniform/time differs), and the coupling rebuilds its time averages
+    from their written means and averaging time (cfdDemState), so the *Mean fields differ
+    from the run's at about 1e-13"""
     out = {}
     for d in sorted(os.listdir(work)):
         try:
