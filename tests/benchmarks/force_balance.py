@@ -229,6 +229,8 @@ def balance(label, run, work, t0, t1):
     r = {"label": label, "run": os.path.relpath(os.path.abspath(run), ROOT), "t0_gas_s": t0, "t1_gas_s": t1,
          "weight_N": W, "dp_bed_A_over_W": dpA / W,
          "gas_force_over_W": gas / W, "side_walls_over_W": walls / W, "bottom_wall_over_W": bottom / W,
+         # the side walls by pair: x (the bed's width apart), y (its depth apart)
+         "x_walls_over_W": (F[0] + F[1]) / W, "y_walls_over_W": (F[2] + F[3]) / W,
          "walls_over_W": (walls + bottom) / W, "momentum_rate_over_W": inertia / W,
          "dem_residual_over_W": (gas + walls + bottom - W - inertia) / W,
          "gas_wall_shear_over_W": (dpA - gas) / W,
@@ -273,10 +275,10 @@ def main(argv=None):
         for k, s in secs.items():
             print(f"[force-balance] {k}: {s:.0f} s of wall time")
     rows = [balance(label, run, works[label], a.t0, a.t1) for label, run in a.run]
-    cols = ["dp_bed_A_over_W", "gas_force_over_W", "side_walls_over_W", "bottom_wall_over_W",
-            "momentum_rate_over_W", "dem_residual_over_W", "gas_wall_shear_over_W"]
-    print("| run | dP A / W | F_gas / W | side walls / W | bottom / W | dP_z/dt / W | DEM residual / W "
-          "| gas wall shear / W | last dump = run's |")
+    cols = ["dp_bed_A_over_W", "gas_force_over_W", "side_walls_over_W", "x_walls_over_W", "y_walls_over_W",
+            "bottom_wall_over_W", "momentum_rate_over_W", "dem_residual_over_W", "gas_wall_shear_over_W"]
+    print("| run | dP A / W | F_gas / W | side walls / W | x walls / W | y walls / W | bottom / W | dP_z/dt / W "
+          "| DEM residual / W | gas wall shear / W | last dump = run's |")
     print("|---|" + "---|" * (len(cols) + 1))
     for r in rows:
         print(f"| {r['label']} | " + " | ".join("%+.4f" % r[c] for c in cols)
