@@ -177,5 +177,15 @@ p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post"
 check("report --weight-per-area nan: refused (exit 2), naming the option, no summary.json",
       p.returncode == 2 and "--weight-per-area nan" in p.stderr and not os.path.exists(os.path.join(bad, "summary.json")),
       (p.returncode, p.stderr[-200:]))
+# a snapshot time no dump is near (here: a DEM step 10 x too small puts every dump before it):
+# refused, naming the time, and the earlier report in --out kept (it used to take the last
+# dump for every time asked for, silently)
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
+                    "--run", "dry", case, "--out", out, "--t-start", "0.5", "--dt", "1e-7", "--snapshots", "0.5", "0.55"],
+                   capture_output=True, text=True)
+check("report --snapshots 0.55 with no dump near it: refused (exit 2), naming the time; the earlier report kept",
+      p.returncode == 2 and "no particle dump near t = 0.55 s" in p.stderr
+      and os.path.exists(os.path.join(out, "summary.json")) and os.path.exists(os.path.join(out, "snapshots-dry.png")),
+      (p.returncode, p.stderr[-300:]))
 print("%d failed" % len(failures))
 sys.exit(1 if failures else 0)

@@ -72,15 +72,37 @@ def time_average(t, y, t_from):
 TIME_LABEL = "time since the start of settling [s] (gas from the dotted line)"
 
 
+def dump_clock(case, a):
+    """(dt, t_start, step0) that turn a dump's DEM step into time: the options where given,
+    else the run's inputs.json (written by the case's Allrun), else 1e-6 s, 0 s, step 0"""
+    inputs = {}
+    path = os.path.join(case, "inputs.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            inputs = json.load(f)
+    dt = a.dt if a.dt is not None else float(inputs.get("demTimeStep", 1e-6))
+    t_start = a.t_start if a.t_start is not None else float(inputs.get("settleTime", 0.0))
+    if a.step0 is not None:
+        step0 = a.step0
+    elif "settleTime" in inputs:
+        step0 = round(float(inputs["settleTime"]) / float(inputs.get("settleTimeStep", dt)))
+    else:
+        step0 = 0
+    return dt, t_start, step0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--run", nargs=2, action="append", metavar=("LABEL", "CASE"), required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--dumps", default="DEM/post/dump*.liggghts")
-    ap.add_argument("--dt", type=float, default=1e-6)
-    ap.add_argument("--t-start", type=float, default=0.0, help="simulated time of dump step STEP0 [s]")
-    ap.add_argument("--step0", type=int, default=0,
-                    help="DEM step at time T_START (the settling may run at another dt than the coupled run)")
+    ap.add_argument("--dt", type=float, default=None,
+                    help="the coupled run's DEM step [s] (default: the run's inputs.json, else 1e-6)")
+    ap.add_argument("--t-start", type=float, default=None,
+                    help="simulated time of dump step STEP0 [s] (default: the run's settleTime, else 0)")
+    ap.add_argument("--step0", type=int, default=None,
+                    help="DEM step at time T_START (the settling may run at another dt than the coupled run; "
+                         "default: the run's settling steps, else 0)")
     ap.add_argument("--t-fluidize", type=float, default=None, help="time the gas is switched on [s]")
     ap.add_argument("--snapshots", type=float, nargs="*", default=[])
     ap.add_argument("--zmax", type=float, default=None, help="height shown in snapshots [m]")
@@ -102,6 +124,31 @@ def main(argv=None):
             print("report: %s: %s has no rows (the run wrote no particle dump yet)" % (label, path), file=sys.stderr)
             return 2
         data.append((label, case, d))
+    # the snapshots' dumps, chosen (or refused) before anything is written
+    snapshots = []
+    for label, case in a.run:
+        files = dump_files(os.path.join(case, a.dumps))
+        if not files or not a.snapshots:
+            continue
+        dt, t_start, step0 = dump_clock(case, a)
+        steps = {}
+        for p in files:
+            for s in read_dump(p):
+                steps[t_start + (s.step - step0) * dt] = s
+        times = sorted(steps)
+        # the dumps' spacing: a requested time farther than that from every dump is refused
+        # (a wrong DEM step or settling would otherwise pick the same far dump for every time)
+        spacing = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
+        chosen = []
+        for t in a.snapshots:
+            tt = min(steps, key=lambda x: abs(x - t))
+            if abs(tt - t) > max(spacing, 1e-9):
+                print("report: %s: no particle dump near t = %g s: its dumps span %g-%g s at DEM step %g s, "
+                      "step %d at t = %g s (--dt, --step0, --t-start; by default the run's inputs.json)"
+                      % (label, t, times[0], times[-1], dt, step0, t_start), file=sys.stderr)
+                return 2
+            chosen.append((steps[tt], "t = %.2f s" % tt))
+        snapshots.append((label, chosen))
     os.makedirs(a.out, exist_ok=True)
     clear_earlier_report(a.out)
 
@@ -162,18 +209,7 @@ def main(argv=None):
                           xlabel=TIME_LABEL, t_gas=a.t_fluidize,
                           title="%s: liquid-bridge agglomerates" % ", ".join(l for l, _ in wet))
 
-    for label, case in a.run:
-        files = dump_files(os.path.join(case, a.dumps))
-        if not files or not a.snapshots:
-            continue
-        steps = {}
-        for p in files:
-            for s in read_dump(p):
-                steps[a.t_start + (s.step - a.step0) * a.dt] = s
-        chosen = []
-        for t in a.snapshots:
-            tt = min(steps, key=lambda x: abs(x - t))
-            chosen.append((steps[tt], "t = %.2f s" % tt))
+    for label, chosen in snapshots:
         box = chosen[0][0].box
         plots.snapshot_strip(chosen, box, os.path.join(a.out, "snapshots-%s.png" % label),
                              zmax=a.zmax, suptitle="%s: lower layer blue, upper layer amber" % label)
