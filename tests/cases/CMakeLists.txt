@@ -1,5 +1,8 @@
 cfddem_add_test(cases_lacey_index LABEL cases TIMEOUT 60
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lacey.py)
+# which layer the particles near the distributor come from (layer_share.py), on a written dump
+cfddem_add_test(cases_layer_share LABEL cases TIMEOUT 60
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layer_share.py)
 cfddem_add_test(cases_monitor LABEL cases TIMEOUT 60
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.py)
 cfddem_add_test(cases_agglomerates LABEL cases TIMEOUT 60

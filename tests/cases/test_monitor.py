@@ -3,6 +3,7 @@ right time, particle count, Lacey index (segregated -> 0, random -> ~1), bed hei
 kinetic energy (hand values), and a half-written last dump is not read."""
 import csv
 import os
+import shutil
 import subprocess
 import sys
 import numpy as np
@@ -186,6 +187,24 @@ p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post"
 check("report --snapshots 0.55 with no dump near it: refused (exit 2), naming the time; the earlier report kept",
       p.returncode == 2 and "no particle dump near t = 0.55 s" in p.stderr
       and os.path.exists(os.path.join(out, "summary.json")) and os.path.exists(os.path.join(out, "snapshots-dry.png")),
+      (p.returncode, p.stderr[-300:]))
+# the dumps' times from the run's inputs.json when no option gives them: DEM step 2e-6 s, the
+# settling 0.4 s at 1e-5 s (40,000 steps), so the dumps of steps 0 and 50,000 are at 0.32 and
+# 0.42 s: a snapshot at 0.42 s is drawn, one at 0.55 s (the dump of step 50,000 under the
+# options' old defaults) refused
+case2 = os.path.join(work, "with-inputs")
+shutil.copytree(case, case2)
+json.dump({"demTimeStep": 2e-6, "settleTime": 0.4, "settleTimeStep": 1e-5}, open(os.path.join(case2, "inputs.json"), "w"))
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
+                    "--run", "dry", case2, "--out", os.path.join(work, "report-inputs"), "--snapshots", "0.42"],
+                   capture_output=True, text=True)
+check("report with the run's inputs.json: the dump at 0.42 s drawn", p.returncode == 0
+      and os.path.exists(os.path.join(work, "report-inputs", "snapshots-dry.png")), (p.returncode, p.stderr[-300:]))
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
+                    "--run", "dry", case2, "--out", os.path.join(work, "report-inputs2"), "--snapshots", "0.55"],
+                   capture_output=True, text=True)
+check("... and 0.55 s refused (its dumps span 0.32-0.42 s, from the run's inputs.json)",
+      p.returncode == 2 and "dumps span 0.32-0.42 s" in p.stderr and "the run's inputs.json" in p.stderr,
       (p.returncode, p.stderr[-300:]))
 print("%d failed" % len(failures))
 sys.exit(1 if failures else 0)

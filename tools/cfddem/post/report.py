@@ -143,9 +143,11 @@ def main(argv=None):
         for t in a.snapshots:
             tt = min(steps, key=lambda x: abs(x - t))
             if abs(tt - t) > max(spacing, 1e-9):
+                src = ("the run's inputs.json" if os.path.exists(os.path.join(case, "inputs.json"))
+                       else "no inputs.json in the run folder: 1e-6 s, step 0 at t = 0 assumed")
                 print("report: %s: no particle dump near t = %g s: its dumps span %g-%g s at DEM step %g s, "
-                      "step %d at t = %g s (--dt, --step0, --t-start; by default the run's inputs.json)"
-                      % (label, t, times[0], times[-1], dt, step0, t_start), file=sys.stderr)
+                      "step %d at t = %g s (--dt, --step0, --t-start where given, else %s)"
+                      % (label, t, times[0], times[-1], dt, step0, t_start, src), file=sys.stderr)
                 return 2
             chosen.append((steps[tt], "t = %.2f s" % tt))
         snapshots.append((label, chosen))
