@@ -178,11 +178,12 @@ p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post"
 check("report --weight-per-area nan: refused (exit 2), naming the option, no summary.json",
       p.returncode == 2 and "--weight-per-area nan" in p.stderr and not os.path.exists(os.path.join(bad, "summary.json")),
       (p.returncode, p.stderr[-200:]))
-# a snapshot time no dump is near (here: a DEM step 10 x too small puts every dump before it):
+# no snapshot time near any dump (here: a DEM step 10 x too small puts every dump before it):
 # refused, naming the time, and the earlier report in --out kept (it used to take the last
-# dump for every time asked for, silently)
+# dump for every time asked for, silently); a time beyond a run's dumps beside others that
+# are near is left out with a note (a shorter run in a report of several)
 p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
-                    "--run", "dry", case, "--out", out, "--t-start", "0.5", "--dt", "1e-7", "--snapshots", "0.5", "0.55"],
+                    "--run", "dry", case, "--out", out, "--t-start", "0.5", "--dt", "1e-7", "--snapshots", "0.55"],
                    capture_output=True, text=True)
 check("report --snapshots 0.55 with no dump near it: refused (exit 2), naming the time; the earlier report kept",
       p.returncode == 2 and "no particle dump near t = 0.55 s" in p.stderr
@@ -193,6 +194,7 @@ check("report --snapshots 0.55 with no dump near it: refused (exit 2), naming th
 # 0.42 s: a snapshot at 0.42 s is drawn, one at 0.55 s (the dump of step 50,000 under the
 # options' old defaults) refused
 case2 = os.path.join(work, "with-inputs")
+shutil.rmtree(case2, ignore_errors=True)
 shutil.copytree(case, case2)
 json.dump({"demTimeStep": 2e-6, "settleTime": 0.4, "settleTimeStep": 1e-5}, open(os.path.join(case2, "inputs.json"), "w"))
 p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
@@ -206,5 +208,11 @@ p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post"
 check("... and 0.55 s refused (its dumps span 0.32-0.42 s, from the run's inputs.json)",
       p.returncode == 2 and "dumps span 0.32-0.42 s" in p.stderr and "the run's inputs.json" in p.stderr,
       (p.returncode, p.stderr[-300:]))
+p = subprocess.run([sys.executable, os.path.join(root, "tools", "cfddem", "post", "report.py"),
+                    "--run", "dry", case2, "--out", os.path.join(work, "report-inputs3"), "--snapshots", "0.42", "0.8"],
+                   capture_output=True, text=True)
+check("... and of 0.42 and 0.8 s, 0.8 left out with a note, the report written",
+      p.returncode == 0 and "t = 0.8 s, left out of its snapshots" in p.stderr
+      and os.path.exists(os.path.join(work, "report-inputs3", "snapshots-dry.png")), (p.returncode, p.stderr[-300:]))
 print("%d failed" % len(failures))
 sys.exit(1 if failures else 0)

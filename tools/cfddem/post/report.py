@@ -139,17 +139,26 @@ def main(argv=None):
         # the dumps' spacing: a requested time farther than that from every dump is refused
         # (a wrong DEM step or settling would otherwise pick the same far dump for every time)
         spacing = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
-        chosen = []
+        # a time no dump is near is left out of this run's snapshots (a shorter run in a
+        # report of several); when no time is near any dump, the clock is wrong: refused
+        chosen, left_out = [], []
         for t in a.snapshots:
             tt = min(steps, key=lambda x: abs(x - t))
             if abs(tt - t) > max(spacing, 1e-9):
-                src = ("the run's inputs.json" if os.path.exists(os.path.join(case, "inputs.json"))
-                       else "no inputs.json in the run folder: 1e-6 s, step 0 at t = 0 assumed")
-                print("report: %s: no particle dump near t = %g s: its dumps span %g-%g s at DEM step %g s, "
-                      "step %d at t = %g s (--dt, --step0, --t-start where given, else %s)"
-                      % (label, t, times[0], times[-1], dt, step0, t_start, src), file=sys.stderr)
+                left_out.append(t)
+            else:
+                chosen.append((steps[tt], "t = %.2f s" % tt))
+        if left_out:
+            src = ("the run's inputs.json" if os.path.exists(os.path.join(case, "inputs.json"))
+                   else "no inputs.json in the run folder: 1e-6 s, step 0 at t = 0 assumed")
+            where = ("its dumps span %g-%g s at DEM step %g s, step %d at t = %g s (--dt, --step0, --t-start "
+                     "where given, else %s)" % (times[0], times[-1], dt, step0, t_start, src))
+            if not chosen:
+                print("report: %s: no particle dump near t = %s s: %s"
+                      % (label, ", ".join("%g" % t for t in left_out), where), file=sys.stderr)
                 return 2
-            chosen.append((steps[tt], "t = %.2f s" % tt))
+            print("report: %s: no particle dump near t = %s s, left out of its snapshots: %s"
+                  % (label, ", ".join("%g" % t for t in left_out), where), file=sys.stderr)
         snapshots.append((label, chosen))
     os.makedirs(a.out, exist_ok=True)
     clear_earlier_report(a.out)
