@@ -40,6 +40,7 @@ run's dumps up to T1). Each copy runs serially; two at a time (--jobs).
 import argparse
 import concurrent.futures
 import filecmp
+import functools
 import glob
 import json
 import math
@@ -70,9 +71,25 @@ def edit(path, pattern, replacement, count):
     open(path, "w").write(s)
 
 
+@functools.lru_cache(maxsize=None)
+def run_inputs(run):
+    """the run's inputs.json (read once: every window of a series asks for it)"""
+    with open(os.path.join(run, "inputs.json")) as f:
+        return json.load(f)
+
+
+@functools.lru_cache(maxsize=None)
+def recorded(work, rho_g, col):
+    """what the copy recorded: the forces' averages (step, walls x0 x1 y0 y1 z0, gas), the
+    momentum by step, the pressure drop samples (read once for all windows of a series)"""
+    f = np.loadtxt(os.path.join(work, "DEM", "post", "forces.txt"), ndmin=2)
+    pz = {int(a): b for a, b in np.loadtxt(os.path.join(work, "DEM", "post", "momentum.txt"), ndmin=2)}
+    return f, pz, monitor.read_pressure_drop(work, rho_g, col)
+
+
 def dem_step(run, t):
     """the DEM step at t s of gas of a run (the coupled run starts where the settling ended)"""
-    inp = json.load(open(os.path.join(run, "inputs.json")))
+    inp = run_inputs(run)
     return round(inp["settleTime"] / inp["settleTimeStep"]) + round(t / inp["demTimeStep"])
 
 
@@ -132,7 +149,7 @@ def same_checkpoints(run, work, t0, t1):
 
 def copy_run(run, work, t0, t1):
     """the run folder at its checkpoint t0, with the forces recorded, ending at t1"""
-    inp = json.load(open(os.path.join(run, "inputs.json")))
+    inp = run_inputs(run)
     for t in (t0, t1):
         if (dem_step(run, t) - dem_step(run, 0)) % round(inp["dumpSteps"]):
             fail(f"--from/--to {t:g}: not a particle dump's time of {run} (every {inp['dumpSteps']} DEM steps)")
@@ -192,7 +209,7 @@ def run_copy(work):
 
 
 def balance(label, run, work, t0, t1):
-    inp = json.load(open(os.path.join(run, "inputs.json")))
+    inp = run_inputs(run)
     N, d, rho_p = inp["nParticles"], inp["particleDiameter"], inp["particleDensity"]
     Lx, Ly, Lz = (float(v) for v in str(inp["bedSize"]).split())
     dt = inp["demTimeStep"]
@@ -206,17 +223,16 @@ def balance(label, run, work, t0, t1):
     for f in ("forces.txt", "momentum.txt"):
         if not os.path.isfile(os.path.join(work, "DEM", "post", f)):
             fail(f"{work}: no DEM/post/{f}: the recorded copy did not run (leave out --reuse to run it)")
-    f = np.loadtxt(os.path.join(work, "DEM", "post", "forces.txt"), ndmin=2)
+    f, pz, dp_all = recorded(work, rho_g, col)
     rows = (f[:, 0] > s0) & (f[:, 0] <= s1)
     every = round(inp["dumpSteps"])
     if rows.sum() * every != s1 - s0:
         fail(f"{work}: forces.txt holds {rows.sum()} averages of {every} steps in ({s0}, {s1}]")
     F = f[rows, 1:].mean(axis=0)          # the walls x0 x1 y0 y1 z0, the gas
-    pz = {int(a): b for a, b in np.loadtxt(os.path.join(work, "DEM", "post", "momentum.txt"), ndmin=2)}
     if s0 not in pz or s1 not in pz:
         fail(f"{work}: momentum.txt has no row at step {s0} or {s1}")
     inertia = (pz[s1] - pz[s0]) / (t1 - t0)
-    dp = [p for t, p in monitor.read_pressure_drop(work, rho_g, col) if t0 + 1e-9 < t <= t1 + 1e-9]
+    dp = [p for t, p in dp_all if t0 + 1e-9 < t <= t1 + 1e-9]
     cfd_steps = round((t1 - t0) / (dt * inp["couplingInterval"]))
     if len(dp) != cfd_steps:
         fail(f"{work}: {len(dp)} inlet pressure samples in ({t0:g}, {t1:g}], {cfd_steps} expected")
@@ -314,7 +330,7 @@ def main(argv=None):
 
 def interval_series(label, run, work, t0, t1):
     """balance() over each dump interval of (t0, t1]"""
-    inp = json.load(open(os.path.join(run, "inputs.json")))
+    inp = run_inputs(run)
     dti = inp["dumpSteps"] * inp["demTimeStep"]
     n = round((t1 - t0) / dti)
     return [balance(label, run, work, round(t0 + k * dti, 9), round(t0 + (k + 1) * dti, 9)) for k in range(n)]
