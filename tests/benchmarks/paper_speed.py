@@ -33,6 +33,13 @@ before the speed work in the same invocation, on the same developed bed.
    base is), serial and np 2 at the chosen setting, interleaved rounds, each build on its
    own run folder of the same restart; the last round's output files compared byte for
    byte (paper-against-COMMIT.json, .png).
+9. --developed-beds RUN@T ...: the beds of finished runs of the paper's cases (a run folder
+   and its checkpoint T s of gas), each from its run's own LIGGGHTS restart with its contact
+   and bridge histories, at the run's liquid content and bridge reading, serial and np 2, in
+   the same rounds as the headline's dry bed and its wet bed (phi 1e-3 switched on on its
+   particles as the window starts); the touching pairs counted in each serial run's dump
+   (paper-developed-beds.json, .png). A run of another setting than the chosen one is refused.
+10. --levers --bed RUN@T: the levers on such a bed instead of the headline's.
 
 Writes tests/benchmarks/results/paper-speed.json, paper-speed.png and paper-speed.log (what
 it printed: every round's times); with --levers paper-levers.json (or --levers-file), its
@@ -41,6 +48,7 @@ figure (each lever's ratio to the case) and its log.
 """
 import argparse
 import filecmp
+import glob
 import json
 import os
 import re
@@ -105,9 +113,13 @@ class Setting:
     """a DEM dt, couplingInterval, normal stiffness [N/m] (None: the case's), variant, ranks,
     decomposition, CFD cells (None: the case's)"""
 
-    def __init__(self, name, dt, ci, kn=None, variant="dry", np=2, decomposition=(2, 1, 1), cells=None):
+    def __init__(self, name, dt, ci, kn=None, variant="dry", np=2, decomposition=(2, 1, 1), cells=None,
+                 liquid=None, convention=None, restart=None):
         self.name, self.dt, self.ci, self.kn, self.variant = name, dt, ci, kn, variant
         self.np, self.decomposition, self.cells = np, decomposition, cells
+        # a wet bed's liquidContent ("1e-5 1e-5") and bridgeConvention (None: the case's), and
+        # its own LIGGGHTS restart (None: the study's shared bed of particles alone)
+        self.liquid, self.convention, self.restart = liquid, convention, restart
 
     def window(self):
         """the measured simulated time: >= 3000 DEM steps and >= 20 CFD steps"""
@@ -130,6 +142,11 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
     set_entry(cp, "settleTime", "1e-4")
     if s.cells:
         set_entry(cp, "cells", "(%d %d %d)" % s.cells)
+    if s.liquid:
+        set_entry(cp, "liquidContent", "(%s)" % s.liquid)
+    if s.convention:
+        set_entry(cp, "bridgeConvention", s.convention)
+    restart = s.restart or restart
     for k in ("dumpInterval", "vtkInterval"):
         set_entry(cp, k, "%.6g" % tgas)
     sh(f"BED_SETTLED_ROOT={work}/settled ./Allrun --prepare --dt {s.dt:g} --ci {s.ci}", case, src_root, build,
@@ -147,18 +164,25 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
             if n == 0:
                 text += "variable %-17s index %s\n" % (var, val)
     open(par, "w").write(text)
+    decomposition = s.decomposition
     if edit_dem:
-        # a lever: a function of DEM/in.fluidize's text, or (file in the run folder, function)
-        file, fun = edit_dem if isinstance(edit_dem, tuple) else ("DEM/in.fluidize", edit_dem)
-        p = os.path.join(run, file)
-        edited = fun(open(p).read())
-        if edited == open(p).read():
-            raise SystemExit(f"paper_speed: the lever changed nothing in {p}")
-        open(p, "w").write(edited)
+        # a lever: a function of DEM/in.fluidize's text, or (file in the run folder, function),
+        # or a list of those; ("decomposition", (nx, ny, nz)) sets the gas's cut at np > 1
+        edits = edit_dem if isinstance(edit_dem, list) else [edit_dem]
+        for edit in edits:
+            if isinstance(edit, tuple) and edit[0] == "decomposition":
+                decomposition = edit[1]
+                continue
+            file, fun = edit if isinstance(edit, tuple) else ("DEM/in.fluidize", edit)
+            p = os.path.join(run, file)
+            edited = fun(open(p).read())
+            if edited == open(p).read():
+                raise SystemExit(f"paper_speed: the lever changed nothing in {p}")
+            open(p, "w").write(edited)
     if s.np > 1:
         dp = os.path.join(run, "system", "decomposeParDict")
         set_entry(dp, "numberOfSubdomains", str(s.np))
-        set_entry(dp, "n", "(%d %d %d)" % s.decomposition)
+        set_entry(dp, "n", "(%d %d %d)" % decomposition)
         sh("decomposePar -force", run, src_root, build, os.path.join(run, "log.decomposePar"))
     return run
 
@@ -496,6 +520,13 @@ LEVERS = {
     # halo swaps and the waits at them (paper-gas-profile-half-cells.json)
     "commsType blocking": _optimisation_switch("commsType", "blocking"),
     "commsType scheduled": _optimisation_switch("commsType", "scheduled"),
+    # np 2 cut across the bed's depth (y, 8 mm) instead of its width (x, 64 mm), the particles'
+    # ranks (LIGGGHTS' processors) and the gas's (decomposeParDict) alike: a bubbling bed's mass
+    # swings between its left and right halves (the dry bed at 2 s of gas: 13,364 against
+    # 11,636 particles, 4,925 against 1,725 touching pairs), not between its front and back; the
+    # price is a cut of 64 mm instead of 8 mm, with 8 x the ghost particles and halo faces
+    "cut in depth (1 2 1)": [lambda t: re.sub(r"(?m)^processors\s+\* 1 1 map xyz$", "processors      1 * 1 map xyz", t),
+                             ("decomposition", (1, 2, 1))],
     # PISO's pressure corrections per CFD step (the case: 2): one drops the first pressure
     # solve (relTol 0.01) and its fluxes and U, but its single solve to the final tolerance
     # takes as many V-cycles as the two (paper-levers-np2-piso.json); the accuracy it costs
@@ -869,6 +900,148 @@ def wet_split_study(work, build, restart, repeats):
     }
 
 
+def developed_run_bed(spec, option="--developed-beds"):
+    """a developed bed of a finished run, given as RUN@T (a run folder of the paper's dry or wet
+    case, T its checkpoint in s of gas): (label, Setting fields, its LIGGGHTS restart, the run's
+    inputs). The restart is the run's own, with its contact and bridge histories: the wet bed's
+    bridges and agglomerates as the run had them, not particles that must find each other again"""
+    run, sep, t = spec.rpartition("@")
+    if not sep or not run:
+        raise SystemExit(f"paper_speed: {option} {spec}: give RUN@T (a run folder and its checkpoint)")
+    run = os.path.abspath(run)
+    inputs = os.path.join(run, "inputs.json")
+    try:
+        inp = json.load(open(inputs))
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"paper_speed: {option} {spec}: cannot read {inputs} ({e}): not a run folder of the "
+                         "paper's cases")
+    folder = [d for d in time_folders(run) if abs(float(d) - float(t)) < 1e-9] if re.fullmatch(r"[0-9.eE+-]+", t) else []
+    restart = os.path.join(run, folder[0], "liggghts.restart") if folder else None
+    if not restart or not os.path.exists(restart):
+        raise SystemExit(f"paper_speed: {option} {spec}: no checkpoint {t} with a liggghts.restart in {run} "
+                         f"(its checkpoints: {' '.join(d for d in time_folders(run) if d != '0')})")
+    variant = inp.get("variant")
+    if variant not in ("dry", "wet"):
+        raise SystemExit(f"paper_speed: {option} {spec}: {inputs}: variant {variant!r}, not dry or wet")
+    # the study runs the run's particles with the shipped case's gas and DEM scripts at the
+    # chosen setting: a run of another setting or another bed is refused, not measured as one
+    case = read_dict(os.path.join(ROOT, "cases", "fluidized-bed-" + variant, "caseParameters"))
+    want = {"demTimeStep": [CHOSEN["dt"]], "couplingInterval": [CHOSEN["ci"]], "normalStiffness": [CHOSEN["kn"]]}
+    for key in ("nParticles", "particleDiameter", "particleDensity", "bedSize", "cells", "gasVelocity"):
+        want[key] = numbers(case[key].value)
+    for key, value in want.items():
+        try:
+            got = [float(x) for x in str(inp[key]).split()]
+        except (KeyError, ValueError):
+            raise SystemExit(f"paper_speed: {option} {spec}: {inputs}: no number for {key} ({inp.get(key)!r})")
+        if len(got) != len(value) or any(abs(g - w) > 1e-9 * abs(w) for g, w in zip(got, value)):
+            raise SystemExit(f"paper_speed: {option} {spec}: {inputs}: {key} {inp[key]}, the study's is "
+                             + " ".join("%g" % w for w in value))
+    fields = {"variant": variant, "restart": restart}
+    label = "dry"
+    if variant == "wet":
+        fields.update(liquid=inp["liquidContent"], convention=inp["bridgeConvention"])
+        label = "phi " + inp["liquidContent"].split()[0] + " " + inp["bridgeConvention"]
+    return f"{label}, {float(t):g} s of gas", fields, restart, inp
+
+
+def touching_pairs(dump):
+    """the pairs of particles whose spheres overlap in a LIGGGHTS dump (id type x y z ... radius)"""
+    import numpy
+    from scipy.spatial import cKDTree
+    with open(dump) as f:
+        lines = f.readlines()
+    head = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[head].split()[2:]
+    a = numpy.loadtxt(lines[head + 1:], ndmin=2)
+    x, r = a[:, [cols.index(c) for c in ("x", "y", "z")]], a[:, cols.index("radius")]
+    pairs = cKDTree(x).query_pairs(2 * r.max(), output_type="ndarray")
+    gap = numpy.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1) - r[pairs[:, 0]] - r[pairs[:, 1]]
+    return int((gap < 0).sum())
+
+
+def developed_beds_study(work, build, restart, repeats, specs):
+    """the cost of the paper's developed beds as their runs had them (wet beds with their
+    bridges and agglomerates, from the runs' own checkpoints), each over the headline's dry
+    bed (the particles of 0.3 s of gas), serial and np 2, best of `repeats` by wall time,
+    every round in the same order; the touching pairs counted in each run's dumps"""
+    # the headline's two beds: the dry particles of 0.3 s of gas, dry and with the wet case's
+    # bridges (phi 1e-3) switched on at the window's start (they form while it is measured)
+    beds = {"dry, 0.3 s of gas (the headline's bed)": ({}, restart, None),
+            "phi 1e-3 on those particles (the headline's wet bed)": ({"variant": "wet"}, restart, None)}
+    for spec in specs:
+        label, fields, rst, inp = developed_run_bed(spec)
+        if label in beds:
+            raise SystemExit(f"paper_speed: --developed-beds: {label} given twice")
+        beds[label] = (fields, rst, spec)
+    meas, names = {}, {}
+    for i, (label, (fields, _, _)) in enumerate(beds.items()):
+        for np_ in (1, 2):
+            name = f"bed{i}_np{np_}"
+            meas[name] = Setting(name, np=np_, **dict(CHOSEN, **fields))
+            names[name] = (label, np_)
+    best = speed_study(work, {"beds": (ROOT, build)}, restart, repeats, meas)["beds"]
+    base = {1: best["bed0_np1"]["wall_s_per_simulated_s"], 2: best["bed0_np2"]["wall_s_per_simulated_s"]}
+    out = {}
+    for name, (label, np_) in names.items():
+        e = out.setdefault(label, {"from": beds[label][2] or "the headline's developed bed (its particles alone)"})
+        w = best[name]["wall_s_per_simulated_s"]
+        ph = best[name]["phases"]
+        e["serial" if np_ == 1 else "np2"] = {"wall_s_per_simulated_s": w, "repeats": best[name]["repeats"],
+                                               "over_headline_dry": w / base[np_], "phases": ph}
+        if np_ == 1:
+            # the last round's dumps of the serial run: the pairs in contact over the window
+            post = os.path.join(work, f"beds-{name}", "case", "run")
+            dumps = sorted(glob.glob(os.path.join(post, "*", "DEM", "post", "dump*.liggghts")))
+            counts = [touching_pairs(d) for d in dumps]
+            e["touching_pairs"] = {"dumps": [os.path.basename(d) for d in dumps], "counts": counts,
+                                   "mean": statistics.mean(counts) if counts else None}
+    for label, e in out.items():
+        log(f"{label:40s} serial {e['serial']['wall_s_per_simulated_s']:7.1f} s/s ({e['serial']['over_headline_dry']:.2f}), "
+            f"np 2 {e['np2']['wall_s_per_simulated_s']:7.1f} s/s ({e['np2']['over_headline_dry']:.2f}), "
+            f"touching pairs {e['touching_pairs']['mean']}")
+    return {"what": "the paper's developed beds as their runs had them (each run's own LIGGGHTS checkpoint, "
+                    "with its contact and bridge histories), at the chosen setting, serial and np 2, each over the "
+                    "headline's dry bed (the particles of 0.3 s of gas) in the same rounds; best of repeats by wall "
+                    "time; touching pairs: spheres that overlap, counted in the serial run's particle dumps of the "
+                    "last round",
+            "setting": CHOSEN, "repeats": repeats, "window_s": Setting("w", **CHOSEN).window(), "beds": out}
+
+
+def plot_developed_beds(doc, path):
+    """each bed's cost over the headline's dry bed, serial and np 2, beside its touching pairs"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    labels = list(doc["beds"])
+
+    def short(b):
+        """a tick label: the bed without its parenthesis, one line per part"""
+        return re.sub(r" \(the headline's (.*)\)", r"\n(headline's \1)", b).replace(", ", "\n").replace(" no-overlap", "")
+    ticks = [short(b) for b in labels]
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.8), dpi=120, gridspec_kw={"width_ratios": [3, 2]})
+    for i, key in enumerate(("serial", "np2")):
+        ax.bar([x + 0.4 * i for x in range(len(labels))], [doc["beds"][b][key]["over_headline_dry"] for b in labels],
+               width=0.38, label="serial" if key == "serial" else "np 2")
+    ax.axhline(1.0, color="k", lw=0.6)
+    ax.axhline(1.25, color="r", ls="--", lw=0.8, label="target wet / dry 1.25")
+    ax.set_xticks([x + 0.2 for x in range(len(labels))])
+    ax.set_xticklabels(ticks, fontsize=7, rotation=35, ha="right")
+    ax.set_ylabel("wall time per simulated s / the headline's dry bed's")
+    top = max(doc["beds"][b][k]["over_headline_dry"] for b in labels for k in ("serial", "np2"))
+    ax.set_ylim(0, 1.3 * top)
+    ax.legend(fontsize=8, loc="upper left", ncol=3)
+    pairs = [doc["beds"][b]["touching_pairs"]["mean"] or 0 for b in labels]
+    bx.bar(range(len(labels)), pairs, color="tab:gray")
+    bx.set_xticks(range(len(labels)))
+    bx.set_xticklabels(ticks, fontsize=7, rotation=35, ha="right")
+    bx.set_ylabel("touching pairs in the window")
+    fig.suptitle("the paper's developed beds as their runs had them, chosen setting, best of %d" % doc["repeats"],
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+
+
 def plot_wet_split(doc, path):
     """per phase: the wet bed's cost over the dry one's, serial and at np 2"""
     import matplotlib
@@ -933,6 +1106,10 @@ def main():
                     help="serial alone, two serial runs at once and np 2 (paper-contention.json)")
     ap.add_argument("--wet-split", action="store_true",
                     help="dry and wet, serial and np 2: the wet/dry ratio's work and parallel parts (paper-wet-split.json)")
+    ap.add_argument("--developed-beds", nargs="+", metavar="RUN@T", default=None,
+                    help="the developed beds of finished runs (a run folder of the paper's dry or wet case at its "
+                    "checkpoint T s), each with its own histories, serial and np 2 against the headline's dry bed "
+                    "(paper-developed-beds.json)")
     ap.add_argument("--gas-profile", action="store_true",
                     help="the dry bed serial and np 2 with OpenFOAM's profiling: each part of the step (paper-gas-profile.json)")
     ap.add_argument("--half-cells", action="store_true",
@@ -947,6 +1124,10 @@ def main():
                     help="levers: the result file's name (.json; its figure: the same name, .png)")
     ap.add_argument("--variant", default="dry", choices=("dry", "wet"),
                     help="levers: the paper's dry bed or its wet one (phi 1e-3, bridges live) on the same particles")
+    ap.add_argument("--bed", default=None, metavar="RUN@T",
+                    help="levers: on the developed bed of a finished run (a run folder of the paper's dry or wet "
+                    "case at its checkpoint T s, with its own histories) instead of the headline's; its variant "
+                    "is the run's")
     ap.add_argument("--out", default=os.path.join(ROOT, "tests/benchmarks/results"))
     ap.add_argument("--plot", nargs="+", metavar="FILE.json", default=None,
                     help="only redraw the figure (FILE.png) of result files this script wrote; runs nothing")
@@ -971,6 +1152,17 @@ def main():
         unknown = [x for x in a.only.split(",") if x and x not in LEVERS]
         if unknown:
             raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
+    if a.developed_beds:
+        for spec in a.developed_beds:
+            developed_run_bed(spec)
+    bed = None
+    if a.bed:
+        if not a.levers:
+            raise SystemExit("paper_speed: --bed goes with --levers (for several beds' costs: --developed-beds)")
+        label, fields, _, _ = bed = developed_run_bed(a.bed, "--bed")
+        if "--variant" in sys.argv and a.variant != fields["variant"]:
+            raise SystemExit(f"paper_speed: --bed {a.bed} is a {fields['variant']} run, not --variant {a.variant}")
+        a.variant = fields["variant"]
     build = os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build"))
     work = os.path.join(build, "paper-speed")
     os.makedirs(work, exist_ok=True)
@@ -991,9 +1183,9 @@ def main():
                                 "made": time.strftime("%Y-%m-%d %H:%M", time.localtime(os.path.getmtime(restart)))}
         path = os.path.join(a.out, name + ".json")
         json.dump(doc, open(path, "w"), indent=1)
-        log("wrote " + path)
+        log("wrote " + os.path.relpath(path, ROOT))
         plotter(doc, os.path.join(a.out, name + ".png"))
-        log("wrote " + os.path.join(a.out, name + ".png") + " and this log, " + name + ".log")
+        log("wrote " + os.path.relpath(os.path.join(a.out, name + ".png"), ROOT) + " and this log, " + name + ".log")
         open(os.path.join(a.out, name + ".log"), "w").write("\n".join(LOG) + "\n")
 
     if a.against:
@@ -1026,6 +1218,10 @@ def main():
             f"dry {doc['np2_efficiency_dry']:.2f}, wet {doc['np2_efficiency_wet']:.2f}")
         write(doc, "paper-wet-split", plot_wet_split)
         return 0
+    if a.developed_beds:
+        doc = developed_beds_study(work, build, restart, a.repeats, a.developed_beds)
+        write(doc, "paper-developed-beds", plot_developed_beds)
+        return 0
     if a.levers:
         only = [x for x in a.only.split(",") if x]
         if a.variant == "wet":
@@ -1040,11 +1236,14 @@ def main():
                 raise SystemExit(f"paper_speed: the levers {wet_only} edit the wet contact file, which the dry "
                                  "bed does not read; add --variant wet")
             only = [n for n in (only or LEVERS) if n not in WET_ONLY]
-        s = Setting("chosen", np=a.np, variant=a.variant, **CHOSEN)
+        s = Setting("chosen", np=a.np, **dict(CHOSEN, **(bed[1] if bed else {"variant": a.variant})))
         res = lever_study(work, build, restart, s, a.repeats, only)
         doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
                        "scripts in the same round; best of repeats (serial by CPU time, parallel by wall time)",
                "setting": CHOSEN, "variant": a.variant, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
+        if bed:
+            doc["what"] = doc["what"].replace(f"{a.variant} bed", f"{a.variant} bed ({bed[0]})", 1)
+            doc["bed"] = {"label": bed[0], "from": a.bed, "restart": os.path.relpath(bed[2], ROOT)}
         name = a.levers_file[:-len(".json")] if a.levers_file.endswith(".json") else a.levers_file
         write(doc, name, plot_levers)
         return 0
@@ -1157,8 +1356,9 @@ def plot_levers(doc, path):
                   % ("CPU" if serial else "wall"), fontsize=8)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     case = res["case"]
+    bed = doc.get("variant", "dry") + (" (%s)" % doc["bed"]["label"] if "bed" in doc else "")
     ax.set_title("levers on the paper's developed %s bed, np %s, best of %s; the case: %.0f %s s per simulated s"
-                 % (doc.get("variant", "dry"), doc.get("np", 1), doc.get("repeats", "?"),
+                 % (bed, doc.get("np", 1), doc.get("repeats", "?"),
                     case[key + "_s_per_simulated_s"], key), fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
@@ -1213,6 +1413,8 @@ def redraw(files):
             plotter = plot_contention
         elif "wet_over_dry_serial" in doc:
             plotter = plot_wet_split
+        elif "beds" in doc:
+            plotter = plot_developed_beds
         elif "gas_profile" in doc:
             plotter = plot_gas_profile
         elif "against_commit" in doc:
