@@ -55,7 +55,9 @@ import numpy as np
 
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+from cfddem.case.foamdict import DictError, read as read_dict  # noqa: E402
 from cfddem.post import monitor  # noqa: E402
+from cfddem.post.dumps import gas_start_step  # noqa: E402
 
 WALLS = ["x0", "x1", "y0", "y1", "z0"]
 
@@ -90,7 +92,7 @@ def recorded(work, rho_g, col):
 def dem_step(run, t):
     """the DEM step at t s of gas of a run (the coupled run starts where the settling ended)"""
     inp = run_inputs(run)
-    return round(inp["settleTime"] / inp["settleTimeStep"]) + round(t / inp["demTimeStep"])
+    return gas_start_step(inp) + round(t / inp["demTimeStep"])
 
 
 def dump_name(step):
@@ -208,6 +210,23 @@ def run_copy(work):
     return time.time() - t
 
 
+def gas_density(case):
+    """the gas density [kg/m3] of a case: constant/transportProperties' rho, plain or with
+    its dimensions ('rho [1 -3 0 0 0 0 0] 1.205;'), read by the project's dictionary reader"""
+    path = os.path.join(case, "constant", "transportProperties")
+    try:
+        entry = read_dict(path).get("rho")
+    except (OSError, DictError) as e:
+        fail(f"{path}: cannot read it ({e})")
+    try:
+        rho = float(entry.value[-1]) if entry is not None else None
+    except (ValueError, IndexError):
+        rho = None
+    if rho is None or not rho > 0 or not math.isfinite(rho):
+        fail(f"{path}: entry 'rho': {entry.value if entry is not None else 'missing'}, not a positive gas density [kg/m3]")
+    return rho
+
+
 def balance(label, run, work, t0, t1):
     inp = run_inputs(run)
     N, d, rho_p = inp["nParticles"], inp["particleDiameter"], inp["particleDensity"]
@@ -217,8 +236,7 @@ def balance(label, run, work, t0, t1):
     A = Lx * Ly
     W = N * rho_p * math.pi / 6 * d ** 3 * monitor.gravity(work)
     col = Lz - N * math.pi / 6 * d ** 3 / A
-    tp = open(os.path.join(work, "constant", "transportProperties")).read()
-    rho_g = float(re.search(r"(?m)^rho\s+([0-9.eE+-]+)", tp).group(1))
+    rho_g = gas_density(work)
 
     for f in ("forces.txt", "momentum.txt"):
         if not os.path.isfile(os.path.join(work, "DEM", "post", f)):

@@ -5,6 +5,13 @@ import re
 import numpy as np
 
 
+def gas_start_step(inputs):
+    """the DEM step at which a run's gas starts (its gas clock's t = 0), from the run's
+    inputs.json (written by the case's Allrun): the settling's steps, settleTime /
+    settleTimeStep (the settling may run at another step than the coupled run)"""
+    return round(float(inputs["settleTime"]) / float(inputs.get("settleTimeStep", inputs["demTimeStep"])))
+
+
 class TruncatedDump(ValueError):
     """The file ends inside a snapshot (still being written, or the run was killed)."""
     def __init__(self, path, complete):

@@ -18,7 +18,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # tools/
 from cfddem.post import plots                         # noqa: E402
-from cfddem.post.dumps import read_dump, dump_files   # noqa: E402
+from cfddem.post.dumps import read_dump, dump_files, gas_start_step   # noqa: E402
 from cfddem.post import agglomerates as agg            # noqa: E402
 
 
@@ -85,7 +85,7 @@ def dump_clock(case, a):
     if a.step0 is not None:
         step0 = a.step0
     elif "settleTime" in inputs:
-        step0 = round(float(inputs["settleTime"]) / float(inputs.get("settleTimeStep", dt)))
+        step0 = gas_start_step(dict(inputs, demTimeStep=dt))
     else:
         step0 = 0
     return dt, t_start, step0
