@@ -37,8 +37,9 @@ before the speed work in the same invocation, on the same developed bed.
    and its checkpoint T s of gas), each from its run's own LIGGGHTS restart with its contact
    and bridge histories, at the run's liquid content and bridge reading, serial and np 2, in
    the same rounds as the headline's dry bed and its wet bed (phi 1e-3 switched on on its
-   particles as the window starts); the touching pairs counted in each serial run's dump
-   (paper-developed-beds.json, .png). A run of another setting than the chosen one is refused.
+   particles as the window starts); the touching pairs counted by LIGGGHTS (compute
+   contact/atom) over the window of one more, untimed serial run of each bed
+   (paper-developed-beds.json, .png). A run of another setting or bed is refused.
 10. --levers --bed RUN@T: the levers on such a bed instead of the headline's.
 
 Writes tests/benchmarks/results/paper-speed.json, paper-speed.png and paper-speed.log (what
@@ -128,7 +129,8 @@ class Setting:
 
 def prepare(src_root, build, work, name, s, restart, edit_dem=None):
     """a run folder of setting s made by the case scripts of src_root, with the particles of
-    `restart`; edit_dem(text) -> text changes its DEM/in.fluidize (a lever)"""
+    `restart` (or s.restart); edit_dem changes it (a lever): a function text -> text of its
+    DEM/in.fluidize, a (file, function) pair, or a list of those and ("decomposition", n)"""
     case = os.path.join(work, name, "case")
     shutil.rmtree(os.path.join(work, name), ignore_errors=True)
     shutil.copytree(os.path.join(src_root, "cases", "fluidized-bed-" + s.variant), case,
@@ -171,6 +173,8 @@ def prepare(src_root, build, work, name, s, restart, edit_dem=None):
         edits = edit_dem if isinstance(edit_dem, list) else [edit_dem]
         for edit in edits:
             if isinstance(edit, tuple) and edit[0] == "decomposition":
+                if s.np == 1:
+                    raise SystemExit("paper_speed: a lever of the ranks' cut measures nothing serially: add --np 2")
                 decomposition = edit[1]
                 continue
             file, fun = edit if isinstance(edit, tuple) else ("DEM/in.fluidize", edit)
@@ -539,6 +543,7 @@ LEVERS = {
     "bins of the cut-off": ("DEM/contact-wet.liggghts",
                             lambda t: re.sub(r"(?m)^(variable\s+neighbourBins\s+index)\s+half$", r"\1 cutoff", t)),
 }
+NP2_ONLY = ("cut in depth (1 2 1)",)    # levers of the ranks' cut, which a serial run does not have
 WET_ONLY = ("no bridge partners", "bins of the cut-off")   # levers of the wet contact file, which a dry run does not read
 # levers of a line the wet contact file overrides (the neighbour skin, the bins): on the wet bed
 # they would change nothing it runs
@@ -915,7 +920,11 @@ def developed_run_bed(spec, option="--developed-beds"):
     except (OSError, ValueError) as e:
         raise SystemExit(f"paper_speed: {option} {spec}: cannot read {inputs} ({e}): not a run folder of the "
                          "paper's cases")
-    folder = [d for d in time_folders(run) if abs(float(d) - float(t)) < 1e-9] if re.fullmatch(r"[0-9.eE+-]+", t) else []
+    try:
+        tnum = float(t)
+    except ValueError:
+        tnum = None
+    folder = [d for d in time_folders(run) if abs(float(d) - tnum) < 1e-9] if tnum is not None else []
     restart = os.path.join(run, folder[0], "liggghts.restart") if folder else None
     if not restart or not os.path.exists(restart):
         raise SystemExit(f"paper_speed: {option} {spec}: no checkpoint {t} with a liggghts.restart in {run} "
@@ -928,6 +937,8 @@ def developed_run_bed(spec, option="--developed-beds"):
     case = read_dict(os.path.join(ROOT, "cases", "fluidized-bed-" + variant, "caseParameters"))
     want = {"demTimeStep": [CHOSEN["dt"]], "couplingInterval": [CHOSEN["ci"]], "normalStiffness": [CHOSEN["kn"]]}
     for key in ("nParticles", "particleDiameter", "particleDensity", "bedSize", "cells", "gasVelocity"):
+        if key not in case:
+            raise SystemExit(f"paper_speed: {option} {spec}: the shipped case's caseParameters has no {key}")
         want[key] = numbers(case[key].value)
     for key, value in want.items():
         try:
@@ -940,39 +951,64 @@ def developed_run_bed(spec, option="--developed-beds"):
     fields = {"variant": variant, "restart": restart}
     label = "dry"
     if variant == "wet":
+        if not inp.get("liquidContent") or not inp.get("bridgeConvention"):
+            raise SystemExit(f"paper_speed: {option} {spec}: {inputs}: no liquidContent or bridgeConvention (a run "
+                             "folder of an older Allrun?)")
         fields.update(liquid=inp["liquidContent"], convention=inp["bridgeConvention"])
-        label = "phi " + inp["liquidContent"].split()[0] + " " + inp["bridgeConvention"]
-    return f"{label}, {float(t):g} s of gas", fields, restart, inp
+        phis = inp["liquidContent"].split()
+        label = "phi " + (phis[0] if len(set(phis)) == 1 else "/".join(phis)) + " " + inp["bridgeConvention"]
+    return f"{label}, {tnum:g} s of gas", fields, restart, inp
 
 
-def touching_pairs(dump):
-    """the pairs of particles whose spheres overlap in a LIGGGHTS dump (id type x y z ... radius)"""
-    import numpy
-    from scipy.spatial import cKDTree
-    with open(dump) as f:
-        lines = f.readlines()
-    head = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[head].split()[2:]
-    a = numpy.loadtxt(lines[head + 1:], ndmin=2)
-    x, r = a[:, [cols.index(c) for c in ("x", "y", "z")]], a[:, cols.index("radius")]
-    pairs = cKDTree(x).query_pairs(2 * r.max(), output_type="ndarray")
-    gap = numpy.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1) - r[pairs[:, 0]] - r[pairs[:, 1]]
-    return int((gap < 0).sum())
+def touching_pairs(run, every=100):
+    """LIGGGHTS' own count of the touching pairs (compute contact/atom: spheres closer than their
+    radii's sum, in double precision, each pair counted by both its particles) every `every`
+    DEM steps over a run of the prepared serial folder `run`, untimed, with its thermo output
+    edited to print the count: {step: touching pairs}"""
+    p = os.path.join(run, "DEM", "in.fluidize")
+    text = open(p).read()
+    edited, n = re.subn(r"(?m)^thermo_style\s+custom step atoms c_ke cpu\nthermo\s+\$\{dumpEvery\}$",
+                        "compute         touching all contact/atom\n"
+                        "compute         touchingSum all reduce sum c_touching\n"
+                        f"thermo_style    custom step atoms c_ke cpu c_touchingSum\nthermo          {every}", text)
+    if n != 1:
+        raise SystemExit(f"paper_speed: {p}: no 'thermo_style custom step atoms c_ke cpu' and 'thermo ${{dumpEvery}}' "
+                         "lines to count the touching pairs with (the shipped scripts changed?)")
+    open(p, "w").write(edited)
+    try:
+        timed_run(run, 1, ROOT, os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")))
+    finally:
+        open(p, "w").write(text)
+    counts, columns = {}, None
+    for line in open(os.path.join(run, "log.liggghts")):
+        v = line.split()
+        if v and v[0] == "Step":
+            columns = v if v[-1].startswith("touching") else None   # LIGGGHTS cuts the name
+        elif columns and len(v) == len(columns) and v[0].isdigit():
+            counts[int(v[0])] = round(float(v[-1]) / 2)
+    if not counts:
+        raise SystemExit(f"paper_speed: {run}/log.liggghts: no touching-pair counts in its thermo output")
+    return counts
+
+
+def restart_digest(path):
+    """the md5 of a LIGGGHTS restart: which particles a measurement started from"""
+    import hashlib
+    with open(path, "rb") as f:
+        return hashlib.md5(f.read()).hexdigest()
 
 
 def developed_beds_study(work, build, restart, repeats, specs):
     """the cost of the paper's developed beds as their runs had them (wet beds with their
     bridges and agglomerates, from the runs' own checkpoints), each over the headline's dry
     bed (the particles of 0.3 s of gas), serial and np 2, best of `repeats` by wall time,
-    every round in the same order; the touching pairs counted in each run's dumps"""
+    every round in the same order; the touching pairs counted by LIGGGHTS in one more run"""
     # the headline's two beds: the dry particles of 0.3 s of gas, dry and with the wet case's
     # bridges (phi 1e-3) switched on at the window's start (they form while it is measured)
     beds = {"dry, 0.3 s of gas (the headline's bed)": ({}, restart, None),
             "phi 1e-3 on those particles (the headline's wet bed)": ({"variant": "wet"}, restart, None)}
     for spec in specs:
         label, fields, rst, inp = developed_run_bed(spec)
-        if label in beds:
-            raise SystemExit(f"paper_speed: --developed-beds: {label} given twice")
         beds[label] = (fields, rst, spec)
     meas, names = {}, {}
     for i, (label, (fields, _, _)) in enumerate(beds.items()):
@@ -987,24 +1023,33 @@ def developed_beds_study(work, build, restart, repeats, specs):
         e = out.setdefault(label, {"from": beds[label][2] or "the headline's developed bed (its particles alone)"})
         w = best[name]["wall_s_per_simulated_s"]
         ph = best[name]["phases"]
-        e["serial" if np_ == 1 else "np2"] = {"wall_s_per_simulated_s": w, "repeats": best[name]["repeats"],
+        e["serial" if np_ == 1 else "np2"] = {"wall_s_per_simulated_s": w, "rounds": best[name]["repeats"],
                                                "over_headline_dry": w / base[np_], "phases": ph}
-        if np_ == 1:
-            # the last round's dumps of the serial run: the pairs in contact over the window
-            post = os.path.join(work, f"beds-{name}", "case", "run")
-            dumps = sorted(glob.glob(os.path.join(post, "*", "DEM", "post", "dump*.liggghts")))
-            counts = [touching_pairs(d) for d in dumps]
-            e["touching_pairs"] = {"dumps": [os.path.basename(d) for d in dumps], "counts": counts,
-                                   "mean": statistics.mean(counts) if counts else None}
+    # the touching pairs over the window: one more, untimed serial run of each bed, with
+    # LIGGGHTS' own count every 100 DEM steps (the timed runs print no thermo between dumps)
+    for i, label in enumerate(beds):
+        run = glob.glob(os.path.join(work, f"beds-bed{i}_np1", "case", "run", "*"))[0]
+        counts = touching_pairs(run)
+        steps = sorted(counts)
+        window = [counts[k] for k in steps[1:]]     # the window's steps after the restart's own
+        out[label]["touching_pairs"] = {"samples": len(window), "first_step": steps[0], "last_step": steps[-1],
+                                        "mean": statistics.mean(window), "min": min(window), "max": max(window),
+                                        "at_start": counts[steps[0]]}
+        out[label]["restart"] = {"path": os.path.relpath(beds[label][1], ROOT) if beds[label][2] else
+                                 os.path.relpath(beds[label][1], build), "md5": restart_digest(beds[label][1]),
+                                 "first_dem_step": steps[0]}
+        log(f"{label}: touching pairs {out[label]['touching_pairs']['mean']:.0f} "
+            f"({min(window)}-{max(window)}) over steps {steps[0]}-{steps[-1]}")
     for label, e in out.items():
         log(f"{label:40s} serial {e['serial']['wall_s_per_simulated_s']:7.1f} s/s ({e['serial']['over_headline_dry']:.2f}), "
             f"np 2 {e['np2']['wall_s_per_simulated_s']:7.1f} s/s ({e['np2']['over_headline_dry']:.2f}), "
-            f"touching pairs {e['touching_pairs']['mean']}")
+            f"touching pairs {e['touching_pairs']['mean']:.0f}")
     return {"what": "the paper's developed beds as their runs had them (each run's own LIGGGHTS checkpoint, "
                     "with its contact and bridge histories), at the chosen setting, serial and np 2, each over the "
                     "headline's dry bed (the particles of 0.3 s of gas) in the same rounds; best of repeats by wall "
-                    "time; touching pairs: spheres that overlap, counted in the serial run's particle dumps of the "
-                    "last round",
+                    "time (each run's rounds in `rounds`); the gas of every run starts from the case's initial "
+                    "fields, WARMUP s before the window; touching pairs: LIGGGHTS' compute contact/atom, every "
+                    "100 DEM steps of one more, untimed serial run of each bed (mean, min, max over the window)",
             "setting": CHOSEN, "repeats": repeats, "window_s": Setting("w", **CHOSEN).window(), "beds": out}
 
 
@@ -1031,12 +1076,13 @@ def plot_developed_beds(doc, path):
     top = max(doc["beds"][b][k]["over_headline_dry"] for b in labels for k in ("serial", "np2"))
     ax.set_ylim(0, 1.3 * top)
     ax.legend(fontsize=8, loc="upper left", ncol=3)
-    pairs = [doc["beds"][b]["touching_pairs"]["mean"] or 0 for b in labels]
-    bx.bar(range(len(labels)), pairs, color="tab:gray")
+    tp = [doc["beds"][b]["touching_pairs"] for b in labels]
+    bx.bar(range(len(labels)), [t["mean"] for t in tp], color="tab:gray",
+           yerr=[[t["mean"] - t["min"] for t in tp], [t["max"] - t["mean"] for t in tp]], capsize=3)
     bx.set_xticks(range(len(labels)))
     bx.set_xticklabels(ticks, fontsize=7, rotation=35, ha="right")
-    bx.set_ylabel("touching pairs in the window")
-    fig.suptitle("the paper's developed beds as their runs had them, chosen setting, best of %d" % doc["repeats"],
+    bx.set_ylabel("touching pairs, mean over the window")
+    fig.suptitle("the paper's developed beds, each from its run's own checkpoint, chosen setting, best of %d" % doc["repeats"],
                  fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
@@ -1122,7 +1168,7 @@ def main():
     ap.add_argument("--np", type=int, default=1, help="levers: ranks (default %(default)s)")
     ap.add_argument("--levers-file", default="paper-levers.json",
                     help="levers: the result file's name (.json; its figure: the same name, .png)")
-    ap.add_argument("--variant", default="dry", choices=("dry", "wet"),
+    ap.add_argument("--variant", default=None, choices=("dry", "wet"),
                     help="levers: the paper's dry bed or its wet one (phi 1e-3, bridges live) on the same particles")
     ap.add_argument("--bed", default=None, metavar="RUN@T",
                     help="levers: on the developed bed of a finished run (a run folder of the paper's dry or wet "
@@ -1152,17 +1198,28 @@ def main():
         unknown = [x for x in a.only.split(",") if x and x not in LEVERS]
         if unknown:
             raise SystemExit(f"paper_speed: --only: unknown lever(s) {unknown}; known: {list(LEVERS)}")
+        serial = [x for x in a.only.split(",") if x in NP2_ONLY]
+        if serial and a.np == 1:
+            raise SystemExit(f"paper_speed: the levers {serial} cut the ranks, which a serial run does not have: add --np 2")
+    studies = [o for o, on in (("--against", a.against), ("--contention", a.contention), ("--gas-profile", a.gas_profile),
+                               ("--wet-split", a.wet_split), ("--developed-beds", a.developed_beds),
+                               ("--levers", a.levers)) if on]
+    if len(studies) > 1:
+        raise SystemExit(f"paper_speed: {' and '.join(studies)}: one study per invocation")
     if a.developed_beds:
-        for spec in a.developed_beds:
-            developed_run_bed(spec)
+        labels = [developed_run_bed(spec)[0] for spec in a.developed_beds]
+        twice = sorted({x for x in labels if labels.count(x) > 1})
+        if twice:
+            raise SystemExit(f"paper_speed: --developed-beds: the same bed given twice: {', '.join(twice)}")
     bed = None
     if a.bed:
         if not a.levers:
             raise SystemExit("paper_speed: --bed goes with --levers (for several beds' costs: --developed-beds)")
         label, fields, _, _ = bed = developed_run_bed(a.bed, "--bed")
-        if "--variant" in sys.argv and a.variant != fields["variant"]:
+        if a.variant is not None and a.variant != fields["variant"]:
             raise SystemExit(f"paper_speed: --bed {a.bed} is a {fields['variant']} run, not --variant {a.variant}")
         a.variant = fields["variant"]
+    a.variant = a.variant or "dry"
     build = os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build"))
     work = os.path.join(build, "paper-speed")
     os.makedirs(work, exist_ok=True)
@@ -1236,6 +1293,8 @@ def main():
                 raise SystemExit(f"paper_speed: the levers {wet_only} edit the wet contact file, which the dry "
                                  "bed does not read; add --variant wet")
             only = [n for n in (only or LEVERS) if n not in WET_ONLY]
+        if a.np == 1:
+            only = [n for n in only if n not in NP2_ONLY]
         s = Setting("chosen", np=a.np, **dict(CHOSEN, **(bed[1] if bed else {"variant": a.variant})))
         res = lever_study(work, build, restart, s, a.repeats, only)
         doc = {"what": f"levers on the paper's developed {a.variant} bed, np {a.np}, each against the case's own "
@@ -1243,7 +1302,8 @@ def main():
                "setting": CHOSEN, "variant": a.variant, "np": a.np, "window_s": s.window(), "repeats": a.repeats, "levers": res}
         if bed:
             doc["what"] = doc["what"].replace(f"{a.variant} bed", f"{a.variant} bed ({bed[0]})", 1)
-            doc["bed"] = {"label": bed[0], "from": a.bed, "restart": os.path.relpath(bed[2], ROOT)}
+            doc["bed"] = {"label": bed[0], "from": a.bed, "restart": os.path.relpath(bed[2], ROOT),
+                          "md5": restart_digest(bed[2])}
         name = a.levers_file[:-len(".json")] if a.levers_file.endswith(".json") else a.levers_file
         write(doc, name, plot_levers)
         return 0
