@@ -962,9 +962,10 @@ def developed_run_bed(spec, option="--developed-beds"):
 
 def touching_pairs(run, every=100):
     """LIGGGHTS' own count of the touching pairs (compute contact/atom: spheres closer than their
-    radii's sum, in double precision, each pair counted by both its particles) every `every`
-    DEM steps over a run of the prepared serial folder `run`, untimed, with its thermo output
-    edited to print the count: {step: touching pairs}"""
+    radii's sum, in double precision, each pair counted by both its particles) over a run of
+    the prepared serial folder `run`, untimed, with its thermo output edited to print the count
+    every `every` DEM steps (LIGGGHTS prints the first and last step of each coupling
+    interval's run besides, so the samples come every coupling interval): {step: touching pairs}"""
     p = os.path.join(run, "DEM", "in.fluidize")
     text = open(p).read()
     edited, n = re.subn(r"(?m)^thermo_style\s+custom step atoms c_ke cpu\nthermo\s+\$\{dumpEvery\}$",
@@ -1048,8 +1049,9 @@ def developed_beds_study(work, build, restart, repeats, specs):
                     "with its contact and bridge histories), at the chosen setting, serial and np 2, each over the "
                     "headline's dry bed (the particles of 0.3 s of gas) in the same rounds; best of repeats by wall "
                     "time (each run's rounds in `rounds`); the gas of every run starts from the case's initial "
-                    "fields, WARMUP s before the window; touching pairs: LIGGGHTS' compute contact/atom, every "
-                    "100 DEM steps of one more, untimed serial run of each bed (mean, min, max over the window)",
+                    "fields, WARMUP s before the window; touching pairs: LIGGGHTS' compute contact/atom in one more, "
+                    "untimed serial run of each bed, at every thermo line (the first and last step of each "
+                    "coupling interval's run), mean, min and max over the window",
             "setting": CHOSEN, "repeats": repeats, "window_s": Setting("w", **CHOSEN).window(), "beds": out}
 
 
