@@ -960,7 +960,7 @@ def developed_run_bed(spec, option="--developed-beds"):
     return f"{label}, {tnum:g} s of gas", fields, restart, inp
 
 
-def touching_pairs(run, every=100):
+def touching_pairs(run, build, every=100):
     """LIGGGHTS' own count of the touching pairs (compute contact/atom: spheres closer than their
     radii's sum, in double precision, each pair counted by both its particles) over a run of
     the prepared serial folder `run`, untimed, with its thermo output edited to print the count
@@ -977,7 +977,7 @@ def touching_pairs(run, every=100):
                          "lines to count the touching pairs with (the shipped scripts changed?)")
     open(p, "w").write(edited)
     try:
-        timed_run(run, 1, ROOT, os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")))
+        timed_run(run, 1, ROOT, build)
     finally:
         open(p, "w").write(text)
     counts, columns = {}, None
@@ -999,17 +999,17 @@ def restart_digest(path):
         return hashlib.md5(f.read()).hexdigest()
 
 
-def developed_beds_study(work, build, restart, repeats, specs):
+def developed_beds_study(work, build, restart, repeats, runs):
     """the cost of the paper's developed beds as their runs had them (wet beds with their
     bridges and agglomerates, from the runs' own checkpoints), each over the headline's dry
     bed (the particles of 0.3 s of gas), serial and np 2, best of `repeats` by wall time,
-    every round in the same order; the touching pairs counted by LIGGGHTS in one more run"""
+    every round in the same order; the touching pairs counted by LIGGGHTS in one more run.
+    `runs`: (spec, developed_run_bed(spec)) of each bed given"""
     # the headline's two beds: the dry particles of 0.3 s of gas, dry and with the wet case's
     # bridges (phi 1e-3) switched on at the window's start (they form while it is measured)
     beds = {"dry, 0.3 s of gas (the headline's bed)": ({}, restart, None),
             "phi 1e-3 on those particles (the headline's wet bed)": ({"variant": "wet"}, restart, None)}
-    for spec in specs:
-        label, fields, rst, inp = developed_run_bed(spec)
+    for spec, (label, fields, rst, _) in runs:
         beds[label] = (fields, rst, spec)
     meas, names = {}, {}
     for i, (label, (fields, _, _)) in enumerate(beds.items()):
@@ -1027,10 +1027,10 @@ def developed_beds_study(work, build, restart, repeats, specs):
         e["serial" if np_ == 1 else "np2"] = {"wall_s_per_simulated_s": w, "rounds": best[name]["repeats"],
                                                "over_headline_dry": w / base[np_], "phases": ph}
     # the touching pairs over the window: one more, untimed serial run of each bed, with
-    # LIGGGHTS' own count every 100 DEM steps (the timed runs print no thermo between dumps)
+    # LIGGGHTS' own count at every thermo line (the timed runs print none between dumps)
     for i, label in enumerate(beds):
         run = glob.glob(os.path.join(work, f"beds-bed{i}_np1", "case", "run", "*"))[0]
-        counts = touching_pairs(run)
+        counts = touching_pairs(run, build)
         steps = sorted(counts)
         window = [counts[k] for k in steps[1:]]     # the window's steps after the restart's own
         out[label]["touching_pairs"] = {"samples": len(window), "first_step": steps[0], "last_step": steps[-1],
@@ -1209,7 +1209,8 @@ def main():
     if len(studies) > 1:
         raise SystemExit(f"paper_speed: {' and '.join(studies)}: one study per invocation")
     if a.developed_beds:
-        labels = [developed_run_bed(spec)[0] for spec in a.developed_beds]
+        developed_runs = [(spec, developed_run_bed(spec)) for spec in a.developed_beds]
+        labels = [r[0] for _, r in developed_runs]
         twice = sorted({x for x in labels if labels.count(x) > 1})
         if twice:
             raise SystemExit(f"paper_speed: --developed-beds: the same bed given twice: {', '.join(twice)}")
@@ -1235,10 +1236,7 @@ def main():
         """doc as <out>/<name>.json, its figure as <name>.png"""
         doc["measured"] = measured_build()
         # which developed bed every run started from (kept between invocations)
-        import hashlib
-        with open(restart, "rb") as f:
-            digest = hashlib.md5(f.read()).hexdigest()
-        doc["developed_bed"] = {"restart": os.path.relpath(restart, build), "md5": digest,
+        doc["developed_bed"] = {"restart": os.path.relpath(restart, build), "md5": restart_digest(restart),
                                 "made": time.strftime("%Y-%m-%d %H:%M", time.localtime(os.path.getmtime(restart)))}
         path = os.path.join(a.out, name + ".json")
         json.dump(doc, open(path, "w"), indent=1)
@@ -1278,7 +1276,7 @@ def main():
         write(doc, "paper-wet-split", plot_wet_split)
         return 0
     if a.developed_beds:
-        doc = developed_beds_study(work, build, restart, a.repeats, a.developed_beds)
+        doc = developed_beds_study(work, build, restart, a.repeats, developed_runs)
         write(doc, "paper-developed-beds", plot_developed_beds)
         return 0
     if a.levers:
