@@ -927,8 +927,9 @@ def developed_run_bed(spec, option="--developed-beds"):
     folder = [d for d in time_folders(run) if abs(float(d) - tnum) < 1e-9] if tnum is not None else []
     restart = os.path.join(run, folder[0], "liggghts.restart") if folder else None
     if not restart or not os.path.exists(restart):
+        have = [d for d in time_folders(run) if os.path.exists(os.path.join(run, d, "liggghts.restart"))]
         raise SystemExit(f"paper_speed: {option} {spec}: no checkpoint {t} with a liggghts.restart in {run} "
-                         f"(its checkpoints: {' '.join(d for d in time_folders(run) if d != '0')})")
+                         f"(its checkpoints: {' '.join(have) or 'none'})")
     variant = inp.get("variant")
     if variant not in ("dry", "wet"):
         raise SystemExit(f"paper_speed: {option} {spec}: {inputs}: variant {variant!r}, not dry or wet")

@@ -75,3 +75,9 @@ cfddem_add_test(reliability_stop_signal LABEL reliability TIMEOUT 300 PROCESSORS
 # named, --continue goes on from it (a copy of the quickstart's short dry run)
 cfddem_add_test(reliability_interrupt LABEL reliability TIMEOUT 600
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py)
+# the paper's speed benchmark refuses, before it builds or runs anything, a bed it would
+# measure as something it is not (--developed-beds / --bed RUN@T of another dt,
+# couplingInterval, k_n, mesh or gas velocity, a checkpoint without liggghts.restart, a wet run
+# without its liquid) and options that do not go together, each with exit 1 and its message
+cfddem_add_test(reliability_benchmark_refusals LABEL reliability TIMEOUT 120
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_refusals.py)
