@@ -17,7 +17,7 @@ speed-vs-error-<case>.png, and prints the fastest setting within the error budge
 and bed height, 0.05 in M).  The paper case:
     speed_vs_error.py --case fluidized-bed-dry --tgas 0.5 --only dt5e-6
 The paper's bed over a whole run (1.2 s of gas, statistics and mixing time; issue 15):
-    speed_vs_error.py --whole [--keep --work DIR]     (speed_vs_error_whole.py)
+    speed_vs_error.py --whole [--variant wet] [--keep --work DIR]     (speed_vs_error_whole.py)
 """
 import argparse
 import csv
@@ -237,9 +237,13 @@ def main():
     ap.add_argument("--whole", action="store_true",
                     help="the paper's bed over a whole run (speed_vs_error_whole.py): --tgas, --only, --jobs, --work")
     ap.add_argument("--keep", action="store_true", help="--whole: keep the runs already in --work (finished or stopped)")
+    ap.add_argument("--variant", default="dry", choices=("dry", "wet"),
+                    help="--whole: the paper's dry bed (default) or its wet case as its caseParameters sets it")
     ap.add_argument("--previous", default=None, help="--whole: an earlier campaign's speed-vs-error-paper.csv whose "
                     "rows stand for the settings not run now (costs scaled by the default, run again)")
     a = ap.parse_args()
+    if a.variant != "dry" and not a.whole:
+        ap.error("--variant goes with --whole (the short study runs --case)")
     if a.whole:
         sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         import speed_vs_error_whole

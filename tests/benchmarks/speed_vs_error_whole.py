@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""Speed versus error over a whole run of the paper's dry bed (issue 15, item 4).
+"""Speed versus error over a whole run of the paper's dry bed (issue 15, item 4), or of its
+wet bed (--variant wet).
 
-    speed_vs_error.py --whole [--tgas 1.2] [--jobs 2] [--only ref,dt5e-6,...] [--work DIR] [--keep]
-                          [--previous CSV]
+    speed_vs_error.py --whole [--variant wet] [--tgas 1.2] [--jobs 2] [--only ref,dt5e-6,...] [--work DIR]
+                          [--keep] [--previous CSV]
     (--keep: a setting whose run folder in --work has a log is analysed as it is, not run;
      --previous: the settings of an earlier campaign's CSV (its runs, made on another machine
      or at another time) that are not in --only keep their row, run folder or not; the
@@ -27,6 +28,13 @@ restitution kept) - the softer spring is part of what they are measured for.
 Cost: the CPU time of the solver process (ExecutionTime) per simulated second, whole run.
 
 Writes tests/benchmarks/results/speed-vs-error-paper.csv and speed-vs-error-paper.png.
+
+--variant wet: the same settings on the case cases/fluidized-bed-wet as its caseParameters
+sets it (the liquid content and bridge reading it ships with), from the same settled bed, the
+bridges forming when the gas starts. A wet bed's layers do not mix within a run (the Lacey
+index levels off far below 0.8), so its mixing time is replaced by the Lacey index at the end
+of the window, compared as a difference (budget 0.05, as the short study's); the dP and
+height budgets are the dry bed's. Writes speed-vs-error-paper-wet.csv and .png.
 """
 import csv
 import json
@@ -94,6 +102,10 @@ COST_NOISE = 0.05               # costs closer than this are not told apart
 # the error budget (the statistics a study reports; the noise floor is printed beside)
 BUDGET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_err": 0.30,
           "mixing_time_err": 0.20}
+# the wet bed's: its layers do not mix within a run, so the Lacey index at the window's end
+# (an absolute difference) instead of the mixing time
+BUDGET_WET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_err": 0.30,
+              "lacey_end_err": 0.05}
 
 
 def sh(cmd, cwd, log):
@@ -102,11 +114,20 @@ def sh(cmd, cwd, log):
                               stdout=out, stderr=subprocess.STDOUT).returncode
 
 
-def prepare(name, work, tgas, settled_root):
+def run_folder(top):
+    """the run folder the case's Allrun made in top/run (dry: run/dry; wet: run/phi<phi>-<reading>)"""
+    base = os.path.join(top, "run")
+    runs = sorted(d for d in os.listdir(base) if os.path.isdir(os.path.join(base, d))) if os.path.isdir(base) else []
+    if len(runs) != 1:
+        raise SystemExit(f"{top}: expected one run folder in run/, found {runs or 'none'}")
+    return os.path.join(base, runs[0])
+
+
+def prepare(name, work, tgas, settled_root, variant="dry"):
     dt, ci, nz, voidage, kn, extra = SETTINGS[name]
     top = os.path.join(work, name)
     shutil.rmtree(top, ignore_errors=True)
-    shutil.copytree(os.path.join(ROOT, "cases", "fluidized-bed-dry"), top,
+    shutil.copytree(os.path.join(ROOT, "cases", "fluidized-bed-" + variant), top,
                     ignore=shutil.ignore_patterns("run", "results", "settled"))
     cp = os.path.join(top, "caseParameters")
     set_entry(cp, "gasTime", "%g" % tgas)
@@ -124,7 +145,7 @@ def prepare(name, work, tgas, settled_root):
     if sh(f"BED_SETTLED_ROOT={settled_root} ./Allrun --prepare --dt {dt:g} --ci {ci}", top,
           os.path.join(top, "prepare.log")) != 0:
         raise SystemExit(f"{name}: preparing failed, see {top}/prepare.log")
-    run = os.path.join(top, "run", "dry")
+    run = run_folder(top)
     set_entry(os.path.join(run, "constant/couplingProperties"), "voidage", voidage)
     par = os.path.join(run, "DEM", "run-parameters.liggghts")
     text = open(par).read()
@@ -212,11 +233,14 @@ def statistics(name, run, t_end):
     return row
 
 
-def errors(row, ref):
+def errors(row, ref, variant="dry"):
     rel = lambda k: abs(row[k] / ref[k] - 1)   # noqa: E731
-    return dict(dp_err=rel("dp_mean_Pa"), height_err=rel("bed_height_mm"), dp_std_err=rel("dp_std_Pa"),
-                height_std_err=rel("bed_height_std_mm"), mixing_time_err=rel("mixing_time_s"),
-                dp_frequency_err=rel("dp_frequency_Hz"))
+    out = dict(dp_err=rel("dp_mean_Pa"), height_err=rel("bed_height_mm"), dp_std_err=rel("dp_std_Pa"),
+               height_std_err=rel("bed_height_std_mm"), mixing_time_err=rel("mixing_time_s"),
+               dp_frequency_err=rel("dp_frequency_Hz"))
+    if variant == "wet":
+        out["lacey_end_err"] = abs(row["lacey_end"] - ref["lacey_end"])
+    return out
 
 
 LEGACY_CAMPAIGN = {"earlier": 1, "this": 2}
@@ -251,12 +275,15 @@ def read_previous(path):
 
 def main(a):
     tgas = a.tgas or 1.2
+    variant = getattr(a, "variant", None) or "dry"
+    budget = BUDGET_WET if variant == "wet" else BUDGET
+    tag = "" if variant == "dry" else "-" + variant     # the output files' and work folder's
     unknown = [n for n in (a.only.split(",") if a.only else ()) if n and n not in SETTINGS]
     if unknown:
         # before anything is made: a misspelt name would otherwise settle the bed first
         raise SystemExit(f"speed_vs_error.py --whole --only: unknown setting(s) {', '.join(unknown)}; "
                          f"the settings: {', '.join(SETTINGS)}")
-    work = a.work or os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "speed-vs-error-whole")
+    work = a.work or os.path.join(os.environ.get("CFDDEM_BUILD", os.path.join(ROOT, "build")), "speed-vs-error-whole" + tag)
     os.makedirs(work, exist_ok=True)
     settled = os.path.join(work, "settled")
     # --previous CSV: the settings not run here keep an earlier campaign's row (statistics and
@@ -269,7 +296,6 @@ def main(a):
     names += [n for n in previous if n not in names]
     todo, earlier = [], {}
     for n in names:
-        run = os.path.join(work, n, "run", "dry")
         if n in previous and n != "anchor" and n not in (a.only.split(",") if a.only else ()):
             # the earlier campaign's row, even where its run folder is still in --work: that
             # folder is the run the row came from, not one of this campaign (never the anchor:
@@ -277,15 +303,16 @@ def main(a):
             earlier[n] = previous[n]
             print(f"  {n:16s} from {a.previous}", flush=True)
             continue
-        if os.path.exists(os.path.join(run, "log.cfdDemFoam")) and a.keep:
+        if a.keep and os.path.isdir(os.path.join(work, n, "run")) and \
+                os.path.exists(os.path.join(run_folder(os.path.join(work, n)), "log.cfdDemFoam")):
             # finished, stopped by the guard, or still running elsewhere: analysed as it is
-            print(f"  {n:16s} kept ({run})", flush=True)
+            print(f"  {n:16s} kept ({run_folder(os.path.join(work, n))})", flush=True)
             continue
-        todo.append((n, prepare(n, work, tgas, settled)))
+        todo.append((n, prepare(n, work, tgas, settled, variant)))
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for n in pool.map(lambda x: run_one(*x), todo):
             print(f"  {n:16s} done", flush=True)
-    rows = [earlier[n] if n in earlier else dict(statistics(n, os.path.join(work, n, "run", "dry"), tgas),
+    rows = [earlier[n] if n in earlier else dict(statistics(n, run_folder(os.path.join(work, n)), tgas),
                                                   campaign="this") for n in names]
     ref = next(r for r in rows if r["setting"] == "ref")
     if ref["status"] != "ok":
@@ -308,20 +335,28 @@ def main(a):
             # an earlier campaign's row against the same reference keeps the errors it was
             # written with (from its unrounded statistics; the CSV keeps four digits)
             if not (r["campaign"] == "earlier" and ref["campaign"] == "earlier" and "dp_err" in r):
-                r.update(errors(r, ref))
+                r.update(errors(r, ref, variant))
             r["speedup_vs_ref"] = ref["cpu_s_per_sim_s"] / r.get("cpu_s_per_sim_s_ref_campaign", r["cpu_s_per_sim_s"])
-            r["within_budget"] = all(r[k] <= v for k, v in BUDGET.items())
+            r["within_budget"] = all(r[k] <= v for k, v in budget.items())
     base = next(r for r in rows if r["setting"] == NOISE_OF)
     noise = next(r for r in rows if r["setting"] == "noise")
-    floor = errors(noise, base) if noise["status"] == "ok" and base["status"] == "ok" else {}
-    floor3 = errors(anchor, base) if anchor and anchor["status"] == "ok" and base["status"] == "ok" else {}
+    floor = errors(noise, base, variant) if noise["status"] == "ok" and base["status"] == "ok" else {}
+    floor3 = errors(anchor, base, variant) if anchor and anchor["status"] == "ok" and base["status"] == "ok" else {}
     keys = ["setting", "status", "campaign", "dem_dt", "coupling_interval", "cfd_dt", "cell_dz_mm", "voidage",
             "normal_stiffness", "realisation", "gas_time_reached", "courant_max", "cpu_s_per_sim_s", "cpu_s_per_sim_s_ref_campaign",
             "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
             "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
-            "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err", "within_budget"]
+            "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err"] \
+        + (["lacey_end_err"] if variant == "wet" else []) + ["within_budget"]
+    bed = "dry bed"
+    if variant == "wet":
+        # the liquid and reading of this campaign's runs (the case's caseParameters when they ran)
+        made = [n for n in names if n not in earlier]
+        inp = json.load(open(os.path.join(run_folder(os.path.join(work, made[0])), "inputs.json")))
+        phis = inp["liquidContent"].split()
+        bed = "wet bed (phi %s, %s)" % (phis[0] if len(set(phis)) == 1 else "/".join(phis), inp["bridgeConvention"])
     os.makedirs(a.out, exist_ok=True)
-    path = os.path.join(a.out, "speed-vs-error-paper.csv")
+    path = os.path.join(a.out, "speed-vs-error-paper%s.csv" % tag)
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
@@ -345,8 +380,9 @@ def main(a):
               % (best["setting"], 100 * (best["speedup_vs_ref"] / default["speedup_vs_ref"] - 1), NOISE_OF,
                  100 * COST_NOISE))
         best = default
-    plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper.png"),
-         floors=((floor, "noise floor (realisation 2 of the default against 1)"), (floor3, "realisation 3 against 1")))
+    plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper%s.png" % tag),
+         floors=((floor, "noise floor (realisation 2 of the default against 1)"), (floor3, "realisation 3 against 1")),
+         variant=variant, bed=bed)
     print("wrote " + path)
     if floor:
         print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
@@ -355,14 +391,16 @@ def main(a):
     return 0
 
 
-def worst_error(r):
+def worst_error(r, budget=BUDGET):
     """the largest of a run's errors, each in units of its budget (<= 1: within the budget)"""
-    return max(r[k] / v for k, v in BUDGET.items())
+    return max(r[k] / v for k, v in budget.items())
 
 
-def plot(rows, floor, tgas, path, floors=()):
+def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     """the Pareto figure: each run's worst error (in units of its budget) against its cost,
     the non-dominated runs joined; below it, the five statistics one by one"""
+    budget = BUDGET_WET if variant == "wet" else BUDGET
+    worst = lambda r: worst_error(r, budget)    # noqa: E731
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -392,7 +430,7 @@ def plot(rows, floor, tgas, path, floors=()):
     runs = [r for r in rows if r["setting"] != "ref"]
     ok = [r for r in runs if r["status"] == "ok"]
     for r in ok:
-        draw(top, r, worst_error(r), True)
+        draw(top, r, worst(r), True)
     # the runs the guard stopped: at their cost until then, above the axis' errors (a run
     # that did not finish for another reason is not drawn)
     for r in runs:
@@ -403,16 +441,19 @@ def plot(rows, floor, tgas, path, floors=()):
     # the Pareto front: the runs no cheaper run beats (the realisations of the default aside)
     front, best = [], float("inf")
     for r in sorted((r for r in ok if r["setting"] not in ("noise", "anchor")), key=cost):
-        if worst_error(r) < best:
-            best = worst_error(r)
+        if worst(r) < best:
+            best = worst(r)
             front.append(r)
-    top.step([cost(r) for r in front], [worst_error(r) for r in front], where="post", color="k", lw=0.8,
+    top.step([cost(r) for r in front], [worst(r) for r in front], where="post", color="k", lw=0.8,
              alpha=0.5, label="Pareto front")
     top.axhline(1.0, color="r", ls="--", lw=1.0, label="budget (every statistic within its own)")
     # the noise floor in the same units: a second realisation of the default against the first
-    for (f, lab), x in zip(floors, (5.2e2, 1.7e3)):
+    # the cost axis: the dry study's fixed range; the wet bed's from its runs
+    costs = [cost(r) for r in rows if r.get("cpu_s_per_sim_s") == r.get("cpu_s_per_sim_s")]
+    xlim = (500, 6e3) if variant == "dry" else (0.7 * min(costs), 1.4 * max(costs))
+    for (f, lab), x in zip(floors, (xlim[0] * 1.04, xlim[0] * 3.4)):
         if f:
-            y = worst_error(f)
+            y = worst(f)
             top.axhline(y, color="grey", ls=":", lw=0.9)
             top.annotate(lab, (x, y), fontsize=6.5, color="grey", xytext=(0, 2), textcoords="offset points")
     top.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6)
@@ -420,7 +461,7 @@ def plot(rows, floor, tgas, path, floors=()):
                  fontsize=7, xytext=(-9, 0), textcoords="offset points")
     top.set_xscale("log")
     top.set_yscale("log")
-    top.set_xlim(500, 6e3)
+    top.set_xlim(*xlim)
     top.set_ylim(0.01, 30)
     top.set_xlabel("CPU s per simulated s (whole run, serial)")
     top.set_ylabel("worst error / its budget")
@@ -433,24 +474,26 @@ def plot(rows, floor, tgas, path, floors=()):
     top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
               ("dp_std_err", "dP fluctuation |std / std_ref - 1|"),
-              ("height_std_err", "H fluctuation |std / std_ref - 1|"), ("mixing_time_err", "mixing time |t / t_ref - 1|")]
+              ("height_std_err", "H fluctuation |std / std_ref - 1|"),
+              ("lacey_end_err", "Lacey index at the end |M - M_ref|") if variant == "wet"
+              else ("mixing_time_err", "mixing time |t / t_ref - 1|")]
     for ax, (key, lab) in zip(bottom, panels):
         for r in ok:
             draw(ax, r, max(r[key], 1.2e-3), False)     # an error of 0 (the same mixing time) on the axis
-        ax.axhline(BUDGET[key], color="r", ls="--", lw=0.8, label="budget")
+        ax.axhline(budget[key], color="r", ls="--", lw=0.8, label="budget")
         if floor:
             ax.axhline(max(floor[key], 1e-4), color="grey", ls=":", lw=0.8, label="noise floor")
         ax.axvline(ref["cpu_s_per_sim_s"], color="k", lw=0.6)
         ax.set_yscale("log")
         ax.set_xscale("log")
         ax.set_ylim(1e-3, 1.0)
-        ax.set_xlim(500, 6e3)
+        ax.set_xlim(*xlim)
         ax.set_xlabel("CPU s per simulated s")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
-    fig.suptitle("speed vs error over a whole run of the paper's dry bed (%g s of gas, statistics from %g s; "
+    fig.suptitle("speed vs error over a whole run of the paper's %s (%g s of gas, statistics from %g s; "
                  "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); the costs of a later campaign are scaled by its "
-                 "run of the default" % (tgas, T_FROM), fontsize=9)
+                 "run of the default" % (bed, tgas, T_FROM), fontsize=9)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(path)
