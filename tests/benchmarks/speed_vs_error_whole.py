@@ -114,13 +114,27 @@ def sh(cmd, cwd, log):
                               stdout=out, stderr=subprocess.STDOUT).returncode
 
 
-def run_folder(top):
-    """the run folder the case's Allrun made in top/run (dry: run/dry; wet: run/phi<phi>-<reading>)"""
+def run_folders(top):
     base = os.path.join(top, "run")
-    runs = sorted(d for d in os.listdir(base) if os.path.isdir(os.path.join(base, d))) if os.path.isdir(base) else []
+    return sorted(os.path.join(base, d) for d in os.listdir(base)
+                  if os.path.isdir(os.path.join(base, d))) if os.path.isdir(base) else []
+
+
+def run_folder(top, variant):
+    """the run folder the case's Allrun made in top/run (dry: run/dry; wet: run/phi<phi>-<reading>),
+    of the study's variant: a --work folder of the other variant's study is refused, not analysed"""
+    runs = run_folders(top)
     if len(runs) != 1:
-        raise SystemExit(f"{top}: expected one run folder in run/, found {runs or 'none'}")
-    return os.path.join(base, runs[0])
+        raise SystemExit(f"{top}: expected one run folder in run/, found {[os.path.basename(r) for r in runs] or 'none'}")
+    inputs = os.path.join(runs[0], "inputs.json")
+    try:
+        made = json.load(open(inputs)).get("variant")
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"{inputs}: cannot read it ({e})")
+    if made != variant:
+        raise SystemExit(f"{inputs}: a run of the {made} case, not of this --variant {variant} study "
+                         "(another --work folder for each variant)")
+    return runs[0]
 
 
 def prepare(name, work, tgas, settled_root, variant="dry"):
@@ -145,7 +159,7 @@ def prepare(name, work, tgas, settled_root, variant="dry"):
     if sh(f"BED_SETTLED_ROOT={settled_root} ./Allrun --prepare --dt {dt:g} --ci {ci}", top,
           os.path.join(top, "prepare.log")) != 0:
         raise SystemExit(f"{name}: preparing failed, see {top}/prepare.log")
-    run = run_folder(top)
+    run = run_folder(top, variant)
     set_entry(os.path.join(run, "constant/couplingProperties"), "voidage", voidage)
     par = os.path.join(run, "DEM", "run-parameters.liggghts")
     text = open(par).read()
@@ -248,11 +262,16 @@ LEGACY_CAMPAIGN = {"earlier": 1, "this": 2}
 RENAMED = {"session": "campaign", "cpu_s_per_sim_s_ref_session": "cpu_s_per_sim_s_ref_campaign"}
 
 
-def read_previous(path):
+def read_previous(path, variant="dry"):
     """{setting: row} of an earlier campaign's CSV (the floor rows left out), numbers as floats"""
     rows = {}
     with open(path) as f:
-        for r in csv.DictReader(f):
+        reader = csv.DictReader(f)
+        # the wet study's CSV has the Lacey index's error, the dry one's has not
+        if ("lacey_end_err" in (reader.fieldnames or ())) != (variant == "wet"):
+            raise SystemExit(f"--previous {path}: the CSV of a {'wet' if variant == 'dry' else 'dry'} study, "
+                             f"not of this --variant {variant} one")
+        for r in reader:
             if r["status"] == "floor" or not r["setting"] in SETTINGS:
                 continue
             row = {}
@@ -288,7 +307,7 @@ def main(a):
     settled = os.path.join(work, "settled")
     # --previous CSV: the settings not run here keep an earlier campaign's row (statistics and
     # cost); this campaign's costs are scaled by the default measured again here ("anchor")
-    previous = read_previous(a.previous) if a.previous else {}
+    previous = read_previous(a.previous, variant) if a.previous else {}
     names = [n for n in (a.only.split(",") if a.only else SETTINGS) if n]
     for n in ("ref", NOISE_OF, "noise") + (("anchor",) if previous else ()):
         if n not in names:
@@ -303,16 +322,16 @@ def main(a):
             earlier[n] = previous[n]
             print(f"  {n:16s} from {a.previous}", flush=True)
             continue
-        if a.keep and os.path.isdir(os.path.join(work, n, "run")) and \
-                os.path.exists(os.path.join(run_folder(os.path.join(work, n)), "log.cfdDemFoam")):
+        kept = run_folders(os.path.join(work, n)) if a.keep else []
+        if len(kept) == 1 and os.path.exists(os.path.join(kept[0], "log.cfdDemFoam")):
             # finished, stopped by the guard, or still running elsewhere: analysed as it is
-            print(f"  {n:16s} kept ({run_folder(os.path.join(work, n))})", flush=True)
+            print(f"  {n:16s} kept ({run_folder(os.path.join(work, n), variant)})", flush=True)
             continue
         todo.append((n, prepare(n, work, tgas, settled, variant)))
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         for n in pool.map(lambda x: run_one(*x), todo):
             print(f"  {n:16s} done", flush=True)
-    rows = [earlier[n] if n in earlier else dict(statistics(n, run_folder(os.path.join(work, n)), tgas),
+    rows = [earlier[n] if n in earlier else dict(statistics(n, run_folder(os.path.join(work, n), variant), tgas),
                                                   campaign="this") for n in names]
     ref = next(r for r in rows if r["setting"] == "ref")
     if ref["status"] != "ok":
@@ -352,7 +371,7 @@ def main(a):
     if variant == "wet":
         # the liquid and reading of this campaign's runs (the case's caseParameters when they ran)
         made = [n for n in names if n not in earlier]
-        inp = json.load(open(os.path.join(run_folder(os.path.join(work, made[0])), "inputs.json")))
+        inp = json.load(open(os.path.join(run_folder(os.path.join(work, made[0]), variant), "inputs.json")))
         phis = inp["liquidContent"].split()
         bed = "wet bed (phi %s, %s)" % (phis[0] if len(set(phis)) == 1 else "/".join(phis), inp["bridgeConvention"])
     os.makedirs(a.out, exist_ok=True)
@@ -392,8 +411,10 @@ def main(a):
 
 
 def worst_error(r, budget=BUDGET):
-    """the largest of a run's errors, each in units of its budget (<= 1: within the budget)"""
-    return max(r[k] / v for k, v in budget.items())
+    """the largest of a run's errors, each in units of its budget (<= 1: within the budget); a
+    statistic that could not be compared (NaN: a mixing time never reached) is infinitely far"""
+    e = [r[k] / v for k, v in budget.items()]
+    return math.inf if any(x != x for x in e) else max(e)
 
 
 def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
@@ -430,7 +451,8 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     runs = [r for r in rows if r["setting"] != "ref"]
     ok = [r for r in runs if r["status"] == "ok"]
     for r in ok:
-        draw(top, r, worst(r), True)
+        # a run with a statistic that could not be compared: at the top of the axis
+        draw(top, r, min(worst(r), 12.0), True)
     # the runs the guard stopped: at their cost until then, above the axis' errors (a run
     # that did not finish for another reason is not drawn)
     for r in runs:
@@ -449,7 +471,8 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     top.axhline(1.0, color="r", ls="--", lw=1.0, label="budget (every statistic within its own)")
     # the noise floor in the same units: a second realisation of the default against the first
     # the cost axis: the dry study's fixed range; the wet bed's from its runs
-    costs = [cost(r) for r in rows if r.get("cpu_s_per_sim_s") == r.get("cpu_s_per_sim_s")]
+    costs = [c for c in (r.get("cpu_s_per_sim_s_ref_campaign", r.get("cpu_s_per_sim_s")) for r in rows)
+             if isinstance(c, float) and math.isfinite(c)]
     xlim = (500, 6e3) if variant == "dry" else (0.7 * min(costs), 1.4 * max(costs))
     for (f, lab), x in zip(floors, (xlim[0] * 1.04, xlim[0] * 3.4)):
         if f:

@@ -60,27 +60,38 @@ wet = run_folder("wet", WET)
 
 # the good ones: what the study would measure
 sys.path.insert(0, os.path.dirname(script))
+sys.dont_write_bytecode = True     # no __pycache__ beside the benchmark
 import paper_speed  # noqa: E402
-label, fields, restart, _ = paper_speed.developed_run_bed(dry + "@2")
-chk.true("a good dry run is accepted", label == "dry, 2 s of gas" and fields["variant"] == "dry"
+
+
+def accepted(spec):
+    try:
+        return paper_speed.developed_run_bed(spec)
+    except SystemExit as e:
+        chk.true(spec + " accepted", False, "(refused: %s)" % e)
+        return "", {}, "", {}
+
+
+label, fields, restart, _ = accepted(dry + "@2")
+chk.true("a good dry run is accepted", label == "dry, 2 s of gas" and fields.get("variant") == "dry"
          and restart == os.path.join(dry, "2", "liggghts.restart"), "%r, %s" % (label, restart))
-label, fields, restart, _ = paper_speed.developed_run_bed(wet + "@1")
+label, fields, restart, _ = accepted(wet + "@1")
 chk.true("a good wet run is accepted with its liquid and bridge reading",
-         label == "phi 1e-5 no-overlap, 1 s of gas" and fields["liquid"] == "1e-5 1e-5"
-         and fields["convention"] == "no-overlap" and restart == os.path.join(wet, "1", "liggghts.restart"),
+         label == "phi 1e-5 no-overlap, 1 s of gas" and fields.get("liquid") == "1e-5 1e-5"
+         and fields.get("convention") == "no-overlap" and restart == os.path.join(wet, "1", "liggghts.restart"),
          "%r" % label)
 
 
 def refused(name, args, *expect):
     """the benchmark stops with exit 1 and a message holding each of `expect`, within seconds,
     before it writes anything"""
-    env = dict(os.environ, CFDDEM_BUILD=build)
+    env = dict(os.environ, CFDDEM_BUILD=build, PYTHONDONTWRITEBYTECODE="1")
     # its own process group: a bed that is not refused starts the study's runs, which a
     # timeout must stop with the benchmark
     p = subprocess.Popen([sys.executable, script, "--out", out] + args, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, env=env, start_new_session=True)
     try:
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=20)     # a refusal takes about 0.3 s
     except subprocess.TimeoutExpired:
         os.killpg(p.pid, signal.SIGKILL)
         _, err = p.communicate()
@@ -88,6 +99,9 @@ def refused(name, args, *expect):
     ok = p.returncode == 1 and all(e in msg for e in expect) and "Traceback" not in err
     chk.true(name + " refused", ok, "(exit %d: %r)" % (p.returncode, msg[:300]))
     chk.true(name + ": nothing written", not os.listdir(out) and not os.listdir(build))
+    for d in (out, build):      # a failure here does not fail the checks after it
+        shutil.rmtree(d)
+        os.makedirs(d)
 
 
 def bad(name, **change):
