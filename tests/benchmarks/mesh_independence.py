@@ -221,7 +221,8 @@ def profiles(snaps, Lx, Ly, r):
     return xc, {h: f / len(snaps) for h, f in frac.items()}, np.where(vcnt > 0, vsum / np.maximum(vcnt, 1), np.nan)
 
 
-def pressure(run_dir, rho, window):
+def pressure_series(run_dir, rho):
+    """the inlet's mean pressure [Pa] (rho times the kinematic p) against the gas time"""
     # one folder per start time (a continued run writes another); later ones take over
     series = {}
     base = os.path.join(run_dir, "postProcessing", "inletPressure")
@@ -232,7 +233,11 @@ def pressure(run_dir, rho, window):
             a, b = line.split()[:2]
             series[float(a)] = float(b) * rho
     t = np.array(sorted(series))
-    p = np.array([series[k] for k in t])
+    return t, np.array([series[k] for k in t])
+
+
+def pressure(run_dir, rho, window):
+    t, p = pressure_series(run_dir, rho)
     m = (t >= window[0]) & (t <= window[1])
     t, p = t[m], p[m]
     dt = np.median(np.diff(t))

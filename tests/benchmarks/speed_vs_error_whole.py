@@ -54,7 +54,7 @@ from cfddem.post.plots import read_csv          # noqa: E402
 from cfddem.post.report import mixing_time      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from speed_vs_error import set_entry, with_gamg_merge_levels, with_piso_correctors, with_pressure_tolerance   # noqa: E402
-from mesh_independence import pressure          # noqa: E402
+from mesh_independence import pressure, pressure_series     # noqa: E402
 
 PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
 T_FROM = 0.2        # [s] of gas: statistics after the packed start and the first bubble
@@ -244,6 +244,11 @@ def statistics(name, run, t_end):
                bed_height_mm=1e3 * float(np.nanmean(d["bed_height"][sel])),
                bed_height_std_mm=1e3 * float(np.nanstd(d["bed_height"][sel])),
                mixing_time_s=tm if tm is not None else float("nan"), lacey_end=float(d["lacey"][sel][-1]))
+    if "agglomerates" in d:
+        # a wet run's agglomerates at the window's end (the monitor's count from the bridge
+        # partners of the last dump): reported beside the statistics, not budgeted
+        row.update(agglomerates_end=float(d["agglomerates"][sel][-1]),
+                   largest_agglomerate_share_end=float(d["largest_agglomerate_share"][sel][-1]))
     return row
 
 
@@ -366,7 +371,8 @@ def main(a):
             "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
             "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
             "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err"] \
-        + (["lacey_end_err"] if variant == "wet" else []) + ["within_budget"]
+        + (["lacey_end_err", "agglomerates_end", "largest_agglomerate_share_end"] if variant == "wet" else []) \
+        + ["within_budget"]
     bed = "dry bed"
     if variant == "wet":
         # the liquid and reading of this campaign's runs (the case's caseParameters when they ran)
@@ -402,12 +408,56 @@ def main(a):
     plot(rows, floor, tgas, os.path.join(a.out, "speed-vs-error-paper%s.png" % tag),
          floors=((floor, "noise floor (realisation 2 of the default against 1)"), (floor3, "realisation 3 against 1")),
          variant=variant, bed=bed)
+    if variant == "wet":
+        # a wet bed's window is its start-up: its time series say more than five numbers
+        made = [(r["setting"], run_folder(os.path.join(work, r["setting"]), variant)) for r in rows
+                if r["campaign"] == "this" and r["status"] == "ok"]
+        plot_series(made, os.path.join(a.out, "speed-vs-error-paper%s-series.png" % tag), bed, tgas)
     print("wrote " + path)
     if floor:
         print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
     print("fastest within the budget: %s" % (("%s (%.2fx the reference)" % (best["setting"], best["speedup_vs_ref"]))
                                             if best else "none"))
     return 0
+
+
+def plot_series(runs, path, bed, tgas):
+    """each run's Lacey index, bed height, pressure drop (over 10 ms) and agglomerates against
+    the gas time, the reference in black"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(4, 1, figsize=(9, 11), dpi=110, sharex=True)
+    for k, (name, run) in enumerate(runs):
+        d = read_csv(os.path.join(run, "postProcessing", "particles.csv"))
+        tg = d["t"] - float(json.load(open(os.path.join(run, "inputs.json")))["settleTime"])
+        style = dict(color="k", lw=1.8, zorder=5) if name == "ref" else dict(color="C%d" % k, lw=1.0)
+        label = SETTINGS[name]
+        label = "%s (dt %g s, CFD %g s, k_n %g)" % (name, label[0], label[0] * label[1], label[4])
+        axes[0].plot(tg, d["lacey"], label=label, **style)
+        axes[1].plot(tg, 1e3 * d["bed_height"], **style)
+        tp, dp = pressure_series(run, 1.205)
+        # 10 ms means: the CFD step's own fluctuations hide the bed's
+        width = max(1, int(round(0.01 / np.median(np.diff(tp)))))
+        n = len(dp) // width
+        axes[2].plot(tp[:n * width].reshape(n, width).mean(1), dp[:n * width].reshape(n, width).mean(1) - GAS_COLUMN,
+                     **style)
+        if "agglomerates" in d:
+            axes[3].plot(tg, d["agglomerates"], **style)
+    axes[2].axhline(25000 * 2500 * math.pi * 1e-9 / 6 * 9.81 / (0.064 * 0.008), color="grey", ls=":", lw=0.8,
+                    label="weight / area")
+    for ax, lab in zip(axes, ("Lacey index", "bed height [mm]", "pressure drop [Pa], 10 ms means",
+                              "agglomerates (>= 2 particles)")):
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+        ax.axvspan(0, T_FROM, color="grey", alpha=0.12, lw=0)
+    axes[0].legend(fontsize=7)
+    axes[2].legend(fontsize=7)
+    axes[-1].set_xlabel("gas time [s] (shaded: before the statistics' window)")
+    fig.suptitle("the paper's %s: each setting's run against the reference" % bed, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.98))
+    fig.savefig(path)
+    plt.close(fig)
 
 
 def worst_error(r, budget=BUDGET):
