@@ -81,6 +81,9 @@ SETTINGS = {
     # the levels, less work per V-cycle; the gas lever "p GAMG mergeLevels 2"). The cases'
     # setting since this run (part 7); the rows before it ran with mergeLevels 1
     "merge2":         (1e-5, 20, 200, "divided", 640, "merge2"),
+    # DEM dt 5e-6 s with the default's softer spring (settled as the default): beside dt5e-6
+    # (k_n 800) and the default, it tells the step's effect from the spring's (the wet bed)
+    "dt5e-6_kn640":   (5e-6, 20, 200, "divided", 640, ""),
     # the default again, in a later campaign with --previous: the cost anchor of that
     # campaign's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
     # 0.2 mm, orders the pair sums differently)
@@ -245,9 +248,11 @@ def statistics(name, run, t_end):
                bed_height_std_mm=1e3 * float(np.nanstd(d["bed_height"][sel])),
                mixing_time_s=tm if tm is not None else float("nan"), lacey_end=float(d["lacey"][sel][-1]))
     if "agglomerates" in d:
-        # a wet run's agglomerates at the window's end (the monitor's count from the bridge
-        # partners of the last dump): reported beside the statistics, not budgeted
-        row.update(agglomerates_end=float(d["agglomerates"][sel][-1]),
+        # a wet run's highest bed in the window (the first lift) and its agglomerates at the
+        # window's end (the monitor's count from the bridge partners of the last dump):
+        # reported beside the statistics, not budgeted
+        row.update(bed_height_max_mm=1e3 * float(np.nanmax(d["bed_height"][sel])),
+                   agglomerates_end=float(d["agglomerates"][sel][-1]),
                    largest_agglomerate_share_end=float(d["largest_agglomerate_share"][sel][-1]))
     return row
 
@@ -371,7 +376,8 @@ def main(a):
             "speedup_vs_ref", "dp_mean_Pa", "dp_std_Pa",
             "dp_frequency_Hz", "bed_height_mm", "bed_height_std_mm", "mixing_time_s", "lacey_end", "dp_err",
             "height_err", "dp_std_err", "height_std_err", "mixing_time_err", "dp_frequency_err"] \
-        + (["lacey_end_err", "agglomerates_end", "largest_agglomerate_share_end"] if variant == "wet" else []) \
+        + (["lacey_end_err", "bed_height_max_mm", "agglomerates_end", "largest_agglomerate_share_end"]
+           if variant == "wet" else []) \
         + ["within_budget"]
     bed = "dry bed"
     if variant == "wet":
