@@ -571,8 +571,9 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
-    fig.suptitle("speed vs error over a whole run of the paper's %s (%g s of gas, statistics from %g s; "
+    run = "a whole run" if variant == "dry" else "the start-up"     # a wet window is its first lift and break-up
+    fig.suptitle("speed vs error over %s of the paper's %s (%g s of gas, statistics from %g s; "
                  "reference dt 1e-6 s, CFD step 1e-4 s, 4 mm cells); the costs of a later campaign are scaled by its "
-                 "run of the default" % (bed, tgas, T_FROM), fontsize=9)
+                 "run of the default" % (run, bed, tgas, T_FROM), fontsize=9)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(path)
