@@ -38,13 +38,9 @@ READINGS = ("none", "hold")
 
 def pair_run(dt, kn, gn, overlap, name):
     """the thermo rows of one run (every step)"""
-    L.KN = kn
+    # the cases' spring and their normal and tangential damping
     lines = L.header(ntypes=1, phi=(1e-3,), keywords="mikami_overlap %s" % overlap, dt=dt,
-                     friction=0.3, restitution=0.9)
-    # the cases' normal and tangential damping (the header's are zero)
-    damping = {"fix m3 ": "fix m3 all property/global gamman peratomtypepair 1 %r" % gn,
-               "fix m4 ": "fix m4 all property/global gammat peratomtypepair 1 %r" % gn}
-    lines = [next((v for k, v in damping.items() if l.startswith(k)), l) for l in lines]
+                     friction=0.3, restitution=0.9, kn=kn, damping=gn)
     lines += L.atoms([(-(R - D0 / 2), 0, 0), (R - D0 / 2, 0, 0)])
     lines += ["fix integ all nve/sphere"]
     lines += L.monitor(2, every=1)

@@ -17,9 +17,11 @@ KN = 800.0
 def header(ntypes=1, phi=(1e-3,), theta=(0.0,), gamma=0.073, model="hooke/stiffness",
            tangential="history", rolling=None, keywords="", box=0.004, skin=2e-4, dt=1e-7,
            procs=None, friction=0.0, restitution=1.0, wall=None, wall_keywords=None,
-           read_restart=None):
-    """granular set-up; wall = None | 'primitive' | 'mesh' (plane z = 0)"""
+           read_restart=None, kn=None, damping=0.0):
+    """granular set-up; wall = None | 'primitive' | 'mesh' (plane z = 0); kn [N/m] (default
+    KN, k_t = 2/7 k_n) and the normal and tangential damping gamma_n = gamma_t (default none)"""
     n = ntypes
+    kn = KN if kn is None else kn
     pp = lambda v: " ".join([repr(v)] * (n * n))
     pt = lambda vals: " ".join(repr(v) for v in vals)
     lines = ["atom_style sphere", "atom_modify map array", "boundary f f f", "newton off",
@@ -33,10 +35,10 @@ def header(ntypes=1, phi=(1e-3,), theta=(0.0,), gamma=0.073, model="hooke/stiffn
         lines += ["region box block %g %g %g %g %g %g units box" % (-box, box, -box, box, zlo, box),
                   "create_box %d box" % n]
     lines += ["neighbor %g bin" % skin, "neigh_modify delay 0",
-              "fix m1 all property/global kn peratomtypepair %d %s" % (n, pp(KN)),
-              "fix m2 all property/global kt peratomtypepair %d %s" % (n, pp(KN * 2.0 / 7.0)),
-              "fix m3 all property/global gamman peratomtypepair %d %s" % (n, pp(0.0)),
-              "fix m4 all property/global gammat peratomtypepair %d %s" % (n, pp(0.0)),
+              "fix m1 all property/global kn peratomtypepair %d %s" % (n, pp(kn)),
+              "fix m2 all property/global kt peratomtypepair %d %s" % (n, pp(kn * 2.0 / 7.0)),
+              "fix m3 all property/global gamman peratomtypepair %d %s" % (n, pp(float(damping))),
+              "fix m4 all property/global gammat peratomtypepair %d %s" % (n, pp(float(damping))),
               "fix m5 all property/global coefficientFriction peratomtypepair %d %s" % (n, pp(friction)),
               "fix m6 all property/global youngsModulus peratomtype %s" % pt([5e6] * n),
               "fix m7 all property/global poissonsRatio peratomtype %s" % pt([0.45] * n),
