@@ -30,8 +30,8 @@ Cost: the CPU time of the solver process (ExecutionTime) per simulated second, w
 Writes tests/benchmarks/results/speed-vs-error-paper.csv and speed-vs-error-paper.png.
 
 --variant wet: the same settings on the case cases/fluidized-bed-wet as its caseParameters
-sets it (the liquid content and bridge reading it ships with), from the same settled bed, the
-bridges forming when the gas starts. A wet bed's layers do not mix within a run (the Lacey
+sets it (the liquid content and bridge reading it ships with), from the same settled beds
+(one per spring), the bridges forming when the gas starts. A wet bed's layers do not mix within a run (the Lacey
 index levels off far below 0.8), so its mixing time is replaced by the Lacey index at the end
 of the window, compared as a difference (budget 0.05, as the short study's); the dP and
 height budgets are the dry bed's. Writes speed-vs-error-paper-wet.csv and .png.
@@ -107,8 +107,8 @@ BUDGET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_er
           "mixing_time_err": 0.20}
 # the wet bed's: its layers do not mix within a run, so the Lacey index at the window's end
 # (an absolute difference) instead of the mixing time
-BUDGET_WET = {"dp_err": 0.05, "height_err": 0.05, "dp_std_err": 0.30, "height_std_err": 0.30,
-              "lacey_end_err": 0.05}
+BUDGETS = {"dry": BUDGET,
+           "wet": {**{k: v for k, v in BUDGET.items() if k != "mixing_time_err"}, "lacey_end_err": 0.05}}
 
 
 def sh(cmd, cwd, log):
@@ -305,7 +305,7 @@ def read_previous(path, variant="dry"):
 def main(a):
     tgas = a.tgas or 1.2
     variant = getattr(a, "variant", None) or "dry"
-    budget = BUDGET_WET if variant == "wet" else BUDGET
+    budget = BUDGETS[variant]
     tag = "" if variant == "dry" else "-" + variant     # the output files' and work folder's
     unknown = [n for n in (a.only.split(",") if a.only else ()) if n and n not in SETTINGS]
     if unknown:
@@ -476,7 +476,7 @@ def worst_error(r, budget=BUDGET):
 def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     """the Pareto figure: each run's worst error (in units of its budget) against its cost,
     the non-dominated runs joined; below it, the five statistics one by one"""
-    budget = BUDGET_WET if variant == "wet" else BUDGET
+    budget = BUDGETS[variant]
     worst = lambda r: worst_error(r, budget)    # noqa: E731
     import matplotlib
     matplotlib.use("Agg")
@@ -525,11 +525,11 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     top.step([cost(r) for r in front], [worst(r) for r in front], where="post", color="k", lw=0.8,
              alpha=0.5, label="Pareto front")
     top.axhline(1.0, color="r", ls="--", lw=1.0, label="budget (every statistic within its own)")
-    # the noise floor in the same units: a second realisation of the default against the first
     # the cost axis: the dry study's fixed range; the wet bed's from its runs
     costs = [c for c in (r.get("cpu_s_per_sim_s_ref_campaign", r.get("cpu_s_per_sim_s")) for r in rows)
              if isinstance(c, float) and math.isfinite(c)]
     xlim = (500, 6e3) if variant == "dry" else (0.7 * min(costs), 1.4 * max(costs))
+    # the noise floor in the same units: a second realisation of the default against the first
     for (f, lab), x in zip(floors, (xlim[0] * 1.04, xlim[0] * 3.4)):
         if f:
             y = worst(f)
