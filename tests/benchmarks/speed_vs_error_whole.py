@@ -416,9 +416,9 @@ def main(a):
          variant=variant, bed=bed)
     if variant == "wet":
         # a wet bed's window is its start-up: its time series say more than five numbers
-        made = [(r["setting"], run_folder(os.path.join(work, r["setting"]), variant)) for r in rows
-                if r["campaign"] == "this" and r["status"] == "ok"]
-        plot_series(made, os.path.join(a.out, "speed-vs-error-paper%s-series.png" % tag), bed, tgas)
+        this_runs = [(r["setting"], run_folder(os.path.join(work, r["setting"]), variant)) for r in rows
+                     if r["campaign"] == "this" and r["status"] == "ok"]
+        plot_series(this_runs, os.path.join(a.out, "speed-vs-error-paper%s-series.png" % tag), bed, tgas)
     print("wrote " + path)
     if floor:
         print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
