@@ -196,6 +196,7 @@ CohesionModel<COHESION_MIKAMI>::CohesionModel(LAMMPS *lmp, IContactHistorySetup 
     scaling_(Mikami::SEED),
     hysteresis_(true),
     overlap_(OVERLAP_HOLD),
+    overlapDepth_(0.0),
     gap_(Mikami::FULL_GAP),
     wallForm_(WALL_SEED),
     wantPartners_(false),
@@ -233,8 +234,9 @@ void CohesionModel<COHESION_MIKAMI>::registerSettings(Settings &settings)
     registerOption(settings, "mikami_volume_scaling", scaling_,
                    Named{{"seed", Mikami::SEED}, {"original", Mikami::ORIGINAL}}, int(Mikami::SEED));
     registerOption(settings, "mikami_hysteresis", hysteresis_, onOff, true);
-    registerOption(settings, "mikami_overlap", overlap_, Named{{"hold", OVERLAP_HOLD}, {"none", OVERLAP_NONE}},
-                   int(OVERLAP_HOLD));
+    registerOption(settings, "mikami_overlap", overlap_,
+                   Named{{"hold", OVERLAP_HOLD}, {"none", OVERLAP_NONE}, {"ramp", OVERLAP_RAMP}}, int(OVERLAP_HOLD));
+    registerNumber(settings, "mikami_overlap_depth", overlapDepth_, 0.0);
     registerOption(settings, "mikami_gap", gap_, Named{{"full", Mikami::FULL_GAP}, {"half", Mikami::HALF_GAP}},
                    int(Mikami::FULL_GAP));
     registerOption(settings, "mikami_wall", wallForm_, Named{{"seed", WALL_SEED}, {"bounded", WALL_BOUNDED}},
@@ -515,6 +517,17 @@ FixPropertyAtom *CohesionModel<COHESION_MIKAMI>::liquidBridges()
 
 void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, ContactModelBase *)
 {
+    // the ramp needs its depth, and a depth without the ramp would be silently ignored
+    if (overlap_ == OVERLAP_RAMP && !(overlapDepth_ > 0.0))
+    {
+        char msg[200];
+        snprintf(msg, sizeof(msg), "%s: mikami_overlap ramp needs mikami_overlap_depth D > 0 [m] (the overlap at "
+                 "which the capillary force reaches zero), got %g", CALLER, overlapDepth_);
+        error->all(FLERR, msg);
+    }
+    if (overlap_ != OVERLAP_RAMP && overlapDepth_ != 0.0)
+        error->all(FLERR, "cohesion mikami: mikami_overlap_depth belongs to mikami_overlap ramp; "
+                   "with hold or none it would be ignored");
     if (is_wall_)
     {
         if (wantPartners_ || partnersEvery_ != 1.0)

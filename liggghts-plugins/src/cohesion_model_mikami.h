@@ -19,8 +19,11 @@
         mikami_hysteresis     on|off          bridge forms at contact and
                                               lives until h > h_c | force
                                               whenever h < h_c
-        mikami_overlap        hold|none       force f(0) | zero while the
-                                              surfaces overlap
+        mikami_overlap        hold|none|ramp  force f(0) | zero while the
+                                              surfaces overlap | f(0) falling
+                                              linearly to zero at the overlap
+                                              depth D (continuous at contact)
+        mikami_overlap_depth  D               [m] the ramp's depth (ramp only)
         mikami_gap            full|half       h^ = h/R | h/(2R)
         mikami_wall           seed|bounded    eq. (21) with -0.12 ln V^ |
                                               -0.012 ln V^ (walls)
@@ -93,8 +96,11 @@ public:
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
         count(sidata);
 
+        const double f0 = piGamma_*R*(b->expB + b->C);      // (14), h = 0
         if (overlap_ == OVERLAP_HOLD)                       // mikami_overlap none: the bridge lives, no force
-            applyForce(sidata, piGamma_*R*(b->expB + b->C), sidata.en, i_forces, j_forces);   // (14), h = 0
+            applyForce(sidata, f0, sidata.en, i_forces, j_forces);
+        else if (overlap_ == OVERLAP_RAMP && sidata.deltan < overlapDepth_)
+            applyForce(sidata, f0*(1.0 - sidata.deltan/overlapDepth_), sidata.en, i_forces, j_forces);
     }
 
     // separated surfaces within the neighbour range: the bridge lives or breaks
@@ -228,7 +234,7 @@ private:
 public:
     static const int PARTNER_SLOTS = 16;        // columns of bridgePartners
     static const int WALL_COLUMNS = 8;          // columns of wallBridges (wet walls at most)
-    enum { OVERLAP_HOLD = 0, OVERLAP_NONE = 1 };
+    enum { OVERLAP_HOLD = 0, OVERLAP_NONE = 1, OVERLAP_RAMP = 2 };
     enum { WALL_SEED = 0, WALL_BOUNDED = 1 };
 
 private:
@@ -237,7 +243,8 @@ private:
     int history_offset_;          // "mikami_bridge": 1 while the bridge lives
     int scaling_;                 // Mikami::VolumeScaling
     bool hysteresis_;
-    int overlap_;                 // OVERLAP_HOLD | OVERLAP_NONE
+    int overlap_;                 // OVERLAP_HOLD | OVERLAP_NONE | OVERLAP_RAMP
+    double overlapDepth_;         // [m] mikami_overlap ramp: the overlap at which the force is zero
     int gap_;                     // Mikami::GapConvention
     int wallForm_;                // WALL_SEED | WALL_BOUNDED
     bool wantPartners_;           // mikami_partners on

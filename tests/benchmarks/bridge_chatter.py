@@ -10,7 +10,10 @@ contact at rest, so that their bridge forms at once; 20 ms, the second 10 ms mea
     while the surfaces overlap, so the pair comes to rest where the spring balances it;
   - mikami_overlap none (the cases' no-overlap reading): no capillary force at overlap, its
     largest value at contact; the pair's force jumps at the contact point, where a pair held
-    by its bridge sits.
+    by its bridge sits;
+  - mikami_overlap ramp (the no-overlap reading made continuous): the contact force f(0)
+    falling linearly to zero at the overlap depth D = f(0)/k_n, the overlap at which the
+    spring alone carries it; the pair rests at f(0) D/(k_n D + f(0)) = D/2.
 For DEM dt 1e-5, 5e-6, 2e-6 and 1e-6 s and k_n 640 and 800 N/m: the share of steps with the
 surfaces apart, the contact's breaks per ms, the pair's rms relative normal velocity and the
 gap's range. LIGGGHTS' tangential history model zeroes a pair's friction spring whenever
@@ -27,19 +30,33 @@ import sys
 ROOT = os.environ.get("CFDDEM_ROOT") or os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tests", "plugin"))
 import liggghts_run as L       # noqa: E402
+import mikami_reference as M   # noqa: E402
 
 R = L.R
 T = 0.02                # [s]
 D0 = 5e-7               # [m] the start's overlap
 SPRINGS = ((640.0, 2096.3), (800.0, 2343.7))    # k_n [N/m], gamma_n as the cases' run-parameters (e = 0.9)
 STEPS = (1e-5, 5e-6, 2e-6, 1e-6)
-READINGS = ("none", "hold")
+READINGS = ("none", "hold", "ramp")
+F0 = M.force(0.0, 1e-3 * M.sphere_volume(R), R)   # [N] the pair's capillary force at contact, eq. (14)
+
+
+def keywords(overlap, kn):
+    """the reading's keywords; the ramp's depth f(0)/k_n"""
+    if overlap == "ramp":
+        return "mikami_overlap ramp mikami_overlap_depth %.6g" % (F0 / kn)
+    return "mikami_overlap %s" % overlap
+
+
+def rest_overlap(overlap, kn):
+    """[m] where the spring balances the capillary force (none: no such overlap)"""
+    return {"hold": F0 / kn, "ramp": 0.5 * F0 / kn}.get(overlap, float("nan"))
 
 
 def pair_run(dt, kn, gn, overlap, name):
     """the thermo rows of one run (every step)"""
     # the cases' spring and their normal and tangential damping
-    lines = L.header(ntypes=1, phi=(1e-3,), keywords="mikami_overlap %s" % overlap, dt=dt,
+    lines = L.header(ntypes=1, phi=(1e-3,), keywords=keywords(overlap, kn), dt=dt,
                      friction=0.3, restitution=0.9, kn=kn, damping=gn)
     lines += L.atoms([(-(R - D0 / 2), 0, 0), (R - D0 / 2, 0, 0)])
     lines += ["fix integ all nve/sphere"]
@@ -60,6 +77,7 @@ def measure(dt, kn, gn, overlap):
                 breaks_per_ms=breaks / (0.5 * T * 1e3),
                 rms_normal_velocity_mm_s=1e3 * math.sqrt(sum(v * v for v in vh) / len(vh)),
                 gap_min_nm=1e9 * min(half), gap_max_nm=1e9 * max(half),
+                rest_gap_expected_nm=-1e9 * rest_overlap(overlap, kn),
                 bridges_at_end=int(rows[-1]["nb"]) // 2)
 
 
@@ -68,11 +86,12 @@ def plot(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), dpi=110)
-    for reading, ls in zip(READINGS, ("-", "--")):
+    for reading, ls in zip(READINGS, ("-", "--", ":")):
         for (kn, _), c in zip(SPRINGS, ("C0", "C1")):
             sel = [r for r in rows if r["reading"] == reading and r["normal_stiffness"] == kn]
             dts = [r["dem_dt"] for r in sel]
-            lab = "%s, k_n %g N/m" % ({"none": "no force at overlap", "hold": "force held at overlap"}[reading], kn)
+            lab = "%s, k_n %g N/m" % ({"none": "no force at overlap", "hold": "force held at overlap",
+                                     "ramp": "force ramped to zero at overlap f(0)/k_n"}[reading], kn)
             axes[0].plot(dts, [max(r["rms_normal_velocity_mm_s"], 1e-6) for r in sel], ls, color=c, marker="o", label=lab)
             axes[1].plot(dts, [r["breaks_per_ms"] for r in sel], ls, color=c, marker="o", label=lab)
             axes[2].plot(dts, [r["apart_share"] for r in sel], ls, color=c, marker="o", label=lab)

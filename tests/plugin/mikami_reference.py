@@ -47,11 +47,14 @@ def gap_scale(gap="full"):
 
 
 def force(h, V, Reff, gamma=GAMMA, theta=0.0, geometry="pp", scaling="seed", gap="full", wall="seed",
-          overlap="hold"):
+          overlap="hold", depth=None):
     """capillary force [N] at gap h [m]; Reff as documented (pp: 2RiRj/(Ri+Rj), pw: Ri).
-    Overlapping surfaces (h < 0): f(0) (hold) or 0 (none)."""
+    Overlapping surfaces (h < 0): f(0) (hold), 0 (none) or f(0) (1 - overlap/depth) down to
+    zero at the overlap depth (ramp)."""
     if h < 0 and overlap == "none":
         return 0.0
+    if h < 0 and overlap == "ramp":
+        return max(0.0, 1.0 + h / depth) * force(0.0, V, Reff, gamma, theta, geometry, scaling, gap, wall)
     Vh = vhat(V, Reff, scaling)
     return math.pi * Reff * gamma * fhat(h / (gap_scale(gap) * Reff), Vh, theta, geometry, wall)
 

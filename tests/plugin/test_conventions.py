@@ -5,6 +5,9 @@
                        pulled apart: the bridge breaks at 2 h^_c R
   mikami_overlap none  no capillary force while the surfaces overlap (only the
                        spring), the bridge lives: f(0+) at the first separated step
+  mikami_overlap ramp  f(0) (1 - delta/D) while overlapping by delta < D, none
+                       beyond; without a depth D > 0, or a depth without the
+                       ramp: refused
   mikami_wall bounded  eq. (21) with -0.012 ln V^: force at contact
                        pi R gamma (exp(-0.012 ln V^ + 1.2) + C), at a gap, h_c;
                        the pair force is unchanged
@@ -137,6 +140,19 @@ def check_overlap(c, g):
     F, _ = static_force(g, -delta, "mikami_overlap hold mikami_hysteresis on", name="ovhold")
     c.close("%s mikami_overlap hold: m a = f(0) - k delta [N]" % g, F, M.force(0.0, V, R, geometry=g) - L.KN * delta,
             1e-6)
+    # the ramp: f(0) (1 - delta/D) down to zero at the depth D, the spring beside it
+    depth = 2e-7
+    for d in (1e-7, 3e-7):
+        F, nb = static_force(g, -d, "mikami_overlap ramp mikami_overlap_depth %g" % depth, name="ovramp")
+        c.close("%s mikami_overlap ramp, depth 2e-7 m, overlap %g m: m a = f(0) (1 - delta/D)+ - k delta [N]" % (g, d),
+                F, M.force(-d, V, R, geometry=g, overlap="ramp", depth=depth) - L.KN * d, 1e-6)
+        c.true("  the bridge lives while overlapping", nb == live, "%g" % nb)
+    for keywords, message in (("mikami_overlap ramp", "mikami_overlap ramp needs mikami_overlap_depth D > 0"),
+                              ("mikami_overlap ramp mikami_overlap_depth -1e-7", "got -1e-07"),
+                              ("mikami_overlap none mikami_overlap_depth 2e-7",
+                               "mikami_overlap_depth belongs to mikami_overlap ramp")):
+        log = static_force(g, -delta, keywords, name="ovrampbad", expect_error=True)
+        c.true("%s %s: refused, naming it" % (g, keywords), "ERROR" in log and message in log)
     hc = M.rupture_distance(V, R, geometry=g)
     samples = pull(g, "mikami_overlap none mikami_hysteresis on", hc=hc, name="pullnone")
     over = [(h, f) for h, f, n in samples if h < -1e-12]
