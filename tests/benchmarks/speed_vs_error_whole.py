@@ -35,6 +35,9 @@ sets it (the liquid content and bridge reading it ships with), from the same set
 index levels off far below 0.8), so its mixing time is replaced by the Lacey index at the end
 of the window, compared as a difference (budget 0.05, as the short study's); the dP and
 height budgets are the dry bed's. Writes speed-vs-error-paper-wet.csv and .png.
+Its settings ramp_*: the case's no-overlap reading made continuous at contact (mikami_overlap
+ramp, depth f(0)/k_n for the case's liquid content), errors still against the no-overlap
+reference.
 """
 import csv
 import json
@@ -84,6 +87,21 @@ SETTINGS = {
     # DEM dt 5e-6 s with the default's softer spring (settled as the default): beside dt5e-6
     # (k_n 800) and the default, it tells the step's effect from the spring's (the wet bed)
     "dt5e-6_kn640":   (5e-6, 20, 200, "divided", 640, ""),
+    # the wet bed's no-overlap reading made continuous at contact (mikami_overlap ramp: f(0)
+    # falling linearly to zero at the overlap depth f(0)/k_n, the overlap at which the spring
+    # alone carries the contact force), at the default's step and at dt 2e-6 s with the same
+    # spring and CFD step: whether the force's jump at contact makes the bed depend on dt
+    "ramp_dt1e-5":    (1e-5, 20, 200, "divided", 640, "ramp"),
+    "ramp_dt2e-6":    (2e-6, 100, 200, "divided", 640, "ramp"),
+    # a ten times shallower ramp (depth f(0)/(10 k_n), ten times stiffer: dt 2e-6 s resolves
+    # it), nearer the no-overlap reading: a resting pair's contact carries f(0)/11, not f(0)/2
+    "ramp10_dt2e-6":  (2e-6, 100, 200, "divided", 640, "ramp10"),
+    "ramp10_dt5e-6":  (5e-6, 40, 200, "divided", 640, "ramp10"),
+    "ramp10_dt1e-5":  (1e-5, 20, 200, "divided", 640, "ramp10"),
+    # its second realisation (another order of the atoms, as "noise"): the ramp's own floor
+    "ramp10_dt1e-5_noise": (1e-5, 20, 200, "divided", 640, "ramp10+sort"),
+    # twenty times shallower: whether the bed converges as the ramp's depth goes to zero
+    "ramp20_dt2e-6":  (2e-6, 100, 200, "divided", 640, "ramp20"),
     # the default again, in a later campaign with --previous: the cost anchor of that
     # campaign's runs, and a third realisation (its build's neighbour skin, 0.4 mm instead of
     # 0.2 mm, orders the pair sums differently)
@@ -168,8 +186,19 @@ def prepare(name, work, tgas, settled_root, variant="dry"):
     text = open(par).read()
     if not re.search(r"(?m)^variable kn\s+index %g$" % kn, text):
         raise SystemExit(f"{name}: {par} does not set k_n = {kn:g} N/m")
+    if extra.startswith("ramp"):
+        if not re.search(r"(?m)^variable mikamiOverlap\s+string none$", text):
+            raise SystemExit(f"{name}: {par} does not set the no-overlap reading the ramp continues")
+        phis = {float(v) for v in json.load(open(os.path.join(run, "inputs.json")))["liquidContent"].split()}
+        if len(phis) != 1:
+            raise SystemExit(f"{name}: the ramp's depth is for one liquid content, the case has {sorted(phis)}")
+        depth = ramp_depth(kn, phis.pop()) / int(extra.split("+")[0][4:] or 1)
+        text = re.sub(r"(?m)^variable mikamiOverlap\s+string none$",
+                      'variable mikamiOverlap    string "ramp mikami_overlap_depth %.4g"   # [m]' % depth, text)
+        with open(par, "w") as f:
+            f.write(text)
     with open(par, "a") as f:
-        if extra == "sort":
+        if extra.split("+")[-1] == "sort":
             f.write("atom_modify sort 500 0.0   # another order of the atoms: a round-off realisation\n")
     fv = os.path.join(run, "system", "fvSolution")
     # the file is read before it is opened for writing (which empties it)
@@ -185,6 +214,19 @@ def prepare(name, work, tgas, settled_root, variant="dry"):
     with open(fv, "w") as f:
         f.write(solution)
     return run
+
+
+def is_ramp(name):
+    """a setting of the continuous reading of the bridge at overlap (mikami_overlap ramp)"""
+    return SETTINGS[name][5].startswith("ramp")
+
+
+def ramp_depth(kn, phi):
+    """the overlap [m] at which the spring k_n alone carries a pair's capillary force at contact,
+    f(0) of eq. (14) (the paper's liquid, equal spheres of the bed): mikami_overlap ramp's depth"""
+    sys.path.insert(0, os.path.join(ROOT, "tests", "plugin"))
+    import mikami_reference as M
+    return M.force(0.0, phi * M.sphere_volume(M.R), M.R) / kn
 
 
 def finished(run):
@@ -226,7 +268,7 @@ def statistics(name, run, t_end):
     courant = [float(x) for x in re.findall(r"(?m)^Courant Number mean: \S+ max: ([0-9.eE+-]+)$", log)]
     stopped = re.search(r"cfdDem guard: (.*?) at DEM step \d+ \(t = ([0-9.eE+-]+) s\)", log)
     row = dict(setting=name, dem_dt=dt, coupling_interval=ci, cfd_dt=dt * ci, cell_dz_mm=800.0 / nz,
-               voidage=voidage, normal_stiffness=kn, realisation={"sort": 2, "anchor": 3}.get(extra, 1),
+               voidage=voidage, normal_stiffness=kn, realisation={"sort": 2, "anchor": 3}.get(extra.split("+")[-1], 1),
                gas_time_reached=reached, cpu_s_per_sim_s=cpu[-1] / reached if cpu and reached else float("nan"),
                courant_max=max(courant, default=float("nan")))
     if stopped and not finished(run):
@@ -401,7 +443,10 @@ def main(a):
             w.writerow({"setting": "noise floor (realisation 3 against 1 of %s)" % NOISE_OF, "status": "floor",
                         **{k: "%.4g" % v for k, v in floor3.items()}})
     ok = [r for r in rows if r["status"] == "ok" and r["setting"] not in ("ref", "noise", "anchor")]
-    within = [r for r in ok if r["within_budget"]]
+    # the fastest setting of the case's own model: a ramp setting changes the bridge's reading
+    # (another model, not another step), so it is reported beside, never chosen
+    another_reading = [r for r in ok if is_ramp(r["setting"])]
+    within = [r for r in ok if r["within_budget"] and not is_ramp(r["setting"])]
     best = max(within, key=lambda r: r["speedup_vs_ref"]) if within else None
     # a setting less than COST_NOISE faster than the default is not measurably faster: the
     # default stays (the spread of repeated timings of one run, docs/performance.md)
@@ -418,16 +463,26 @@ def main(a):
         # a wet bed's window is its start-up: its time series say more than five numbers
         this_runs = [(r["setting"], run_folder(os.path.join(work, r["setting"]), variant)) for r in rows
                      if r["campaign"] == "this" and r["status"] == "ok"]
-        plot_series(this_runs, os.path.join(a.out, "speed-vs-error-paper%s-series.png" % tag), bed, tgas)
+        plot_series([x for x in this_runs if not is_ramp(x[0])],
+                    os.path.join(a.out, "speed-vs-error-paper%s-series.png" % tag), bed, tgas)
+        ramps = [x for x in this_runs if is_ramp(x[0]) or x[0] in ("ref", NOISE_OF)]
+        if len(ramps) > 2:
+            # the continuous readings against the reference and the shipped setting
+            plot_series(ramps, os.path.join(a.out, "speed-vs-error-paper%s-ramp-series.png" % tag), bed, tgas,
+                        title="the paper's %s, made continuous at contact (mikami_overlap ramp, its depth "
+                              "f(0)/(n k_n)), against the no-overlap runs" % bed.replace(", no-overlap", ""))
     print("wrote " + path)
     if floor:
         print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
     print("fastest within the budget: %s" % (("%s (%.2fx the reference)" % (best["setting"], best["speedup_vs_ref"]))
                                             if best else "none"))
+    for r in another_reading:
+        print("  another reading of the bridge, %s: %s (%.2fx the reference)"
+              % (r["setting"], "within the budget" if r["within_budget"] else "outside the budget", r["speedup_vs_ref"]))
     return 0
 
 
-def plot_series(runs, path, bed, tgas):
+def plot_series(runs, path, bed, tgas, title=None):
     """each run's Lacey index, bed height, pressure drop (over 10 ms) and agglomerates against
     the gas time, the reference in black"""
     import matplotlib
@@ -439,7 +494,8 @@ def plot_series(runs, path, bed, tgas):
         tg = d["t"] - float(json.load(open(os.path.join(run, "inputs.json")))["settleTime"])
         style = dict(color="k", lw=1.8, zorder=5) if name == "ref" else dict(color="C%d" % k, lw=1.0)
         label = SETTINGS[name]
-        label = "%s (dt %g s, CFD %g s, k_n %g)" % (name, label[0], label[0] * label[1], label[4])
+        label = "%s (dt %g s, CFD %g s, k_n %g%s)" % (name, label[0], label[0] * label[1], label[4],
+                                                    ", n = %s" % (label[5].split("+")[0][4:] or 1) if is_ramp(name) else "")
         axes[0].plot(tg, d["lacey"], label=label, **style)
         axes[1].plot(tg, 1e3 * d["bed_height"], **style)
         tp, dp = pressure_series(run, 1.205)
@@ -460,7 +516,7 @@ def plot_series(runs, path, bed, tgas):
     axes[0].legend(fontsize=7)
     axes[2].legend(fontsize=7)
     axes[-1].set_xlabel("gas time [s] (shaded: before the statistics' window)")
-    fig.suptitle("the paper's %s: each setting's run against the reference" % bed, fontsize=10)
+    fig.suptitle(title or "the paper's %s: each setting's run against the reference" % bed, fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.98))
     fig.savefig(path)
     plt.close(fig)
@@ -516,9 +572,10 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
             draw(top, r, 12.0, False)
             top.annotate(r["setting"].replace("_cells8mm", "") + ": unstable", (cost(r), 12.0), xytext=(4, -9), textcoords="offset points",
                          fontsize=6.5, color="C3")
-    # the Pareto front: the runs no cheaper run beats (the realisations of the default aside)
+    # the Pareto front: the runs no cheaper run beats (the realisations of the default and the
+    # other readings of the bridge aside)
     front, best = [], float("inf")
-    for r in sorted((r for r in ok if r["setting"] not in ("noise", "anchor")), key=cost):
+    for r in sorted((r for r in ok if r["setting"] not in ("noise", "anchor") and not is_ramp(r["setting"])), key=cost):
         if worst(r) < best:
             best = worst(r)
             front.append(r)
@@ -549,7 +606,8 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     keys += [Line2D([], [], color="k", marker=m, ls="", mfc="none", label="DEM dt %.0e s" % k) for k, m in marker.items()]
     keys += [Line2D([], [], color="k", marker="o", ls="", label="4 mm cells (filled)"),
              Line2D([], [], color="k", marker="o", mfc="none", ls="", label="8 mm cells (open)"),
-             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6 / 1 or 3 PISO correctors / GAMG mergeLevels 2")]
+             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6 / 1 or 3 PISO correctors / GAMG mergeLevels 2"
+                    + (" / the bridge ramped at contact (ramp*, not on the front)" if any(is_ramp(r["setting"]) for r in ok) else ""))]
     top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
               ("dp_std_err", "dP fluctuation |std / std_ref - 1|"),
