@@ -526,8 +526,12 @@ void CohesionModel<COHESION_MIKAMI>::postSettings(IContactHistorySetup *, Contac
         error->all(FLERR, msg);
     }
     if (overlap_ != OVERLAP_RAMP && overlapDepth_ != 0.0)
-        error->all(FLERR, "cohesion mikami: mikami_overlap_depth belongs to mikami_overlap ramp; "
-                   "with hold or none it would be ignored");
+    {
+        char msg[200];
+        snprintf(msg, sizeof(msg), "%s: mikami_overlap_depth belongs to mikami_overlap ramp; "
+                 "with hold or none it would be ignored", CALLER);
+        error->all(FLERR, msg);
+    }
     if (is_wall_)
     {
         if (wantPartners_ || partnersEvery_ != 1.0)

@@ -12,8 +12,9 @@ contact at rest, so that their bridge forms at once; 20 ms, the second 10 ms mea
     largest value at contact; the pair's force jumps at the contact point, where a pair held
     by its bridge sits;
   - mikami_overlap ramp (the no-overlap reading made continuous): the contact force f(0)
-    falling linearly to zero at the overlap depth D = f(0)/k_n, the overlap at which the
-    spring alone carries it; the pair rests at f(0) D/(k_n D + f(0)) = D/2.
+    falling linearly to zero at the overlap depth D = f(0)/(n k_n) (n = 1: the overlap at
+    which the spring alone carries it; readings ramp, ramp10, ramp20); the pair rests at
+    f(0) D/(k_n D + f(0)) = f(0)/((n + 1) k_n), its contact 11 k_n stiff for n = 10.
 For DEM dt 1e-5, 5e-6, 2e-6 and 1e-6 s and k_n 640 and 800 N/m: the share of steps with the
 surfaces apart, the contact's breaks per ms, the pair's rms relative normal velocity and the
 gap's range. LIGGGHTS' tangential history model zeroes a pair's friction spring whenever
@@ -37,20 +38,27 @@ T = 0.02                # [s]
 D0 = 5e-7               # [m] the start's overlap
 SPRINGS = ((640.0, 2096.3), (800.0, 2343.7))    # k_n [N/m], gamma_n as the cases' run-parameters (e = 0.9)
 STEPS = (1e-5, 5e-6, 2e-6, 1e-6)
-READINGS = ("none", "hold", "ramp")
+READINGS = ("none", "hold", "ramp", "ramp10", "ramp20")
 F0 = M.force(0.0, 1e-3 * M.sphere_volume(R), R)   # [N] the pair's capillary force at contact, eq. (14)
 
 
+def ramp_n(overlap):
+    """n of a ramp reading ('ramp': 1, 'ramp10': 10), None for hold and none"""
+    return int(overlap[4:] or 1) if overlap.startswith("ramp") else None
+
+
 def keywords(overlap, kn):
-    """the reading's keywords; the ramp's depth f(0)/k_n"""
-    if overlap == "ramp":
-        return "mikami_overlap ramp mikami_overlap_depth %.6g" % (F0 / kn)
+    """the reading's keywords; the ramp's depth f(0)/(n k_n)"""
+    if ramp_n(overlap):
+        return "mikami_overlap ramp mikami_overlap_depth %.6g" % (F0 / (ramp_n(overlap) * kn))
     return "mikami_overlap %s" % overlap
 
 
 def rest_overlap(overlap, kn):
     """[m] where the spring balances the capillary force (none: no such overlap)"""
-    return {"hold": F0 / kn, "ramp": 0.5 * F0 / kn}.get(overlap, float("nan"))
+    if ramp_n(overlap):
+        return F0 / ((ramp_n(overlap) + 1) * kn)
+    return F0 / kn if overlap == "hold" else float("nan")
 
 
 def pair_run(dt, kn, gn, overlap, name):
@@ -86,15 +94,15 @@ def plot(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), dpi=110)
-    for reading, ls in zip(READINGS, ("-", "--", ":")):
+    for reading, ls in zip(READINGS, ("-", "--", ":", "-.", (0, (1, 3)))):
         for (kn, _), c in zip(SPRINGS, ("C0", "C1")):
             sel = [r for r in rows if r["reading"] == reading and r["normal_stiffness"] == kn]
             dts = [r["dem_dt"] for r in sel]
-            lab = "%s, k_n %g N/m" % ({"none": "no force at overlap", "hold": "force held at overlap",
-                                     "ramp": "force ramped to zero at overlap f(0)/k_n"}[reading], kn)
-            axes[0].plot(dts, [max(r["rms_normal_velocity_mm_s"], 1e-6) for r in sel], ls, color=c, marker="o", label=lab)
-            axes[1].plot(dts, [r["breaks_per_ms"] for r in sel], ls, color=c, marker="o", label=lab)
-            axes[2].plot(dts, [r["apart_share"] for r in sel], ls, color=c, marker="o", label=lab)
+            lab = "%s, k_n %g N/m" % (("no force at overlap" if reading == "none" else "force held at overlap" if reading == "hold"
+                                     else "force ramped to zero at overlap f(0)/(%d k_n)" % ramp_n(reading)), kn)
+            axes[0].plot(dts, [max(r["rms_normal_velocity_mm_s"], 1e-6) for r in sel], linestyle=ls, color=c, marker="o", label=lab)
+            axes[1].plot(dts, [r["breaks_per_ms"] for r in sel], linestyle=ls, color=c, marker="o", label=lab)
+            axes[2].plot(dts, [r["apart_share"] for r in sel], linestyle=ls, color=c, marker="o", label=lab)
     for ax, lab in zip(axes, ("rms relative normal velocity [mm/s]", "contact breaks per ms",
                               "share of steps with the surfaces apart")):
         ax.set_xscale("log")

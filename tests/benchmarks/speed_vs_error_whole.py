@@ -35,9 +35,10 @@ sets it (the liquid content and bridge reading it ships with), from the same set
 index levels off far below 0.8), so its mixing time is replaced by the Lacey index at the end
 of the window, compared as a difference (budget 0.05, as the short study's); the dP and
 height budgets are the dry bed's. Writes speed-vs-error-paper-wet.csv and .png.
-Its settings ramp_*: the case's no-overlap reading made continuous at contact (mikami_overlap
-ramp, depth f(0)/k_n for the case's liquid content), errors still against the no-overlap
-reference.
+Its settings ramp<n>_*: the case's no-overlap reading made continuous at contact (mikami_overlap
+ramp, depth D = f(0)/(n k_n), f(0) the pair's force at contact for the case's liquid and
+particles; n = 1 without a number), errors still against the no-overlap reference. The walls
+take the same depth, so their ramp, with their larger f(0), is about 4 x stiffer.
 """
 import csv
 import json
@@ -58,6 +59,8 @@ from cfddem.post.report import mixing_time      # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from speed_vs_error import set_entry, with_gamg_merge_levels, with_piso_correctors, with_pressure_tolerance   # noqa: E402
 from mesh_independence import pressure, pressure_series     # noqa: E402
+sys.path.insert(0, os.path.join(ROOT, "tests", "plugin"))
+import mikami_reference as M                                # noqa: E402
 
 PY = os.environ.get("CFDDEM_PYTHON", "/usr/bin/python3")
 T_FROM = 0.2        # [s] of gas: statistics after the packed start and the first bubble
@@ -93,8 +96,9 @@ SETTINGS = {
     # spring and CFD step: whether the force's jump at contact makes the bed depend on dt
     "ramp_dt1e-5":    (1e-5, 20, 200, "divided", 640, "ramp"),
     "ramp_dt2e-6":    (2e-6, 100, 200, "divided", 640, "ramp"),
-    # a ten times shallower ramp (depth f(0)/(10 k_n), ten times stiffer: dt 2e-6 s resolves
-    # it), nearer the no-overlap reading: a resting pair's contact carries f(0)/11, not f(0)/2
+    # a ten times shallower ramp (depth f(0)/(10 k_n): a pair's contact 11 k_n stiff in it,
+    # which dt 2e-6 s resolves; a wall's, with the same depth, about 40 k_n), nearer the
+    # no-overlap reading: a resting pair's contact carries f(0)/11, not f(0)/2
     "ramp10_dt2e-6":  (2e-6, 100, 200, "divided", 640, "ramp10"),
     "ramp10_dt5e-6":  (5e-6, 40, 200, "divided", 640, "ramp10"),
     "ramp10_dt1e-5":  (1e-5, 20, 200, "divided", 640, "ramp10"),
@@ -189,10 +193,11 @@ def prepare(name, work, tgas, settled_root, variant="dry"):
     if extra.startswith("ramp"):
         if not re.search(r"(?m)^variable mikamiOverlap\s+string none$", text):
             raise SystemExit(f"{name}: {par} does not set the no-overlap reading the ramp continues")
-        phis = {float(v) for v in json.load(open(os.path.join(run, "inputs.json")))["liquidContent"].split()}
+        inp = json.load(open(os.path.join(run, "inputs.json")))
+        phis = {float(v) for v in inp["liquidContent"].split()}
         if len(phis) != 1:
             raise SystemExit(f"{name}: the ramp's depth is for one liquid content, the case has {sorted(phis)}")
-        depth = ramp_depth(kn, phis.pop()) / int(extra.split("+")[0][4:] or 1)
+        depth = ramp_depth(kn, phis.pop(), 0.5 * float(inp["particleDiameter"])) / int(extra.split("+")[0][4:] or 1)
         text = re.sub(r"(?m)^variable mikamiOverlap\s+string none$",
                       'variable mikamiOverlap    string "ramp mikami_overlap_depth %.4g"   # [m]' % depth, text)
         with open(par, "w") as f:
@@ -216,17 +221,28 @@ def prepare(name, work, tgas, settled_root, variant="dry"):
     return run
 
 
+def star_key(runs):
+    """what the star marks among these runs: the default with one thing changed, another reading"""
+    extras = {SETTINGS[r["setting"]][5].split("+")[0] for r in runs} | {"centre" for r in runs if r["voidage"] != "divided"}
+    changed = [text for key, text in (("centre", "centre voidage"), ("ptol", "pressure 1e-6"),
+                                      ("ncorr", "1 or 3 PISO correctors"), ("merge", "GAMG mergeLevels 2"))
+               if any(e.startswith(key) for e in extras)]
+    parts = ["the default with " + " / ".join(changed)] if changed else []
+    if any(e.startswith("ramp") for e in extras):
+        parts.append("the bridge ramped at contact (ramp*: another reading, not on the front)")
+    return parts or ["the default with one thing changed"]
+
+
 def is_ramp(name):
     """a setting of the continuous reading of the bridge at overlap (mikami_overlap ramp)"""
     return SETTINGS[name][5].startswith("ramp")
 
 
-def ramp_depth(kn, phi):
+def ramp_depth(kn, phi, radius):
     """the overlap [m] at which the spring k_n alone carries a pair's capillary force at contact,
-    f(0) of eq. (14) (the paper's liquid, equal spheres of the bed): mikami_overlap ramp's depth"""
-    sys.path.insert(0, os.path.join(ROOT, "tests", "plugin"))
-    import mikami_reference as M
-    return M.force(0.0, phi * M.sphere_volume(M.R), M.R) / kn
+    f(0) of eq. (14) (the paper's liquid, two equal spheres of the bed's radius): mikami_overlap
+    ramp's depth for n = 1"""
+    return M.force(0.0, phi * M.sphere_volume(radius), radius) / kn
 
 
 def finished(run):
@@ -466,11 +482,11 @@ def main(a):
         plot_series([x for x in this_runs if not is_ramp(x[0])],
                     os.path.join(a.out, "speed-vs-error-paper%s-series.png" % tag), bed, tgas)
         ramps = [x for x in this_runs if is_ramp(x[0]) or x[0] in ("ref", NOISE_OF)]
-        if len(ramps) > 2:
+        if any(is_ramp(n) for n, _ in ramps):
             # the continuous readings against the reference and the shipped setting
             plot_series(ramps, os.path.join(a.out, "speed-vs-error-paper%s-ramp-series.png" % tag), bed, tgas,
-                        title="the paper's %s, made continuous at contact (mikami_overlap ramp, its depth "
-                              "f(0)/(n k_n)), against the no-overlap runs" % bed.replace(", no-overlap", ""))
+                        title="the paper's %s made continuous at contact (mikami_overlap ramp,\n"
+                              "depth f(0)/(n k_n)) against the no-overlap runs" % bed.replace(", no-overlap", ""))
     print("wrote " + path)
     if floor:
         print("noise floor: " + ", ".join("%s %.3f" % kv for kv in floor.items()))
@@ -606,8 +622,7 @@ def plot(rows, floor, tgas, path, floors=(), variant="dry", bed="dry bed"):
     keys += [Line2D([], [], color="k", marker=m, ls="", mfc="none", label="DEM dt %.0e s" % k) for k, m in marker.items()]
     keys += [Line2D([], [], color="k", marker="o", ls="", label="4 mm cells (filled)"),
              Line2D([], [], color="k", marker="o", mfc="none", ls="", label="8 mm cells (open)"),
-             Line2D([], [], color="k", marker="*", ls="", label="the default with centre voidage / pressure 1e-6 / 1 or 3 PISO correctors / GAMG mergeLevels 2"
-                    + (" / the bridge ramped at contact (ramp*, not on the front)" if any(is_ramp(r["setting"]) for r in ok) else ""))]
+             Line2D([], [], color="k", marker="*", ls="", label=" / ".join(star_key(ok)))]
     top.legend(handles=keys + top.get_legend_handles_labels()[0], fontsize=7, ncol=2, loc="lower left")
     panels = [("dp_err", "|dP / dP_ref - 1|"), ("height_err", "|H / H_ref - 1|"),
               ("dp_std_err", "dP fluctuation |std / std_ref - 1|"),
