@@ -190,16 +190,16 @@ def prepare(name, work, tgas, settled_root, variant="dry"):
     text = open(par).read()
     if not re.search(r"(?m)^variable kn\s+index %g$" % kn, text):
         raise SystemExit(f"{name}: {par} does not set k_n = {kn:g} N/m")
-    if extra.startswith("ramp"):
-        if not re.search(r"(?m)^variable mikamiOverlap\s+string none$", text):
-            raise SystemExit(f"{name}: {par} does not set the no-overlap reading the ramp continues")
+    if is_ramp(name):
         inp = json.load(open(os.path.join(run, "inputs.json")))
         phis = {float(v) for v in inp["liquidContent"].split()}
         if len(phis) != 1:
             raise SystemExit(f"{name}: the ramp's depth is for one liquid content, the case has {sorted(phis)}")
-        depth = ramp_depth(kn, phis.pop(), 0.5 * float(inp["particleDiameter"])) / int(extra.split("+")[0][4:] or 1)
-        text = re.sub(r"(?m)^variable mikamiOverlap\s+string none$",
-                      'variable mikamiOverlap    string "ramp mikami_overlap_depth %.4g"   # [m]' % depth, text)
+        depth = ramp_depth(kn, phis.pop(), 0.5 * float(inp["particleDiameter"])) / ramp_n(name)
+        text, found = re.subn(r"(?m)^variable mikamiOverlap\s+string none$",
+                              'variable mikamiOverlap    string "ramp mikami_overlap_depth %.4g"   # [m]' % depth, text)
+        if found != 1:
+            raise SystemExit(f"{name}: {par} does not set the no-overlap reading the ramp continues")
         with open(par, "w") as f:
             f.write(text)
     with open(par, "a") as f:
@@ -233,9 +233,15 @@ def star_key(runs):
     return parts or ["the default with one thing changed"]
 
 
+def ramp_n(name):
+    """n of a setting of the continuous reading of the bridge at overlap (mikami_overlap ramp,
+    depth f(0)/(n k_n); 'ramp' is n = 1, 'ramp10' n = 10), None for any other setting"""
+    reading = SETTINGS[name][5].split("+")[0]
+    return int(reading[4:] or 1) if reading.startswith("ramp") else None
+
+
 def is_ramp(name):
-    """a setting of the continuous reading of the bridge at overlap (mikami_overlap ramp)"""
-    return SETTINGS[name][5].startswith("ramp")
+    return ramp_n(name) is not None
 
 
 def ramp_depth(kn, phi, radius):
@@ -511,7 +517,7 @@ def plot_series(runs, path, bed, tgas, title=None):
         style = dict(color="k", lw=1.8, zorder=5) if name == "ref" else dict(color="C%d" % k, lw=1.0)
         label = SETTINGS[name]
         label = "%s (dt %g s, CFD %g s, k_n %g%s)" % (name, label[0], label[0] * label[1], label[4],
-                                                    ", n = %s" % (label[5].split("+")[0][4:] or 1) if is_ramp(name) else "")
+                                                    ", n = %d" % ramp_n(name) if is_ramp(name) else "")
         axes[0].plot(tg, d["lacey"], label=label, **style)
         axes[1].plot(tg, 1e3 * d["bed_height"], **style)
         tp, dp = pressure_series(run, 1.205)
